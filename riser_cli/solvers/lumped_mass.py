@@ -768,9 +768,12 @@ def _record_warnings(case: Case, settings: LumpedMassSettings) -> list[Diagnosti
     ]
 
 
-def _tensioner_force(top_tension: float, tensioner, heave: float) -> float:
+def _tensioner_force(top_tension: float, tensioner, stroke: float) -> float:
+    """Tensioner force ``T_top - f k stroke`` (case format; ``stroke`` = the riser top's rise
+    relative to the vessel, so a vessel heaving up over a still riser raises the tension, as
+    in the time-domain analysis: :func:`riser_cli.physics.dynamic_model.tension_variation`)."""
     if tensioner.type == "linear":
-        return top_tension - tensioner.stiffness * heave
+        return top_tension - tensioner.compensator_factor * tensioner.stiffness * stroke
     return top_tension
 
 
@@ -914,11 +917,6 @@ def _integrate(
             eta = None
         if not np.any(af):
             af = None
-        force_top = (
-            _tensioner_force(top_tension, tensioner, xp[2] - mean_top[2])
-            if line.top_mode == "tensioner"
-            else 0.0
-        )
         converged = False
         q_prev, dx_prev, norm_prev, halvings = q, None, math.inf, 0
         factored_at = -10
@@ -942,7 +940,11 @@ def _integrate(
             )
             total_iterations += 1
             r = ev.force - ev.inertia
-            r[0, 2] += force_top
+            if line.top_mode == "tensioner":
+                # the spring of a linear tensioner acts on the stroke between riser and vessel
+                # (its stiffness is tiny beside the line's: the Newton matrix leaves it out)
+                stroke = (q[0, 2] - q0[0, 2]) - (xp[2] - mean_top[2])
+                r[0, 2] += _tensioner_force(top_tension, tensioner, stroke)
             r[prescribed] = 0.0
             norm = float(np.max(np.abs(r)))
             if it > 0 and norm < r_tol:

@@ -283,8 +283,10 @@ def dynamic_tension(case: Case, problem: DynamicProblem) -> tuple[np.ndarray, st
     The beam-column model has no axial dynamics, so the riser is taken axially rigid:
 
     - bottom end held (pinned, fixed, flex joint): the riser does not move axially; a constant
-      tensioner keeps the tension constant, a linear one changes it by ``-k_t Z`` (Moghiseh et
-      al.'s compensator, ``T(t) = top_tension - k_t heave(t)``) all along the riser;
+      tensioner keeps the tension constant, a linear one changes it by ``+f k_t Z`` all along
+      the riser (case format ``T(t) = top_tension - k_t heave(t)`` with ``heave`` the stroke,
+      the riser's rise relative to the vessel, ``-Z`` here; Moghiseh et al.'s compensator
+      factor f; the time-domain analysis uses the same law);
     - free bottom end (hanging riser): the riser moves up and down with the top, and the tension
       at s changes by the inertia of what hangs below, ``-w^2 Z M_below(s)``.
     """
@@ -298,7 +300,11 @@ def dynamic_tension(case: Case, problem: DynamicProblem) -> tuple[np.ndarray, st
     tensioner = case.vessel.tensioner
     if tensioner.type == "linear":
         return (
-            np.broadcast_to(-tensioner.stiffness * heave[None, :], (n, heave.size)).copy(),
-            f"linear tensioner, -k_t heave with k_t = {tensioner.stiffness / 1e3:.4g} kN/m",
+            np.broadcast_to(
+                tensioner.compensator_factor * tensioner.stiffness * heave[None, :],
+                (n, heave.size),
+            ).copy(),
+            f"linear tensioner, +f k_t Z (vessel heave Z) with k_t = "
+            f"{tensioner.stiffness / 1e3:.4g} kN/m, f = {tensioner.compensator_factor:g}",
         )
     return np.zeros((n, heave.size), complex), "constant-tension tensioner: no dynamic tension"
