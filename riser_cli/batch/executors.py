@@ -156,7 +156,10 @@ def run_variant(context: WorkerContext, task: Task) -> Outcome:
             context.template, task.overrides, task.index, context.marks, context.filename
         )
         outcome.case_hash = loaded.case_hash
-        results = run_loaded(loaded, list(context.analyses))
+        # only the summary is stored unless the full results are kept
+        results = run_loaded(
+            loaded, list(context.analyses), summary_only=not context.keep_results
+        )
         outcome.outputs = flatten_summary(results, context.outputs)
         outcome.status = "ok"
         if context.keep_results:

@@ -2,14 +2,16 @@
 
 A Monte Carlo response with ``limit: criteria`` takes its limit from the providers listed in
 :data:`LIMIT_PROVIDERS`, asked in order with the base case and the response's summary key; the
-first that knows the key answers. The design-code checks register theirs with one line, e.g. an
-API RP 2RD provider giving, as Wang, Zhou & Hu (2025, Table 9) do, T = A C_f (2/3) sigma_y for
-``max_effective_tension_kN``, M = Z C_f (2/3) sigma_y for ``max_bending_moment_kNm`` and
-C_f (2/3) sigma_y for ``max_von_mises_stress_MPa``::
+first that knows the key answers. Registered: the API RP 2RD provider
+(:func:`riser_cli.pipeline.limits.api_rp_2rd_limit`) giving, as Wang, Zhou & Hu (2025, Table 9)
+do, T = A C_f (2/3) sigma_y for tension keys (``max_effective_tension_kN``), M = Z C_f (2/3)
+sigma_y for bending-moment keys (``max_bending_moment_kNm``) and C_f (2/3) sigma_y for von
+Mises keys (``max_von_mises_stress_MPa``). Another code registers with one line::
 
-    LIMIT_PROVIDERS.append(api_rp_2rd_limit)   # (loaded_case, summary_key) -> float | None
+    LIMIT_PROVIDERS.append(my_limit)   # (loaded_case, summary_key) -> float | None
 
-The limit is that of the base case (not re-derived per sample).
+The limit is that of the base case: the samples vary the sea and the current, not the pipe (a
+batch that varied the pipe would need per-sample limits; the provider is asked once).
 """
 
 from __future__ import annotations
@@ -17,12 +19,13 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from riser_cli.case import CaseError, Problem
+from riser_cli.pipeline.limits import api_rp_2rd_limit
 
 #: (base LoadedCase, full summary key) -> limit in the key's output unit, or None.
 LimitProvider = Callable[[object, str], "float | None"]
 
-#: Providers of failure limits, asked in order.
-LIMIT_PROVIDERS: list[LimitProvider] = []
+#: Providers of failure limits, asked in order: API RP 2RD (Wang et al. 2025, Table 9).
+LIMIT_PROVIDERS: list[LimitProvider] = [api_rp_2rd_limit]
 
 
 def criteria_limit(loaded, key: str, filename: str = "") -> float:

@@ -101,9 +101,12 @@ def default_responses(mc: MonteCarloSettings, rows) -> tuple[Response, ...]:
 
 
 def input_columns(design: SampleDesign) -> dict[str, np.ndarray]:
-    """Inputs of the rank correlations: every variable, a direction as cos and sin."""
+    """Inputs of the rank correlations: every variable (but those with ``sensitivity: false``),
+    a direction as cos and sin."""
     columns: dict[str, np.ndarray] = {}
     for var in design.variables:
+        if not var.sensitivity:
+            continue
         values = design.values[var.path]
         if var.direction:
             radians = np.deg2rad(values)

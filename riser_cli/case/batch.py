@@ -649,6 +649,7 @@ def build_monte_carlo(options: dict) -> MonteCarloSettings:
                 bounds=bounds,  # type: ignore[arg-type]
                 direction=bool(spec.get("direction", False)),
                 label=spec.get("label", ""),
+                sensitivity=bool(spec.get("sensitivity", True)),
             )
         )
     responses = []

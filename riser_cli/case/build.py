@@ -25,6 +25,7 @@ from riser_cli.model.analyses import (
     Analyses,
     FrequencyDomainSettings,
     LumpedMassSettings,
+    MeshRefinement,
     MeshSettings,
     NaturalFrequencySettings,
     PeriodReference,
@@ -237,9 +238,17 @@ def _attachment(a: dict, index: int) -> Attachment:
 def mesh_settings(options: dict) -> MeshSettings:
     """Mesh options shared by every analysis."""
     elements = options.get("elements")
+    refinements = tuple(
+        MeshRefinement(
+            start=float(r["from"]), end=float(r["to"]), element_length=float(r["element_length"])
+        )
+        for r in options.get("refine") or ()
+    )
     return MeshSettings(
         elements=int(elements) if elements is not None else None,
         element_length=options.get("element_length"),
+        refinements=refinements,
+        growth=float(options.get("growth", 1.3)),
     )
 
 

@@ -52,8 +52,50 @@ def _rao_file_path(name: str, case_file: str) -> str:
     return os.path.join(base, name)
 
 
+#: RAO files read in this process: (path, mtime, size) -> (tables, problems); a batch reads the
+#: file of its base case once, not once per variant.
+_RAO_FILES: dict = {}
+_RAO_FILES_SIZE = 8
+
+
 def read_rao_csv(path: str) -> tuple[list[dict], list[Problem]]:
-    """Inline heading tables of an RAO CSV file, and the problems found (file and line)."""
+    """Inline heading tables of an RAO CSV file, and the problems found (file and line).
+
+    Memoised on the file's path, modification time and size (a copy is returned each time).
+    """
+    try:
+        stat = os.stat(path)
+    except OSError:
+        stat = None
+    key = (os.path.abspath(path), stat.st_mtime_ns, stat.st_size) if stat else None
+    if key is not None and key in _RAO_FILES:
+        tables, problems = _RAO_FILES[key]
+        return _copy_tables(tables), list(problems)
+    tables, problems = _read_rao_csv(path)
+    if key is not None:
+        if len(_RAO_FILES) >= _RAO_FILES_SIZE:
+            _RAO_FILES.pop(next(iter(_RAO_FILES)))
+        _RAO_FILES[key] = (_copy_tables(tables), tuple(problems))
+    return tables, problems
+
+
+def _copy_tables(tables: list[dict]) -> list[dict]:
+    """A copy of heading tables (dicts of numbers, lists of numbers and dicts of lists)."""
+    out = []
+    for table in tables:
+        copied = {}
+        for key, value in table.items():
+            if isinstance(value, dict):
+                copied[key] = {k: list(v) for k, v in value.items()}
+            elif isinstance(value, list):
+                copied[key] = list(value)
+            else:
+                copied[key] = value
+        out.append(copied)
+    return out
+
+
+def _read_rao_csv(path: str) -> tuple[list[dict], list[Problem]]:
     problems: list[Problem] = []
     if not os.path.isfile(path):
         return [], [

@@ -11,6 +11,24 @@ from typing import ClassVar, Literal
 
 
 @dataclass(frozen=True)
+class MeshRefinement:
+    """A stretch of the riser meshed finer than the rest (a graded mesh).
+
+    Attributes
+    ----------
+    start, end : float
+        Arc lengths of the stretch [m] (clipped to the riser).
+    element_length : float
+        Element length inside the stretch [m]; away from it the elements grow by the mesh's
+        ``growth`` ratio per element up to the base length.
+    """
+
+    start: float
+    end: float
+    element_length: float
+
+
+@dataclass(frozen=True)
 class MeshSettings:
     """Discretisation along the riser: an element count or a target element length.
 
@@ -20,10 +38,17 @@ class MeshSettings:
         Number of elements over the whole riser.
     element_length : float or None
         Target element length [m]; each section gets ceil(length / element_length) elements.
+    refinements : tuple of MeshRefinement
+        Stretches meshed finer (graded mesh, :func:`riser_cli.physics.mesh.build_mesh`); the
+        base length is ``element_length`` (or the riser length over ``elements``).
+    growth : float
+        Largest ratio of neighbouring element lengths away from a refinement [-].
     """
 
     elements: int | None = None
     element_length: float | None = None
+    refinements: tuple[MeshRefinement, ...] = ()
+    growth: float = 1.3
 
 
 @dataclass(frozen=True)

@@ -124,6 +124,8 @@ class RandomVariable:
         section 3.5).
     label : str
         Short name for tables, plots and expressions (``Hs``); default the path.
+    sensitivity : bool
+        False: left out of the rank correlations (a variable that only copies another).
     """
 
     path: str
@@ -132,6 +134,7 @@ class RandomVariable:
     bounds: tuple[float, float] | None = None
     direction: bool = False
     label: str = ""
+    sensitivity: bool = True
 
     @property
     def name(self) -> str:

@@ -52,6 +52,8 @@ _PHASES = 256
 _GAUSS_POINTS = 16
 #: Truncation of the Gaussian [standard deviations].
 _TAIL = 8.0
+#: Gauss-Legendre nodes and weights on [-1, 1] (computed once).
+_LEGENDRE = np.polynomial.legendre.leggauss(_GAUSS_POINTS)
 
 
 def _jacobian(u: np.ndarray) -> np.ndarray:
@@ -129,7 +131,7 @@ def harmonic_linearisation(mean, amplitude, method: str = "equivalent") -> np.nd
 
 def _gauss_nodes(mu: np.ndarray, s: np.ndarray):
     """Standard-normal nodes and weights per station, split at the kink -mu/s. Shapes (n, 2m)."""
-    x, w = np.polynomial.legendre.leggauss(_GAUSS_POINTS)
+    x, w = _LEGENDRE
     with np.errstate(divide="ignore", invalid="ignore"):
         kink = np.where(s > 0.0, -mu / np.where(s > 0.0, s, 1.0), 0.0)
     kink = np.clip(kink, -_TAIL, _TAIL)
@@ -174,21 +176,23 @@ def gaussian_linearisation(mean, covariance, method: str = "equivalent") -> np.n
         x0, w0 = np.zeros((mu.shape[0], 1)), np.ones((mu.shape[0], 1))
     else:
         x0, w0 = _gauss_nodes(mu[:, 0], s[:, 0])
-    u0 = mu[:, 0, None, None] + s[:, 0, None, None] * x0[:, :, None]
-    u1 = mu[:, 1, None, None] + s[:, 1, None, None] * x1[:, None, :]
-    u0, u1 = np.broadcast_arrays(u0, u1)
+    u0 = mu[:, 0, None] + s[:, 0, None] * x0  # (n, a): minor-axis nodes
+    u1 = mu[:, 1, None] + s[:, 1, None] * x1  # (n, b): major-axis nodes
     weight = w0[:, :, None] * w1[:, None, :]
-    speed = np.hypot(u0, u1)
+    # velocities are far from overflow: sqrt of the squares (np.hypot is slower)
+    speed = np.sqrt((u0 * u0)[:, :, None] + (u1 * u1)[:, None, :])
     mean_speed = np.einsum("nab,nab->n", weight, speed)
     if method == "mean":
         return mean_speed[:, None, None] * np.eye(2)[None]
     if method != "equivalent":
         raise ValueError(f"unknown drag linearisation {method!r}")
-    safe = np.where(speed > 0.0, speed, 1.0)
+    # E[u_i u_j / |u|] with the weights over |u| (0 where u = 0, the limit of the integrand)
+    np.divide(weight, speed, out=weight, where=speed > 0.0)
+    weight[speed <= 0.0] = 0.0
     g = np.empty(mean.shape[:1] + (2, 2))
-    g[:, 0, 0] = mean_speed + np.einsum("nab,nab->n", weight, u0 * u0 / safe)
-    g[:, 1, 1] = mean_speed + np.einsum("nab,nab->n", weight, u1 * u1 / safe)
-    g[:, 0, 1] = g[:, 1, 0] = np.einsum("nab,nab->n", weight, u0 * u1 / safe)
+    g[:, 0, 0] = mean_speed + np.einsum("na,na->n", u0 * u0, weight.sum(axis=2))
+    g[:, 1, 1] = mean_speed + np.einsum("nb,nb->n", u1 * u1, weight.sum(axis=1))
+    g[:, 0, 1] = g[:, 1, 0] = np.einsum("na,na->n", u0, np.matmul(weight, u1[:, :, None])[..., 0])
     return np.einsum("nij,njk,nlk->nil", vec, g, vec)
 
 

@@ -10,6 +10,8 @@ phase, heading and wave number (``eta = sum a cos(w t + eps - k x . e_beta)``, s
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -104,11 +106,33 @@ def frequency_range(waves: Waves) -> tuple[float, float]:
     )
 
 
+#: Spectrum grids of the last sea states (the case checks and the solver of one run, or the
+#: samples of a batch, ask for the same sea state more than once).
+_GRIDS: OrderedDict = OrderedDict()
+_GRIDS_SIZE = 8
+_GRIDS_LOCK = threading.Lock()
+
+
 def spectrum_grid(waves: Waves) -> tuple[np.ndarray, np.ndarray]:
-    """Fine grid over the components' range and S on it, ([rad/s], [m^2 s/rad])."""
+    """Fine grid over the components' range and S on it, ([rad/s], [m^2 s/rad]).
+
+    Memoised on the (frozen) sea state; the arrays are read-only.
+    """
+    with _GRIDS_LOCK:
+        hit = _GRIDS.get(waves)
+        if hit is not None:
+            _GRIDS.move_to_end(waves)
+            return hit
     lo, hi = frequency_range(waves)
     grid = np.linspace(lo, hi, GRID_POINTS)
-    return grid, spectral_density(waves, grid)
+    density = spectral_density(waves, grid)
+    grid.setflags(write=False)
+    density.setflags(write=False)
+    with _GRIDS_LOCK:
+        _GRIDS[waves] = (grid, density)
+        while len(_GRIDS) > _GRIDS_SIZE:
+            _GRIDS.popitem(last=False)
+    return grid, density
 
 
 def wave_components(waves: Waves, environment: Environment) -> WaveComponents:

@@ -58,23 +58,31 @@ def run_loaded(
     loaded: LoadedCase,
     only: Sequence[str] | None = None,
     progress: ProgressHook | None = None,
+    summary_only: bool = False,
 ) -> CaseResults:
-    """Run the analyses of an already loaded case."""
+    """Run the analyses of an already loaded case.
+
+    ``summary_only`` (batches that keep only summary values): an adapter with a
+    ``run_summary(case, settings)`` lays out its summary alone (no tables, figures or report),
+    and the design checks are skipped.
+    """
     outputs: list[AnalysisOutput] = []
     chosen = selected_analyses(loaded, only)
     for index, (name, settings) in enumerate(chosen):
         if progress:
             progress(loaded.case.name, name, index, len(chosen))
         start = time.perf_counter()
+        module = ANALYSES[name]
+        runner = getattr(module, "run_summary", None) if summary_only else None
         try:
-            output = ANALYSES[name].run(loaded.case, settings)
+            output = (runner or module.run)(loaded.case, settings)
         except CaseError as exc:
             # an analysis that cannot run on this case names the file it came from
             raise CaseError(replace(p, file=p.file or loaded.source) for p in exc.problems) from None
         elapsed = time.perf_counter() - start
         outputs.append(_with_time(output, elapsed))
     start = time.perf_counter()
-    checks, check_output = present_checks(loaded.case, outputs)
+    checks, check_output = ({}, None) if summary_only else present_checks(loaded.case, outputs)
     if check_output is not None:
         check_output = _with_time(check_output, time.perf_counter() - start)
     return CaseResults(

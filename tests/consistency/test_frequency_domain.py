@@ -81,6 +81,7 @@ def test_coupled_and_decoupled_solves_agree(api2j, monkeypatch):
     the coupled banded solve (half-bandwidth 7): the same answer to 1e-9."""
     apart = solve_frequency_domain(api2j, SETTINGS).methods[0]
     monkeypatch.setattr(fe_module, "DECOUPLED", -1.0)
+    monkeypatch.setattr(fe_module, "SPLIT_COUPLING", -1.0)  # not the split solve either
     together = solve_frequency_domain(api2j, SETTINGS).methods[0]
     scale = np.abs(apart.moment).max()
     assert np.abs(apart.moment - together.moment).max() <= 1e-9 * scale

@@ -7,6 +7,8 @@ import math
 import numpy as np
 
 from riser_cli.case.errors import CaseError, Problem
+from riser_cli.checks.api_rp_2rd import von_mises_envelope
+from riser_cli.checks.envelope import response_envelope
 from riser_cli.model.analyses import FrequencyDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
@@ -36,26 +38,74 @@ TITLE = "Frequency-domain dynamics"
 _ROTATIONS = ("roll", "pitch", "yaw")
 
 
-def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
-    """Run the analysis; a case it cannot handle is reported as an input problem."""
+def _solve(case: Case, settings: FrequencyDomainSettings) -> FrequencyDomainResult:
     try:
-        result = solve_frequency_domain(case, settings)
+        return solve_frequency_domain(case, settings)
     except FrequencyDomainError as exc:
         raise CaseError([Problem(str(exc), path=("analyses", NAME), hint=exc.hint)]) from None
-    return present(case, settings, result)
+
+
+def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
+    """Run the analysis; a case it cannot handle is reported as an input problem."""
+    return present(case, settings, _solve(case, settings))
+
+
+def run_summary(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
+    """Run the analysis and give its summary only (batches: no tables, figures or report)."""
+    result = _solve(case, settings)
+    return AnalysisOutput(
+        name=NAME, title=TITLE, summary=summary_of(case, settings, result), warnings=result.warnings
+    )
+
+
+def summary_of(
+    case: Case, settings: FrequencyDomainSettings, result: FrequencyDomainResult
+) -> dict:
+    """``summary.json`` keys of the analysis (the first method's, and each method's)."""
+    first = result.methods[0]
+    summary = {"method": first.method, "wave_components": int(result.problem.omega.size)}
+    summary.update(method_summary(result, first, settings, case))
+    if len(result.methods) > 1:
+        for m in result.methods:
+            summary[m.method] = method_summary(result, m, settings, case)
+    return summary
 
 
 def _out(value: float, quantity: str) -> float:
     return float(to_output(value, quantity))
 
 
-def method_summary(result: FrequencyDomainResult, m: MethodResult, settings) -> dict:
+def station_envelope(case: Case, result: FrequencyDomainResult, m: MethodResult):
+    """The design checks' envelope of one method: totals (mean + dynamic extreme) per node and
+    the flex-joint angles (the top's relative to the vessel)."""
+    tot = m.envelope.total
+    angles = m.joint_angles or {}
+    return response_envelope(
+        NAME,
+        result.problem.line,
+        case.riser,
+        effective_tension_min=tot["effective_tension_min"],
+        effective_tension_max=tot["effective_tension_max"],
+        bending_moment_max=tot["bending_moment_max"],
+        top_angle_mean=angles.get("top_mean"),
+        top_angle_max=angles.get("top_max"),
+        bottom_angle_mean=angles.get("bottom_mean"),
+        bottom_angle_max=angles.get("bottom_max"),
+    )
+
+
+def method_summary(
+    result: FrequencyDomainResult, m: MethodResult, settings, case: Case | None = None
+) -> dict:
     """Summary keys of one method (output units)."""
     env = m.envelope
     nodes = result.problem.nodes
     dyn, ext, tot = env.dynamic, env.extreme, env.total
     i_stress = int(np.argmax(ext["bending_stress"]))
     i_total = int(np.argmax(tot["bending_stress_max"]))
+    von_mises = None
+    if case is not None:
+        von_mises = von_mises_envelope(station_envelope(case, result, m))
     out = {
         "max_bending_stress_amplitude_MPa": _out(ext["bending_stress"][i_stress], "bending_stress"),
         "max_bending_stress_amplitude_arc_length_m": float(nodes[i_stress]),
@@ -73,9 +123,13 @@ def method_summary(result: FrequencyDomainResult, m: MethodResult, settings) -> 
         "max_bottom_angle_deg": _out(tot["angle_max"][-1], "angle"),
         "max_effective_tension_kN": _out(tot["effective_tension_max"].max(), "effective_tension"),
         "min_effective_tension_kN": _out(tot["effective_tension_min"].min(), "effective_tension"),
+        "max_bending_moment_kNm": _out(tot["bending_moment_max"].max(), "bending_moment"),
         "linearisation_iterations": int(m.iterations),
         "linearisation_residual": float(m.residual),
     }
+    if von_mises is not None:
+        out["max_von_mises_stress_MPa"] = _out(float(np.max(von_mises)), "von_mises_stress")
+        out["max_von_mises_stress_arc_length_m"] = float(nodes[int(np.argmax(von_mises))])
     if not env.regular:
         i_std = int(np.argmax(dyn["bending_stress"]))
         out.update(
@@ -305,11 +359,7 @@ def present(
     """Tables, figures, summary and report blocks of a :class:`FrequencyDomainResult`."""
     p = result.problem
     first = result.methods[0]
-    summary = {"method": first.method, "wave_components": int(p.omega.size)}
-    summary.update(method_summary(result, first, settings))
-    if len(result.methods) > 1:
-        for m in result.methods:
-            summary[m.method] = method_summary(result, m, settings)
+    summary = summary_of(case, settings, result)
     tables = [_station_table(case, result, first, NAME)]
     for m in result.methods[1:]:
         tables.append(_station_table(case, result, m, f"{NAME}_{m.method}"))
@@ -528,4 +578,5 @@ def present(
         figures=tuple(figures),
         report=tuple(blocks),
         warnings=result.warnings,
+        envelopes=(station_envelope(case, result, first),),
     )

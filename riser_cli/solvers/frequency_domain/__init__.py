@@ -31,7 +31,12 @@ from riser_cli.solvers.frequency_domain.problem import (
     build_problem,
     dynamic_tension,
 )
-from riser_cli.solvers.frequency_domain.response import Envelope, envelope, response_spectra
+from riser_cli.solvers.frequency_domain.response import (
+    Envelope,
+    envelope,
+    joint_angles,
+    response_spectra,
+)
 
 __all__ = [
     "DynamicProblem",
@@ -68,6 +73,9 @@ class MethodResult:
     spectra : dict
         Random seas: ``{"stations": arc lengths (j,), "displacement": (j, k) [m^2 s/rad],
         "bending_stress": (j, k) [Pa^2 s/rad]}``; empty for a regular wave.
+    joint_angles : dict
+        Mean and largest angle across the top and bottom connections [rad]
+        (:func:`.response.joint_angles`: the top's relative to the vessel).
     """
 
     method: str
@@ -83,6 +91,7 @@ class MethodResult:
     damping_ratios: np.ndarray | None = None
     natural_periods: np.ndarray | None = None
     spectra: dict | None = None
+    joint_angles: dict | None = None
 
 
 @dataclass(frozen=True)
@@ -206,6 +215,14 @@ def solve_frequency_domain(
                     [response_spectra(nodal["moment"][i], bins, stress_factor[i]) for i in stations]
                 ),
             }
+        angles = joint_angles(
+            nodal["slope"],
+            problem.top.slope,
+            mean,
+            problem.omega,
+            problem.regular,
+            settings.storm_duration,
+        )
         ratios = periods = None
         if isinstance(solver, KirkSolver):
             ratios = solver.damping_ratios(lin.tensor)
@@ -225,6 +242,7 @@ def solve_frequency_domain(
                 damping_ratios=ratios,
                 natural_periods=periods,
                 spectra=spectra,
+                joint_angles=angles,
             )
         )
     return FrequencyDomainResult(

@@ -14,13 +14,18 @@ displacement (and rotation, for a fixed top) is prescribed; a flex joint's sprin
 rotation relative to the vessel.
 
 Linear algebra: each component costs one banded LU solve with partial pivoting (LAPACK
-``zgbsv``). When every node's G has the same principal axes (waves, current and motion in one
-vertical plane, the usual case), the two planes decouple in those axes and are solved apart
-(half-bandwidth 3, and a plane without load is skipped); otherwise the DOFs interleave per node
-(v_x, theta_x, v_y, theta_y) and the coupled system has half-bandwidth 7.
+``zgbsv``); the components are stacked into one block-diagonal band and factorised together
+(one call per chunk of components). When every node's G has the same principal axes (waves,
+current and motion in one vertical plane, the usual case), the two planes decouple in those
+axes and are solved apart (half-bandwidth 3, and a plane without load is skipped); otherwise
+the DOFs interleave per node (v_x, theta_x, v_y, theta_y) and the coupled system has
+half-bandwidth 7.
 """
 
 from __future__ import annotations
+
+import threading
+from collections import OrderedDict
 
 import numpy as np
 import scipy.sparse as sp
@@ -32,6 +37,24 @@ from riser_cli.solvers.frequency_domain.problem import DynamicProblem
 
 #: Off-diagonal part of G (relative) below which the planes are solved apart.
 DECOUPLED = 1.0e-12
+#: Largest band of stacked components factorised in one LAPACK call [bytes].
+CHUNK_BYTES = 8.0e6
+#: Largest coupling ratio |g12| / sqrt(g11 g22) of the drag in the in-line axes for which the
+#: planes are solved apart with the off-diagonal drag lagged by one iteration (split solve).
+SPLIT_COUPLING = 0.1
+
+
+def _band_matvec(ab: np.ndarray, offset: int, x: np.ndarray) -> np.ndarray:
+    """``A x`` for A in LAPACK band storage (``A[i, j] = ab[offset + i - j, j]``), x (n, k)."""
+    n = ab.shape[1]
+    y = np.zeros(x.shape, dtype=np.result_type(ab, x))
+    for row in range(ab.shape[0]):
+        d = row - offset  # i - j
+        if d >= 0:
+            y[d:] += ab[row, : n - d, None] * x[: n - d]
+        else:
+            y[:d] += ab[row, -d:, None] * x[-d:]
+    return y
 
 
 def _linear_weight_integrals(lengths: np.ndarray):
@@ -88,7 +111,11 @@ class _Banded:
     def solve(self, ab_c, load, prescribed, omega) -> np.ndarray:
         """``(K - w^2 M + i w C) x = load`` with prescribed constrained values, per column.
 
-        One Fortran-ordered work array is refilled per component and factorised in place.
+        The components are independent: their banded matrices are stacked into one
+        block-diagonal band of the same bandwidth and factorised by one ``zgbsv`` call per
+        chunk of components (the LU of a block-diagonal matrix is that of each block: rows of
+        the next block hold zeros in a block's columns, so partial pivoting never crosses a
+        block boundary and the arithmetic is that of separate solves).
         """
         c_columns = self.columns(ab_c)
         ab_c0 = self.zero_constrained(ab_c.copy(), unit=False)
@@ -105,18 +132,111 @@ class _Banded:
             - (c_columns @ uc) * (1j * w)
         )
         rhs[self.constrained] = uc
-        rhs = np.ascontiguousarray(rhs.T)
-        band = np.empty((self.rows, self.size), complex, order="F")
-        real, imag = band.real, band.imag
-        for j in range(active.size):
-            np.multiply(self.ab_m0, -w[j] * w[j], out=real)
-            real += self.ab_k0
-            np.multiply(ab_c0, w[j], out=imag)
-            _, _, x, info = zgbsv(self.kl, self.ku, band, rhs[j], overwrite_ab=1, overwrite_b=1)
+        rhs = rhs.T  # (components, size)
+        chunk = max(1, int(CHUNK_BYTES // (16 * self.rows * self.size)))
+        for first in range(0, active.size, chunk):
+            wj = w[first : first + chunk]
+            m = wj.size
+            band = np.empty((self.rows, m * self.size), complex, order="F")
+            # the Fortran band seen as (component, DOF, band row): filled in place
+            view = band.T.reshape(m, self.size, self.rows)
+            np.multiply(self.ab_m0.T[None], -(wj * wj)[:, None, None], out=view.real)
+            view.real += self.ab_k0.T[None]
+            np.multiply(ab_c0.T[None], wj[:, None, None], out=view.imag)
+            b = np.ascontiguousarray(rhs[first : first + chunk]).reshape(-1)
+            _, _, x, info = zgbsv(self.kl, self.ku, band, b, overwrite_ab=1, overwrite_b=1)
             if info != 0:
+                j = first + (abs(info) - 1) // self.size
                 raise np.linalg.LinAlgError(f"singular dynamic stiffness at w = {w[j]:.6g} rad/s")
-            out[:, active[j]] = x
+            out[:, active[first : first + m]] = x.reshape(m, self.size).T
         return out
+
+
+class _Structure:
+    """What the solver needs of a beam system alone: banded K and M, load and index maps.
+
+    It depends on the beam system only (not on the waves or the drag), so the samples of a
+    Monte Carlo batch that share a system share it (:func:`_structure`).
+    """
+
+    def __init__(self, system):
+        n1 = system.n_dofs
+        self.n1, self.n2 = n1, 2 * n1
+        self.constrained = system.constrained
+        mesh = system.line.mesh
+        n_el = mesh.n_elements
+        k_coo, m_coo = system.stiffness.tocoo(), system.mass.tocoo()
+        # one plane (bandwidth 3)
+        self.single = _Banded(*FeSolver._coo_pair(k_coo, m_coo), n1, 3, system.constrained)
+        # two planes interleaved (bandwidth 7), built when a solve needs it
+        idx1 = np.arange(n1)
+        base = idx1 + 2 * (idx1 // 2)
+        self.plane_dofs = np.stack([base, base + 2])  # plane a -> two-plane DOF
+        self._coo = (k_coo, m_coo)
+        self._coupled: _Banded | None = None
+        self._lock = threading.Lock()
+        self.ms, self.me, ps, pe = _linear_weight_integrals(mesh.element_lengths)
+        # consistent-load operators: F = Qs f(start nodes) + Qe f(end nodes), per plane
+        dofs = beam.element_dofs(n_el)
+        elements = np.repeat(np.arange(n_el), 4)
+        self.q_start = sp.csr_matrix((ps.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
+        self.q_end = sp.csr_matrix((pe.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
+        # element index maps for the banded damping matrices
+        r4 = dofs[:, :, None] + 0 * dofs[:, None, :]
+        c4 = dofs[:, None, :] + 0 * dofs[:, :, None]
+        self.single_index = ((self.single.offset + r4 - c4) * n1 + c4).ravel()
+        local = np.array([[4 * (i // 2) + 2 * a + (i % 2) for i in range(4)] for a in range(2)])
+        glob = 4 * np.arange(n_el)[:, None, None] + local[None]  # (n_el, 2, 4)
+        r8 = glob[:, :, :, None, None]
+        c8 = glob[:, None, None, :, :]
+        self.coupled_index = ((2 * 7 + r8 - c8) * self.n2 + c8).ravel()
+
+    @property
+    def coupled(self) -> _Banded:
+        """The two-plane banded K and M (half-bandwidth 7), built on first use."""
+        with self._lock:
+            if self._coupled is None:
+                k_coo, m_coo = self._coo
+                c1 = self.constrained
+                rows2, cols2, kd2, md2 = [], [], [], []
+                for a in range(2):
+                    r, c, kd, md = FeSolver._coo_pair(k_coo, m_coo)
+                    rows2.append(self.plane_dofs[a][r])
+                    cols2.append(self.plane_dofs[a][c])
+                    kd2.append(kd)
+                    md2.append(md)
+                self._coupled = _Banded(
+                    np.concatenate(rows2),
+                    np.concatenate(cols2),
+                    np.concatenate(kd2),
+                    np.concatenate(md2),
+                    self.n2,
+                    7,
+                    np.concatenate([self.plane_dofs[0][c1], self.plane_dofs[1][c1]]),
+                )
+            return self._coupled
+
+
+#: Structures kept for reuse, keyed by the identity of their beam system (kept alive with it).
+_STRUCTURES: OrderedDict = OrderedDict()
+_STRUCTURES_LOCK = threading.Lock()
+STRUCTURE_CACHE_SIZE = 4
+
+
+def _structure(system) -> _Structure:
+    """The :class:`_Structure` of ``system``, memoised on the system object."""
+    key = id(system)
+    with _STRUCTURES_LOCK:
+        hit = _STRUCTURES.get(key)
+        if hit is not None and hit[0] is system:
+            _STRUCTURES.move_to_end(key)
+            return hit[1]
+    structure = _Structure(system)
+    with _STRUCTURES_LOCK:
+        _STRUCTURES[key] = (system, structure)
+        while len(_STRUCTURES) > STRUCTURE_CACHE_SIZE:
+            _STRUCTURES.popitem(last=False)
+    return structure
 
 
 class FeSolver:
@@ -127,34 +247,16 @@ class FeSolver:
     def __init__(self, problem: DynamicProblem):
         self.problem = problem
         system = problem.system
-        n1 = system.n_dofs
-        self.n1, self.n2 = n1, 2 * n1
-        mesh = problem.line.mesh
-        n_el = mesh.n_elements
-        k_coo, m_coo = system.stiffness.tocoo(), system.mass.tocoo()
-        # one plane (bandwidth 3)
-        self.single = _Banded(*self._coo_pair(k_coo, m_coo), n1, 3, system.constrained)
-        # two planes interleaved (bandwidth 7), built when a solve needs it
-        idx1 = np.arange(n1)
-        base = idx1 + 2 * (idx1 // 2)
-        self.plane_dofs = np.stack([base, base + 2])  # plane a -> two-plane DOF
-        self._coo = (k_coo, m_coo)
-        self._coupled: _Banded | None = None
-        self.ms, self.me, ps, pe = _linear_weight_integrals(mesh.element_lengths)
-        # consistent-load operators: F = Qs f(start nodes) + Qe f(end nodes), per plane
-        dofs = beam.element_dofs(n_el)
-        elements = np.repeat(np.arange(n_el), 4)
-        self.q_start = sp.csr_matrix((ps.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
-        self.q_end = sp.csr_matrix((pe.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
-        # element index maps for the banded damping matrices
-        r4 = dofs[:, :, None] + 0 * dofs[:, None, :]
-        c4 = dofs[:, None, :] + 0 * dofs[:, :, None]
-        self.single_index = (self.single.offset + r4 - c4) * n1 + c4
-        local = np.array([[4 * (i // 2) + 2 * a + (i % 2) for i in range(4)] for a in range(2)])
-        glob = 4 * np.arange(n_el)[:, None, None] + local[None]  # (n_el, 2, 4)
-        r8 = glob[:, :, :, None, None]
-        c8 = glob[:, None, None, :, :]
-        self.coupled_index = ((2 * 7 + r8 - c8) * self.n2 + c8).ravel()
+        structure = _structure(system)
+        self.structure = structure
+        n1 = structure.n1
+        self.n1, self.n2 = structure.n1, structure.n2
+        self.single = structure.single
+        self.plane_dofs = structure.plane_dofs
+        self.ms, self.me = structure.ms, structure.me
+        self.q_start, self.q_end = structure.q_start, structure.q_end
+        self.single_index = structure.single_index
+        self.coupled_index = structure.coupled_index
         # prescribed DOF values per component, per plane (x, y)
         k = problem.omega.size
         c1 = system.constrained
@@ -174,30 +276,15 @@ class FeSolver:
         self.inertia_load = self._load(ci * acc[:-1], ci * acc[1:])  # (2, n1, k)
         self.decoupled_solves = 0
         self.coupled_solves = 0
+        self.split_solves = 0
+        #: Relative change of the last split solve's answer (0 after an exact solve).
+        self.split_change = 0.0
+        self._previous: np.ndarray | None = None  # last answer (2, n1, k), x and y
 
     @property
     def coupled(self) -> _Banded:
         """The two-plane banded K and M (half-bandwidth 7), built on first use."""
-        if self._coupled is None:
-            k_coo, m_coo = self._coo
-            c1 = self.problem.system.constrained
-            rows2, cols2, kd2, md2 = [], [], [], []
-            for a in range(2):
-                r, c, kd, md = self._coo_pair(k_coo, m_coo)
-                rows2.append(self.plane_dofs[a][r])
-                cols2.append(self.plane_dofs[a][c])
-                kd2.append(kd)
-                md2.append(md)
-            self._coupled = _Banded(
-                np.concatenate(rows2),
-                np.concatenate(cols2),
-                np.concatenate(kd2),
-                np.concatenate(md2),
-                self.n2,
-                7,
-                np.concatenate([self.plane_dofs[0][c1], self.plane_dofs[1][c1]]),
-            )
-        return self._coupled
+        return self.structure.coupled
 
     @staticmethod
     def _coo_pair(k_coo, m_coo):
@@ -225,21 +312,75 @@ class FeSolver:
         return self.inertia_load + self._load(c0 * drag[:-1], c0 * drag[1:]) + self.spring_load
 
     def _frame(self, tensor: np.ndarray) -> np.ndarray | None:
-        """Rotation [e, e_perp] that diagonalises every G, or None (planes coupled)."""
+        """Rotation [e, e_perp] that diagonalises every G, or None (planes coupled).
+
+        Tried: the in-line axes of the excitation, then the principal axes of the
+        drag-weighted mean tensor (:meth:`_split_axes`)."""
         e = self.problem.in_line
-        frame = np.array([[e[0], -e[1]], [e[1], e[0]]])
-        rotated = np.einsum("ai,nab,bj->nij", frame, tensor, frame)
-        scale = float(np.max(np.abs(rotated))) if rotated.size else 0.0
-        if scale == 0.0 or float(np.max(np.abs(rotated[:, 0, 1]))) <= DECOUPLED * scale:
-            return frame
+        for frame in (np.array([[e[0], -e[1]], [e[1], e[0]]]), self._split_axes(tensor)):
+            rotated = np.einsum("ai,nab,bj->nij", frame, tensor, frame)
+            scale = float(np.max(np.abs(rotated))) if rotated.size else 0.0
+            if scale == 0.0 or float(np.max(np.abs(rotated[:, 0, 1]))) <= DECOUPLED * scale:
+                return frame
         return None
 
+    def _coupling_ratio(self, rotated: np.ndarray) -> float:
+        """Largest ``|g12| / sqrt(g11 g22)`` of the drag tensors in the in-line frame, where the
+        riser carries drag (0 when nothing couples)."""
+        c0 = self.problem.drag_coefficient
+        wet = np.zeros(rotated.shape[0], dtype=bool)
+        wet[:-1] |= c0 > 0.0
+        wet[1:] |= c0 > 0.0
+        g = rotated[wet]
+        if g.size == 0:
+            return 0.0
+        diag = np.sqrt(np.maximum(g[:, 0, 0] * g[:, 1, 1], 0.0))
+        off = np.abs(g[:, 0, 1])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(off > 0.0, off / diag, 0.0)
+        return float(np.max(np.nan_to_num(ratio, nan=np.inf)))
+
+    def _split_axes(self, tensor: np.ndarray) -> np.ndarray:
+        """Principal axes [e, e_perp] of the drag-weighted mean tensor ``sum c0 G`` (the axes
+        in which the tensors are, on the whole, the most nearly diagonal)."""
+        c0 = self.problem.drag_coefficient
+        weight = np.zeros(tensor.shape[0])
+        weight[:-1] += c0
+        weight[1:] += c0
+        _, vec = np.linalg.eigh(np.einsum("n,nab->ab", weight, tensor))
+        e = vec[:, 1]
+        e = e if e[np.argmax(np.abs(e))] >= 0 else -e
+        return np.array([[e[0], -e[1]], [e[1], e[0]]])
+
+    def _plane_damping(self, values_start: np.ndarray, values_end: np.ndarray) -> np.ndarray:
+        """Banded single-plane damping of ``c0 g`` given at the element ends (n_el,)."""
+        values = values_start[:, None, None] * self.ms + values_end[:, None, None] * self.me
+        flat = np.bincount(
+            self.single_index, weights=values.ravel(), minlength=self.single.rows * self.n1
+        )
+        return flat.reshape(self.single.rows, self.n1)
+
     def solve(self, tensor: np.ndarray) -> np.ndarray:
-        """DOF amplitudes (2, n1, k) per plane (x, y) for nodal drag tensors G (n, 2, 2)."""
+        """DOF amplitudes (2, n1, k) per plane (x, y) for nodal drag tensors G (n, 2, 2).
+
+        Three ways, by how much the drag couples the planes (module docstring): in the axes
+        that diagonalise every G the planes are independent (decoupled solve); when G is
+        nearly diagonal in the in-line axes (coupling ratio below :data:`SPLIT_COUPLING`) the
+        planes are solved apart with the off-diagonal drag taken from the previous solution
+        (split solve; :attr:`split_change` says how much that solution moved, and the drag
+        iteration goes on until it is below its tolerance); otherwise the two planes are
+        solved together (coupled solve).
+        """
         p = self.problem
         load = self._wave_load(tensor)  # (2, n1, k) in x, y
         c0 = p.drag_coefficient
         frame = self._frame(tensor)
+        split = False
+        if frame is None:
+            axes = self._split_axes(tensor)
+            rotated = np.einsum("ai,nab,bj->nij", axes, tensor, axes)
+            if self._coupling_ratio(rotated) <= SPLIT_COUPLING:
+                frame, split = axes, True
         if frame is not None:
             rotated = np.einsum("ai,nab,bj->nij", frame, tensor, frame)
             load_r = [frame[0, i] * load[0] + frame[1, i] * load[1] for i in range(2)]
@@ -247,23 +388,38 @@ class FeSolver:
                 frame[0, i] * self.prescribed[0] + frame[1, i] * self.prescribed[1]
                 for i in range(2)
             ]
+            if split and self._previous is not None:
+                # the off-diagonal drag -i w C12 v of the other plane, from the last solution
+                c12 = self._plane_damping(c0 * rotated[:-1, 0, 1], c0 * rotated[1:, 0, 1])
+                iw = 1j * p.omega[None, :]
+                prev = [frame[0, i] * self._previous[0] + frame[1, i] * self._previous[1] for i in range(2)]
+                load_r = [
+                    load_r[0] - iw * _band_matvec(c12, self.single.offset, prev[1]),
+                    load_r[1] - iw * _band_matvec(c12, self.single.offset, prev[0]),
+                ]
             out = [np.zeros_like(load_r[0]), np.zeros_like(load_r[0])]
             for i in range(2):
                 if not (np.any(load_r[i]) or np.any(pres_r[i])):
                     continue  # nothing drives this plane: its response is zero
-                cs, ce = c0 * rotated[:-1, i, i], c0 * rotated[1:, i, i]
-                values = cs[:, None, None] * self.ms + ce[:, None, None] * self.me
-                flat = np.bincount(
-                    self.single_index.ravel(),
-                    weights=values.ravel(),
-                    minlength=self.single.rows * self.n1,
-                )
-                ab_c = flat.reshape(self.single.rows, self.n1)
+                ab_c = self._plane_damping(c0 * rotated[:-1, i, i], c0 * rotated[1:, i, i])
                 out[i] = self.single.solve(ab_c, load_r[i], pres_r[i], p.omega)
-            self.decoupled_solves += 1
             if frame[0, 0] == 1.0 and frame[1, 1] == 1.0:
-                return np.stack(out)
-            return np.stack([frame[a, 0] * out[0] + frame[a, 1] * out[1] for a in range(2)])
+                u = np.stack(out)
+            else:
+                u = np.stack([frame[a, 0] * out[0] + frame[a, 1] * out[1] for a in range(2)])
+            if split:
+                self.split_solves += 1
+                if self._previous is None:
+                    self.split_change = np.inf
+                else:
+                    scale = float(np.max(np.abs(u)))
+                    change = float(np.max(np.abs(u - self._previous)))
+                    self.split_change = change / scale if scale > 0.0 else 0.0
+            else:
+                self.decoupled_solves += 1
+                self.split_change = 0.0
+            self._previous = u
+            return u
         cs, ce = c0[:, None, None] * tensor[:-1], c0[:, None, None] * tensor[1:]
         values = np.einsum("eab,eij->eaibj", cs, self.ms) + np.einsum("eab,eij->eaibj", ce, self.me)
         flat = np.bincount(
@@ -275,7 +431,10 @@ class FeSolver:
             load2[self.plane_dofs[a]] = load[a]
         x = self.coupled.solve(ab_c, load2, self.prescribed.reshape(-1, p.omega.size), p.omega)
         self.coupled_solves += 1
-        return np.stack([x[self.plane_dofs[a]] for a in range(2)])
+        u = np.stack([x[self.plane_dofs[a]] for a in range(2)])
+        self._previous = u  # the exact answer seeds a later split solve
+        self.split_change = 0.0
+        return u
 
     def nodal(self, u: np.ndarray) -> dict[str, np.ndarray]:
         """Displacement, slope, moment and shear (n, k, 2) of a solution (2, n1, k)."""

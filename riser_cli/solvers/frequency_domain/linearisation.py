@@ -95,7 +95,8 @@ def iterate(
         scale = float(np.max(np.linalg.norm(new, axis=(1, 2))))
         change = float(np.max(np.linalg.norm(step, axis=(1, 2))))
         residual = change / scale if scale > 0.0 else 0.0
-        if residual <= tolerance:
+        # a solver that lags part of the coupling (fe's split solve) must also have settled
+        if residual <= tolerance and getattr(solver, "split_change", 0.0) <= tolerance:
             return Linearised(solution, tensor, iteration, residual)
         if previous is not None:
             # Aitken's dynamic relaxation (Irons & Tuck 1969): the factor that would have

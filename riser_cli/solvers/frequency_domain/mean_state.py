@@ -75,7 +75,7 @@ def static_mean_state(case: Case, system: BeamSystem) -> MeanState:
     the case's ``analyses.static`` block when it has one.
     """
     settings = case.analyses.get("static") or StaticSettings()
-    result = solve_static_on(case, system.line, settings, "fe")
+    result = solve_static_on(case, system.line, settings, "fe", system=system)
     return MeanState(
         arc_length=result.arc_length.copy(),
         displacement=result.displacement,

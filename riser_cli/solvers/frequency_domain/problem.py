@@ -9,7 +9,9 @@ linearised drag into a response; :mod:`.linearisation` iterates the drag.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import threading
+from collections import OrderedDict
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -20,7 +22,7 @@ from riser_cli.model.vessel import HarmonicMotion, RaoMotion
 from riser_cli.numerics.waves import airy_kinematics
 from riser_cli.physics.beam_model import BeamSystem, build_beam_system
 from riser_cli.physics.current import current_velocity
-from riser_cli.physics.mesh import build_mesh
+from riser_cli.physics.mesh import Mesh, build_mesh
 from riser_cli.physics.properties import DiscreteRiser, discretise, section_properties
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import TopMotion, top_motion
@@ -165,6 +167,49 @@ def _in_line(top: TopMotion, case: Case) -> np.ndarray:
     return e if e[np.argmax(np.abs(e))] >= 0 else -e
 
 
+#: Discretised risers kept for reuse (a Monte Carlo batch runs one riser many times).
+CACHE_SIZE = 4
+_DISCRETISED: OrderedDict = OrderedDict()
+_LOCK = threading.Lock()
+
+
+def discretised_riser(
+    case: Case, settings: FrequencyDomainSettings, node_tension: np.ndarray | None = None
+) -> tuple[Mesh, DiscreteRiser, BeamSystem]:
+    """Mesh, discretised riser and beam matrices of a case, memoised.
+
+    They depend on the riser, the water (density, depth, gravity) and the mesh settings only,
+    not on the waves, the current or the vessel, so the samples of a Monte Carlo batch share
+    them: the last :data:`CACHE_SIZE` are kept (keyed on those frozen inputs; the same inputs
+    give the same arrays, so the answers are those of a fresh build). A given ``node_tension``
+    bypasses the cache.
+    """
+    riser = case.riser
+    env = replace(case.environment, waves=None, current=None)
+    if node_tension is None:
+        key = (riser, env, settings.mesh)
+        with _LOCK:
+            hit = _DISCRETISED.get(key)
+            if hit is not None:
+                _DISCRETISED.move_to_end(key)
+                return hit
+    mesh = build_mesh(riser, settings.mesh, default_elements=DEFAULT_ELEMENTS)
+    line = discretise(riser, case.environment, mesh)
+    system = build_beam_system(riser, case.environment, line, node_tension=node_tension)
+    if node_tension is None:
+        # shared between calls: read-only, so no caller can change another's arrays
+        for holder in (mesh, line, system):
+            for f in fields(holder):
+                value = getattr(holder, f.name)
+                if isinstance(value, np.ndarray):
+                    value.setflags(write=False)
+        with _LOCK:
+            _DISCRETISED[key] = (mesh, line, system)
+            while len(_DISCRETISED) > CACHE_SIZE:
+                _DISCRETISED.popitem(last=False)
+    return mesh, line, system
+
+
 def build_problem(
     case: Case, settings: FrequencyDomainSettings, node_tension: np.ndarray | None = None
 ) -> tuple[DynamicProblem, list[Diagnostic]]:
@@ -178,9 +223,7 @@ def build_problem(
     """
     riser, env = case.riser, case.environment
     warnings: list[Diagnostic] = []
-    mesh = build_mesh(riser, settings.mesh, default_elements=DEFAULT_ELEMENTS)
-    line = discretise(riser, env, mesh)
-    system = build_beam_system(riser, env, line, node_tension=node_tension)
+    mesh, line, system = discretised_riser(case, settings, node_tension)
     omega, components = _frequencies(case)
     motion = top_motion(case.vessel, components, omega)
     z = line.elevation

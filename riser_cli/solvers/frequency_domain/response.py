@@ -46,7 +46,8 @@ class Envelope:
         Random: Tz of each response [s] (empty for a regular wave).
     total : dict of str -> ndarray (n,)
         Mean combined with the dynamic extreme: ``displacement_max``, ``angle_max``,
-        ``bending_stress_max``, ``effective_tension_max``, ``effective_tension_min``.
+        ``bending_moment_max``, ``bending_stress_max``, ``effective_tension_max``,
+        ``effective_tension_min``.
     """
 
     regular: bool
@@ -132,10 +133,12 @@ def envelope(
         dynamic["effective_tension"] = np.abs(tension[:, 0])
         dynamic["bending_stress"] = dynamic["bending_moment"] * stress_factor
         extreme = dict(dynamic)
+        moment_max = max_over_cycle(mean.bending_moment, moment[:, 0])
         total = {
             "displacement_max": max_over_cycle(mean.displacement, displacement[:, 0]),
             "angle_max": max_over_cycle(mean.slope, slope[:, 0]),
-            "bending_stress_max": max_over_cycle(mean.bending_moment, moment[:, 0]) * stress_factor,
+            "bending_moment_max": moment_max,
+            "bending_stress_max": moment_max * stress_factor,
         }
     else:
         for key, z in vectors.items():
@@ -158,11 +161,12 @@ def envelope(
         def magnitude(v: np.ndarray) -> np.ndarray:
             return np.hypot(v[:, 0], v[:, 1])
 
+        moment_max = magnitude(mean.bending_moment) + extreme["bending_moment"]
         total = {
             "displacement_max": magnitude(mean.displacement) + extreme["displacement"],
             "angle_max": magnitude(mean.slope) + extreme["angle"],
-            "bending_stress_max": (magnitude(mean.bending_moment) + extreme["bending_moment"])
-            * stress_factor,
+            "bending_moment_max": moment_max,
+            "bending_stress_max": moment_max * stress_factor,
         }
     total["effective_tension_max"] = mean.effective_tension + extreme["effective_tension"]
     total["effective_tension_min"] = mean.effective_tension - extreme["effective_tension"]
@@ -175,3 +179,33 @@ def response_spectra(z: np.ndarray, bin_width: np.ndarray, factor: float = 1.0) 
     _, vec = np.linalg.eigh(cov)
     proj = z @ vec[:, 1]
     return 0.5 * np.abs(proj * factor) ** 2 / bin_width
+
+
+def joint_angles(slope: np.ndarray, vessel_slope: np.ndarray, mean, omega, regular: bool, duration):
+    """Mean and largest angle across the end connections (flex joints) [rad].
+
+    At the top the joint turns by the riser's slope less the vessel's (``vessel_slope``, the
+    slope of the vessel's vertical, (k, 2)); at the bottom the wellhead does not move, so the
+    angle is the riser's slope. The largest value is the mean combined with the dynamic
+    extreme as for the other totals (regular: over the cycle; random: ``|mean| + MPM``).
+
+    Returns
+    -------
+    dict
+        ``top_mean``, ``top_max``, ``bottom_mean``, ``bottom_max`` [rad].
+    """
+    out = {}
+    for where, z, s0 in (
+        ("top", slope[0] - vessel_slope, mean.slope[0]),
+        ("bottom", slope[-1], mean.slope[-1]),
+    ):
+        mean_angle = float(np.hypot(s0[0], s0[1]))
+        if regular:
+            peak = float(max_over_cycle(s0[None, :], z[None, 0, :])[0])
+        else:
+            sigma, m0, m2, _ = principal_statistics(z[None], omega)
+            extreme, _ = most_probable_maximum(sigma, m0, m2, duration)
+            peak = mean_angle + float(extreme[0])
+        out[f"{where}_mean"] = mean_angle
+        out[f"{where}_max"] = peak
+    return out

@@ -106,7 +106,11 @@ def discretised(case: Case, settings: StaticSettings) -> DiscreteRiser:
 
 
 def solve_static_on(
-    case: Case, line: DiscreteRiser, settings: StaticSettings | None = None, method: str = "fe"
+    case: Case,
+    line: DiscreteRiser,
+    settings: StaticSettings | None = None,
+    method: str = "fe",
+    system=None,
 ) -> StaticResult:
     """Static state of ``case`` on the stations of ``line`` by ``method`` (``fe`` or ``kirk``).
 
@@ -119,10 +123,12 @@ def solve_static_on(
         Series length and flex-joint iteration; default :class:`StaticSettings`.
     method : str
         ``fe`` or ``kirk``.
+    system : BeamSystem, optional
+        ``fe``: the beam system of ``line`` when the caller has built it (saves the assembly).
     """
     settings = settings or StaticSettings()
     if method == "fe":
-        result = solve_fe(case, line, settings)
+        result = solve_fe(case, line, settings, system=system)
     elif method == "kirk":
         result = solve_kirk(case, line, settings.kirk_terms, settings.kirk_e_terms)
     else:

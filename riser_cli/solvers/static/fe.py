@@ -184,7 +184,9 @@ def _without_table_springs(end: EndConnection) -> EndConnection:
     return end
 
 
-def solve_fe(case: Case, line: DiscreteRiser, settings: StaticSettings) -> StaticResult:
+def solve_fe(
+    case: Case, line: DiscreteRiser, settings: StaticSettings, system=None
+) -> StaticResult:
     """Static state by finite elements on the mesh of ``line`` (module docstring).
 
     Parameters
@@ -195,12 +197,16 @@ def solve_fe(case: Case, line: DiscreteRiser, settings: StaticSettings) -> Stati
         The riser discretised on the mesh to solve on.
     settings : StaticSettings
         Flex-joint iteration tolerance and limit.
+    system : BeamSystem, optional
+        The beam system of ``line`` at its own tension, when the caller has it (a riser without
+        ``moment_angle`` tables only: the tables' springs are not in it); default assembled here.
     """
     riser = case.riser
     base = replace(
         riser, top=_without_table_springs(riser.top), bottom=_without_table_springs(riser.bottom)
     )
-    system = build_beam_system(base, case.environment, line)
+    if system is None or base != riser or system.line is not line:
+        system = build_beam_system(base, case.environment, line)
     element_loads = current_element_loads(case, line)
     load = beam.assemble_vector(element_loads)
     offset = top_offset(case)
