@@ -203,7 +203,7 @@ def resolve_variant(
             [Problem(f"{label}: cannot set {exc.args[0]}", file=filename, hint="check the key")]
         ) from None
     try:
-        return resolve(raw, marks, filename)
+        return resolve(raw, marks, filename, schema_checked=_schema_valid(template, overrides))
     except CaseError as exc:
         keys = {parse_path(k) for k in overrides}
         problems = []
@@ -212,6 +212,57 @@ def resolve_variant(
             note = " (a varied key)" if varied else ""
             problems.append(Problem(f"{label}{note}: {p.message}", p.path, p.line, p.hint, p.file))
         raise CaseError(problems) from None
+
+
+#: Base cases (variant templates) checked against the schema: id -> (template, passed); the
+#: entry keeps its template alive, so the id is not reused while it exists.
+_VALID_TEMPLATES: dict = {}
+#: Validators of the schema at the keys the variants set: path -> validator.
+_KEY_VALIDATORS: dict = {}
+
+
+def _schema_valid(template: dict, overrides: Mapping[str, object]) -> bool:
+    """True when the variant is known to pass the case schema without validating it whole.
+
+    That is when the base case passes it and every key the variant sets is already a number in
+    the base case and gets a number its own schema accepts (the Monte Carlo samples): nothing
+    else in the document changes. Otherwise False, and the variant is validated in full (which
+    also gives the messages of any problem).
+    """
+    hit = _VALID_TEMPLATES.get(id(template))
+    if hit is None or hit[0] is not template:
+        passed = not schema_problems(template, Marks(), "")
+        if len(_VALID_TEMPLATES) >= 8:
+            _VALID_TEMPLATES.pop(next(iter(_VALID_TEMPLATES)))
+        _VALID_TEMPLATES[id(template)] = (template, passed)
+    elif not hit[1]:
+        return False
+    else:
+        passed = True
+    if not passed:
+        return False
+    from riser_cli.case.schema import _validator
+
+    for key, value in overrides.items():
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            return False
+        try:
+            path = parse_path(key)
+            current = get_path(template, path)
+        except (PathError, KeyError):
+            return False
+        if isinstance(current, bool) or not isinstance(current, int | float):
+            return False
+        validator = _KEY_VALIDATORS.get(path)
+        if validator is None:
+            schema = subschema_at(path)
+            if schema is None:
+                return False
+            validator = _validator().evolve(schema=schema)
+            _KEY_VALIDATORS[path] = validator
+        if not validator.is_valid(value):
+            return False
+    return True
 
 
 @dataclass(frozen=True)

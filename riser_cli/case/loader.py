@@ -110,10 +110,17 @@ def load_case_text(text: str, filename: str = "<case>") -> LoadedCase:
     return resolve(raw, marks, filename)
 
 
-def resolve(raw: dict, marks: Marks | None = None, filename: str = "<case>") -> LoadedCase:
-    """Validate a raw case dict and build the model (also used by batches and tests)."""
+def resolve(
+    raw: dict, marks: Marks | None = None, filename: str = "<case>", schema_checked: bool = False
+) -> LoadedCase:
+    """Validate a raw case dict and build the model (also used by batches and tests).
+
+    ``schema_checked``: the caller has shown that ``raw`` passes the JSON Schema (a batch
+    variant that differs from a valid base case only in numbers valid for their keys), so the
+    schema pass is skipped; every other check runs.
+    """
     marks = marks or Marks()
-    problems = schema_problems(raw, marks, filename)
+    problems = [] if schema_checked else schema_problems(raw, marks, filename)
     doc = normalise(raw)
     problems += range_problems(raw, doc, marks, filename)
     if problems:

@@ -45,8 +45,14 @@ def pierson_moskowitz(omega, hs: float, tp: float) -> np.ndarray:
     wp = 2.0 * math.pi / tp
     out = np.zeros_like(w)
     pos = w > 0
-    wr = wp / w[pos]
-    out[pos] = 5.0 / 16.0 * hs**2 * wp**4 * w[pos] ** -5 * np.exp(-1.25 * wr**4)
+    # products instead of powers (the spectrum is evaluated on grids of ~10^4 points per sea)
+    inv = 1.0 / w[pos]
+    wr2 = wp * inv
+    wr2 *= wr2
+    inv5 = inv * inv
+    inv5 *= inv5
+    inv5 *= inv
+    out[pos] = (5.0 / 16.0 * hs**2 * wp**4) * inv5 * np.exp(-1.25 * wr2 * wr2)
     return out
 
 
@@ -66,7 +72,8 @@ def jonswap(omega, hs: float, tp: float, gamma: float | None = None) -> np.ndarr
     w = np.asarray(omega, dtype=float)
     wp = 2.0 * math.pi / tp
     sigma = np.where(w <= wp, 0.07, 0.09)
-    peak = g ** np.exp(-0.5 * ((w - wp) / (sigma * wp)) ** 2)
+    x = (w - wp) / (sigma * wp)
+    peak = np.exp(math.log(g) * np.exp(-0.5 * x * x))  # gamma ** exp(...)
     return (1.0 - 0.287 * math.log(g)) * pierson_moskowitz(w, hs, tp) * peak
 
 

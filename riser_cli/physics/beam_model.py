@@ -18,6 +18,7 @@ End connections (Kirk et al. 1979 use ball joints at both ends):
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -169,14 +170,39 @@ def solve_static(system: BeamSystem, load: np.ndarray, prescribed: dict[int, flo
     ndarray, shape (n_dofs[, k])
         Displacements and rotations.
     """
-    k = system.stiffness
     u = np.zeros(load.shape, dtype=np.result_type(load.dtype, float))
     for dof, value in (prescribed or {}).items():
         u[dof] = value
     c, f = system.constrained, system.free
-    rhs = load[f] - k[f][:, c] @ u[c]
-    u[f] = splu(k[f][:, f].tocsc()).solve(rhs)
+    coupling, factor = _factorised(system)
+    rhs = load[f] - coupling @ u[c]
+    u[f] = factor.solve(rhs)
     return u
+
+
+#: LU factors of the free-DOF stiffness of the last systems solved (a system solved again, as
+#: the samples of a Monte Carlo batch do, reuses them); each entry keeps its system alive, so
+#: the id is never reused while the entry exists.
+_FACTORS: dict = {}
+_FACTORS_SIZE = 4
+_FACTORS_LOCK = threading.Lock()
+
+
+def _factorised(system: BeamSystem):
+    """``(K_fc, splu(K_ff))`` of ``system``, memoised on the system object."""
+    with _FACTORS_LOCK:
+        hit = _FACTORS.get(id(system))
+    if hit is not None and hit[0] is system:
+        return hit[1], hit[2]
+    k = system.stiffness
+    c, f = system.constrained, system.free
+    coupling = k[f][:, c]
+    factor = splu(k[f][:, f].tocsc())
+    with _FACTORS_LOCK:
+        if len(_FACTORS) >= _FACTORS_SIZE:
+            _FACTORS.pop(next(iter(_FACTORS)))
+        _FACTORS[id(system)] = (system, coupling, factor)
+    return coupling, factor
 
 
 def stress_resultants(system: BeamSystem, u: np.ndarray) -> dict[str, np.ndarray]:

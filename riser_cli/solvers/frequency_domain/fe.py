@@ -28,11 +28,9 @@ import threading
 from collections import OrderedDict
 
 import numpy as np
-import scipy.sparse as sp
 from scipy.linalg.lapack import zgbsv
 
 from riser_cli.numerics import beam
-from riser_cli.physics.beam_model import stress_resultants
 from riser_cli.solvers.frequency_domain.problem import DynamicProblem
 
 #: Off-diagonal part of G (relative) below which the planes are solved apart.
@@ -176,11 +174,17 @@ class _Structure:
         self._coupled: _Banded | None = None
         self._lock = threading.Lock()
         self.ms, self.me, ps, pe = _linear_weight_integrals(mesh.element_lengths)
-        # consistent-load operators: F = Qs f(start nodes) + Qe f(end nodes), per plane
+        # consistent loads of loads per length linear in an element: ps f(start) + pe f(end)
         dofs = beam.element_dofs(n_el)
-        elements = np.repeat(np.arange(n_el), 4)
-        self.q_start = sp.csr_matrix((ps.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
-        self.q_end = sp.csr_matrix((pe.ravel(), (dofs.ravel(), elements)), shape=(n1, n_el))
+        self.load_start, self.load_end = ps, pe  # (n_el, 4)
+        # stress resultants at the element ends (FeSolver.nodal)
+        lengths = mesh.element_lengths
+        self.element_dofs = dofs
+        self.ddn_ends = beam.shape_functions(np.array([0.0, 1.0]), lengths)[2]
+        self.dddn = np.stack(
+            [12 / lengths**3, 6 / lengths**2, -12 / lengths**3, 6 / lengths**2], axis=-1
+        )
+        self.bending_stiffness = np.asarray(system.line.bending_stiffness, dtype=float)
         # element index maps for the banded damping matrices
         r4 = dofs[:, :, None] + 0 * dofs[:, None, :]
         c4 = dofs[:, None, :] + 0 * dofs[:, :, None]
@@ -254,7 +258,6 @@ class FeSolver:
         self.single = structure.single
         self.plane_dofs = structure.plane_dofs
         self.ms, self.me = structure.ms, structure.me
-        self.q_start, self.q_end = structure.q_start, structure.q_end
         self.single_index = structure.single_index
         self.coupled_index = structure.coupled_index
         # prescribed DOF values per component, per plane (x, y)
@@ -296,7 +299,14 @@ class FeSolver:
 
     def _load(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
         """Consistent loads (2, n1, k) of loads per length (n_el, k, 2) linear in each element."""
-        return np.stack([self.q_start @ start[..., a] + self.q_end @ end[..., a] for a in range(2)])
+        st = self.structure
+        # element loads (n_el, 4, k, 2), then the chain assembly: element e adds to DOFs 2e..2e+3
+        fe = st.load_start[:, :, None, None] * start[:, None] + st.load_end[:, :, None, None] * end[:, None]
+        out = np.zeros((st.n1,) + fe.shape[2:], dtype=fe.dtype)
+        n_el = fe.shape[0]
+        out[: 2 * n_el] += fe[:, :2].reshape((2 * n_el,) + fe.shape[2:])
+        out[2 : 2 * n_el + 2] += fe[:, 2:].reshape((2 * n_el,) + fe.shape[2:])
+        return np.moveaxis(out, -1, 0)
 
     def _wave_load(self, tensor: np.ndarray) -> np.ndarray:
         p = self.problem
@@ -437,18 +447,25 @@ class FeSolver:
         return u
 
     def nodal(self, u: np.ndarray) -> dict[str, np.ndarray]:
-        """Displacement, slope, moment and shear (n, k, 2) of a solution (2, n1, k)."""
-        planes = [
-            stress_resultants(self.problem.system, u[a]) if np.any(u[a]) else None for a in range(2)
-        ]
-        template = next((p for p in planes if p is not None), None)
-        if template is None:
-            template = stress_resultants(self.problem.system, u[0])
+        """Displacement, slope, curvature, moment and shear (n, k, 2) of a solution (2, n1, k).
+
+        As :func:`riser_cli.physics.beam_model.stress_resultants` in each plane (the DOF
+        values at the nodes; curvature, moment and shear from the element shape functions,
+        averaged at interior nodes), both planes at once.
+        """
+        st = self.structure
+        q = np.moveaxis(u, 0, -1)[st.element_dofs]  # (n_el, 4, k, 2)
+        curvature = np.einsum("epi,eika->epka", st.ddn_ends, q)
+        third = np.einsum("ei,eika->eka", st.dddn, q)
+        ei = st.bending_stiffness[:, None, None, None]
+        moment = ei * curvature
+        shear = np.broadcast_to((ei[:, 0] * third)[:, None], moment.shape)
         return {
-            key: np.stack(
-                [p[key] if p is not None else np.zeros_like(template[key]) for p in planes], axis=-1
-            )
-            for key in template
+            "displacement": np.moveaxis(u[:, 0::2], 0, -1),
+            "slope": np.moveaxis(u[:, 1::2], 0, -1),
+            "curvature": beam.nodal_average(curvature),
+            "moment": beam.nodal_average(moment),
+            "shear": beam.nodal_average(shear),
         }
 
     def displacement(self, u: np.ndarray) -> np.ndarray:
