@@ -129,6 +129,15 @@ analyses:
     sweep: {top_tensions: [6300 kN, 6700 kN, 7000 kN, 7300 kN, 7700 kN]}
     mds: true
   frequency_domain: {methods: [fe], element_length: 5.0}
+  # operability envelope (watch circle): offsets to 6 % of the water depth both ways along the
+  # current, the current profile scaled from 0 to 1.5 times its 0.6 m/s; the API RP 16Q limits
+  # of the criteria block below (2 deg mean, 4 deg maximum flex-joint angles, 0.40 yield)
+  operability:
+    element_length: 5.0
+    max_offset: 6.0
+    offset_points: 25
+    current_speeds: [0.0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9]
+    iso_angles: [1, 2, 3, 4]
 # Design checks: API RP 16Q connected drilling with f_wt 1.05, f_bt 0.96, N = 6, n = 1,
 # R_f 0.96 as in docs/cases.md; buoyancy on the two buoyant sections with the length-weighted
 # foam density 413 kg/m3 (385 / 435); the choke, kill and booster mud is in mass_per_length,

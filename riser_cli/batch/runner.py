@@ -43,6 +43,9 @@ from riser_cli.reports.xlsx import sheet_from_table, workbook_bytes
 #: Automatic mode runs in this process when the rest of the batch would take less [s] (a pool
 #: of spawned workers costs about a second to start).
 IN_PROCESS_SECONDS = 3.0
+#: Largest batch whose ``batch.xlsx`` is written without ``outputs: {xlsx: true}`` (a workbook
+#: of 10,000 rows takes longer to write than the statistics; ``riser export`` makes one later).
+XLSX_MAX_VARIANTS = 2000
 #: Target duration of one task sent to a worker [s] (amortises the inter-process traffic).
 TASK_SECONDS = 0.25
 MAX_CHUNK = 64
@@ -354,17 +357,24 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         "analyses": list(plan.analyses),
         "definition_sha256": plan.definition_hash,
         "store": STORE_NAME,
-        "workbook": "batch.xlsx",
+        "workbook": "batch.xlsx" if len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx else None,
         "sessions": report.session,
         "executor": report.executor,
         "workers": report.workers,
         "variant_wall_time_s": sum(r.wall_time_s or 0.0 for r in rows),
     }
+    workbook = len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx
     blocks = [
         Paragraph(
             f"{len(plan.variants)} variants of this case, each validated as a full case and run "
             f"with {', '.join(plan.analyses)}: {ok} completed, {failed} failed. One row per "
-            f"variant in `{STORE_NAME}` (SQLite), `batch.csv` and `batch.xlsx`."
+            f"variant in `{STORE_NAME}` (SQLite), `batch.csv`"
+            + (
+                " and `batch.xlsx`."
+                if workbook
+                else f" (no workbook above {XLSX_MAX_VARIANTS} variants unless the case sets "
+                "`outputs: {xlsx: true}`; `riser export` writes one from this directory)."
+            )
         ),
     ]
     failures = [r for r in rows if r.status == "failed"]
@@ -405,9 +415,14 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         warnings=base.warnings,
     )
     tables = [t for o in outputs[1:] for t in o.tables]
-    workbook = OutputDirectory(out).write_bytes(
-        "batch.xlsx",
-        workbook_bytes({"provenance": provenance_line(results)}, [sheet_from_table(t) for t in tables]),
-    )
-    files = write_results(results, out, plots=plots)
-    return [workbook, *files]
+    files = []
+    if len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx:
+        files.append(
+            OutputDirectory(out).write_bytes(
+                "batch.xlsx",
+                workbook_bytes(
+                    {"provenance": provenance_line(results)}, [sheet_from_table(t) for t in tables]
+                ),
+            )
+        )
+    return files + write_results(results, out, plots=plots)

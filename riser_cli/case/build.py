@@ -28,6 +28,7 @@ from riser_cli.model.analyses import (
     MeshRefinement,
     MeshSettings,
     NaturalFrequencySettings,
+    OperabilitySettings,
     PeriodReference,
     PropertiesSettings,
     StaticSettings,
@@ -336,6 +337,21 @@ def _lumped_mass_settings(options: dict) -> LumpedMassSettings:
 
 
 #: Settings builder per analysis key; each analysis adds its own.
+def _operability_settings(options: dict) -> OperabilitySettings:
+    speeds = options.get("current_speeds")
+    return OperabilitySettings(
+        mesh=mesh_settings(options),
+        max_offset=float(options.get("max_offset", 6.0)) / 100.0,
+        offset_points=int(options.get("offset_points", 25)),
+        current_speeds=tuple(float(v) for v in speeds) if speeds else None,
+        dynamics=bool(options.get("dynamics", True)),
+        iso_angles=tuple(
+            math.radians(float(a)) for a in options.get("iso_angles", (1.0, 2.0, 3.0, 4.0))
+        ),
+        method=options.get("method", "auto"),
+    )
+
+
 ANALYSIS_BUILDERS: dict[str, Callable[[dict], object]] = {
     "properties": _properties_settings,
     "static": _static_settings,
@@ -343,6 +359,7 @@ ANALYSIS_BUILDERS: dict[str, Callable[[dict], object]] = {
     "monte_carlo": build_monte_carlo,
     "frequency_domain": _frequency_domain_settings,
     "lumped_mass": _lumped_mass_settings,
+    "operability": _operability_settings,
 }
 
 

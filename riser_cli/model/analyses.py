@@ -288,3 +288,45 @@ class FrequencyDomainSettings:
     relaxation: float = 0.7
     storm_duration: float = 10800.0
     spectrum_stations: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class OperabilitySettings:
+    """Operability envelope of a drilling riser (issue 9): offsets x current speeds.
+
+    Attributes
+    ----------
+    mesh : MeshSettings
+        Mesh of the static and frequency-domain solves.
+    max_offset : float
+        Largest vessel offset, as a fraction of the water depth [-]; the grid runs from
+        ``-max_offset`` (up-current) to ``+max_offset`` (down-current) along the current.
+    offset_points : int
+        Offsets of the grid (odd: zero is one of them).
+    current_speeds : tuple of float or None
+        Surface current speeds [m/s]; the case's current profile is scaled to each. None =
+        0 to 1.5 times the case's surface speed in seven steps.
+    dynamics : bool
+        Add the frequency-domain response to the static state (when the case has waves or
+        vessel motion).
+    iso_angles : tuple of float
+        Flex-joint angles of the iso-angle curves [rad].
+    method : {"auto", "superposition", "direct"}
+        Static states: superposition of an offset and a current solution (exact for the
+        linear beam model), a solve per grid point, or ``auto`` (direct only when a flex
+        joint has a nonlinear ``moment_angle`` law).
+    """
+
+    name: ClassVar[str] = "operability"
+    mesh: MeshSettings = MeshSettings()
+    max_offset: float = 0.06
+    offset_points: int = 25
+    current_speeds: tuple[float, ...] | None = None
+    dynamics: bool = True
+    iso_angles: tuple[float, ...] = (
+        0.017453292519943295,
+        0.03490658503988659,
+        0.05235987755982989,
+        0.06981317007977318,
+    )
+    method: Literal["auto", "superposition", "direct"] = "auto"

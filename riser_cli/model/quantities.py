@@ -189,6 +189,9 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("position_x", "m", "x coordinate"),
         _q("position_y", "m", "y coordinate"),
         _q("horizontal_distance", "m", "Horizontal distance from the top in the vertical plane through the ends"),
+        # operability envelope
+        _q("vessel_offset", "m", "Mean vessel offset along the current (negative: up-current)"),
+        _q("offset_fraction", "pct", "Mean vessel offset along the current as a fraction of the water depth (negative: up-current)"),
     )
 }
 

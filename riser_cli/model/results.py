@@ -103,8 +103,10 @@ class Series:
     """One line of a figure: SI values.
 
     ``kind`` says how it is drawn: ``line`` (default), ``scatter`` (markers), ``histogram``
-    (``x`` holds the samples, drawn as a probability density; ``y`` is unused) or ``bar``
-    (heights ``y`` at positions ``x``).
+    (``x`` holds the samples, drawn as a probability density; ``y`` is unused), ``bar``
+    (heights ``y`` at positions ``x``), ``contourf`` (filled contours of ``z`` over the grid
+    ``x`` by ``y``, with a colour bar) or ``contour`` (contour lines of ``z`` at ``levels``,
+    labelled).
     """
 
     label: str
@@ -112,6 +114,9 @@ class Series:
     y: np.ndarray
     style: str = "-"
     kind: str = "line"
+    z: np.ndarray | None = None
+    z_quantity: str = "value"
+    levels: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)

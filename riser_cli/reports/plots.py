@@ -30,6 +30,9 @@ def _draw(ax, series, figure: Figure) -> None:
             ax.hist(x, bins=bins, density=True, alpha=0.45, color="C0", label=series.label)
         return
     y = to_output(np.asarray(series.y, dtype=float), figure.y_quantity)
+    if series.kind in ("contour", "contourf") and series.z is not None:
+        _draw_contour(ax, series, x, y)
+        return
     if series.kind == "scatter":
         ax.plot(x, y, series.style if series.style != "-" else ".", ms=2, alpha=0.5,
                 label=series.label)
@@ -40,6 +43,29 @@ def _draw(ax, series, figure: Figure) -> None:
         ax.bar(x - 0.4 + width * (rank + 0.5), y, width=width, label=series.label)
     else:
         ax.plot(x, y, series.style, label=series.label)
+
+
+def _draw_contour(ax, series, x, y) -> None:
+    """Filled contours with a colour bar, or labelled contour lines (with a legend entry)."""
+    z = to_output(np.asarray(series.z, dtype=float), series.z_quantity)
+    levels = (
+        to_output(np.asarray(series.levels, dtype=float), series.z_quantity)
+        if series.levels
+        else None
+    )
+    if not np.isfinite(z).any():
+        return
+    if series.kind == "contourf":
+        filled = ax.contourf(x, y, z, levels=levels if levels is not None else 20, cmap="viridis")
+        unit = unit_of(series.z_quantity).label
+        text = f"{series.label} [{unit}]" if unit and unit != "-" else series.label
+        ax.figure.colorbar(filled, ax=ax, label=text)
+        return
+    colour = series.style[0] if series.style and series.style[0] in "bgrcmykw" else "k"
+    dashes = "--" if "--" in series.style else ("-." if "-." in series.style else "-")
+    lines = ax.contour(x, y, z, levels=levels, colors=colour, linestyles=dashes, linewidths=1.0)
+    ax.clabel(lines, fmt="%.3g", fontsize="x-small")
+    ax.plot([], [], color=colour, linestyle=dashes, label=series.label)
 
 
 def render_png(figure: Figure, provenance: str) -> bytes:

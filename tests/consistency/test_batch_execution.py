@@ -286,6 +286,20 @@ def test_export_round_trip_csv_and_xlsx(reference, tmp_path):
     assert "monte_carlo_samples" in load_workbook(out / "batch.xlsx").sheetnames
 
 
+def test_large_batches_skip_the_workbook(reference, tmp_path, monkeypatch):
+    """Above XLSX_MAX_VARIANTS (set to 10 here) batch.xlsx is not written unless the case asks
+    for it (the CSV files are); the report says how to make one."""
+    from riser_cli.batch import runner
+
+    monkeypatch.setattr(runner, "XLSX_MAX_VARIANTS", 10)
+    path, _ = reference
+    out = tmp_path / "out"
+    _run(path, out, workers=1)
+    assert not (out / "batch.xlsx").exists() and (out / "batch.csv").exists()
+    assert "riser export" in (out / "report.md").read_text()
+    assert json.loads((out / "summary.json").read_text())["analyses"]["batch"]["workbook"] is None
+
+
 def always_crash(context, tasks):
     """A worker function whose process always dies (workers that cannot run at all)."""
     os._exit(9)

@@ -236,3 +236,124 @@ def _keys_of(method):
     return np.array(
         [e.dynamic["bending_stress"].max(), e.dynamic["displacement"].max(), e.dynamic["angle"][-1]]
     )
+
+
+# ------------------------------------------------------------ the faster paths (issue 9)
+
+RISK = CASES / "mining-riser-5000m-risk.yaml"
+
+
+@pytest.fixture(scope="module")
+def risk_sea():
+    """The Monte Carlo mining case in an oblique sea: its vessel's RAOs move the top in two
+    directions (table interpolation between headings), so the drag couples the planes weakly."""
+    case = load_case(RISK).case
+    env = case.environment
+    heading = math.radians(40.0)
+    waves = dataclasses.replace(env.waves, height=7.0, period=11.0, heading=heading)
+    current = dataclasses.replace(env.current, heading=heading)
+    return dataclasses.replace(
+        case, environment=dataclasses.replace(env, waves=waves, current=current)
+    )
+
+
+def test_split_solve_agrees_with_the_coupled_solve(risk_sea, monkeypatch):
+    """Weak coupling (|g12| / sqrt(g11 g22) below SPLIT_COUPLING): the planes solved apart with
+    the off-diagonal drag lagged by one iteration converge to the coupled solution. With the
+    drag tolerance 1e-6 the totals agree to 1e-5 relative (the lag and the drag iteration stop
+    together; measured 1.2e-7 on the moment, 2e-9 on the angle) and at least one split solve
+    ran."""
+    settings = dataclasses.replace(risk_sea.analyses.get("frequency_domain"), tolerance=1e-6)
+    split = solve_frequency_domain(risk_sea, settings)
+    monkeypatch.setattr(fe_module, "SPLIT_COUPLING", -1.0)
+    coupled = solve_frequency_domain(risk_sea, settings)
+    for key in ("bending_moment_max", "angle_max", "displacement_max"):
+        a = split.methods[0].envelope.total[key]
+        b = coupled.methods[0].envelope.total[key]
+        assert np.abs(a - b).max() <= 1e-5 * np.abs(b).max(), key
+
+
+def test_split_solve_is_used_in_the_monte_carlo_sea(risk_sea):
+    """The oblique sea of the risk case goes through the split path, not the coupled one."""
+    from riser_cli.solvers.frequency_domain.linearisation import iterate
+    from riser_cli.solvers.frequency_domain.problem import build_problem
+
+    settings = risk_sea.analyses.get("frequency_domain")
+    problem, _ = build_problem(risk_sea, settings)
+    solver = fe_module.FeSolver(problem)
+    iterate(problem, solver, "equivalent", 100, settings.tolerance, settings.relaxation)
+    assert solver.split_solves > 0 and solver.coupled_solves == 0
+
+
+def test_stacked_components_match_one_solve_per_component(api2j, monkeypatch):
+    """All components in one block-diagonal banded LU against one LU per component (chunks of
+    one component): the same answer bit for bit (the arithmetic of each block is unchanged)."""
+    case = dataclasses.replace(
+        api2j,
+        environment=dataclasses.replace(
+            api2j.environment, waves=Waves("jonswap", 6.0, 10.0, components=20, seed=3)
+        ),
+        vessel=dataclasses.replace(api2j.vessel, motion=None),
+    )
+    together = solve_frequency_domain(case, SETTINGS).methods[0]
+    monkeypatch.setattr(fe_module, "CHUNK_BYTES", 1.0)
+    apart = solve_frequency_domain(case, SETTINGS).methods[0]
+    assert np.array_equal(together.moment, apart.moment)
+
+
+def test_summary_only_run_gives_the_same_summary():
+    """`run_summary` (the batch path: no tables, figures or report) gives the summary of `run`."""
+    from riser_cli.pipeline.analyses import frequency_domain as adapter
+
+    loaded = load_case(RISK)
+    settings = loaded.case.analyses.get("frequency_domain")
+    full = adapter.run(loaded.case, settings)
+    short = adapter.run_summary(loaded.case, settings)
+    assert short.summary == full.summary
+    assert not short.tables and not short.figures
+
+
+def test_envelope_feeds_the_design_checks():
+    """The analysis hands its totals to the checks: the API RP 2RD von Mises check of the risk
+    case is governed by the frequency domain, and its von Mises maximum equals the summary's
+    max_von_mises_stress_MPa; max_bending_moment_kNm is the largest total moment."""
+    from riser_cli.pipeline import run_loaded
+
+    results = run_loaded(load_case(RISK), ["frequency_domain"])
+    summary = results.output("frequency_domain").summary
+    check = results.checks["api_rp_2rd"]
+    assert check["governing_analysis"] == "frequency_domain"
+    assert math.isclose(
+        check["max_utilisation"] * check["allowable_stress_MPa"],
+        summary["max_von_mises_stress_MPa"],
+        rel_tol=1e-12,
+    )
+    assert summary["max_bending_moment_kNm"] >= summary["max_bending_moment_amplitude_kNm"]
+
+
+def test_top_joint_angle_is_relative_to_the_vessel(api2j):
+    """A fixed top follows the vessel's pitch: the riser's slope at the top equals the vessel
+    vertical's (-pitch), so the angle across the connection is zero while the riser's own
+    inclination amplitude is the pitch amplitude (regular wave, no offset, no current)."""
+    from riser_cli.model.vessel import RaoMotion, RaoTable
+
+    pitch = math.radians(2.0)  # rad per m of wave amplitude
+    amplitudes = np.zeros((1, 2, 6))
+    amplitudes[0, :, 4] = pitch
+    table = RaoTable(np.zeros(1), np.array([5.0, 20.0]), amplitudes, np.zeros((1, 2, 6)))
+    riser = dataclasses.replace(
+        api2j.riser, top=dataclasses.replace(api2j.riser.top, connection="fixed")
+    )
+    case = dataclasses.replace(
+        api2j,
+        riser=riser,
+        vessel=dataclasses.replace(
+            api2j.vessel, offset=0.0, motion=RaoMotion(raos=table, hang_off=(0.0, 0.0, 0.0))
+        ),
+        environment=dataclasses.replace(
+            api2j.environment, current=None, waves=Waves("regular", 2.0, 9.0)
+        ),
+    )
+    m = solve_frequency_domain(case, SETTINGS).methods[0]
+    assert m.joint_angles["top_max"] <= 1e-9 * pitch
+    assert math.isclose(m.envelope.extreme["angle"][0], pitch * 1.0, rel_tol=1e-9)

@@ -124,21 +124,26 @@ def test_mining_hand_calculation():
     assert submerged == pytest.approx(112.5, abs=0.1)  # Table 4 "weight in water"
     buffer = G * (20000.0 - 1030.0 * 2.5)
     top = G * (5.0 * in_air + 4995.0 * submerged) + buffer
-    props = _baseline("mining-riser-5000m")["properties"]
-    assert props["bottom_mass_weight_kN"] == pytest.approx(buffer / 1e3, rel=1e-12)
-    assert props["min_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
-    assert props["riser_length_m"] == pytest.approx(5000.0, rel=1e-12)
-    assert props["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-9)
-    assert props["bottom_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
+    for stem in ("mining-riser-5000m", "mining-riser-5000m-risk"):  # the same riser
+        props = _baseline(stem)["properties"]
+        assert props["bottom_mass_weight_kN"] == pytest.approx(buffer / 1e3, rel=1e-12)
+        assert props["min_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
+        assert props["riser_length_m"] == pytest.approx(5000.0, rel=1e-12)
+        assert props["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-9)
+        assert props["bottom_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
 
 
-def test_mining_api_rp_2rd_limits_are_wang_table_9():
+@pytest.mark.parametrize("stem", ["mining-riser-5000m", "mining-riser-5000m-risk"])
+def test_mining_api_rp_2rd_limits_are_wang_table_9(stem):
     """Wang et al. (2025) Table 9 from the Table 4 pipe (OD 244, ID 204 mm, 758 MPa, C_f 1):
-    by hand 505.33 MPa, 7112.2 kN, 368.55 kN m (the paper prints 505 MPa, 7112 kN, 368 kN m);
-    near the top the utilisation is about T_top / A / sigma_allow = 5689.65 / 0.0140743 /
-    505.333 = 0.8000 (axial stress dominates; the static bending adds a little)."""
-    checks = load_baseline(CASES / "expected" / "mining-riser-5000m" / "summary.json")["checks"]
-    entry = checks["api_rp_2rd"]
+    by hand 505.33 MPa, 7112.2 kN, 368.55 kN m (the paper prints 505 MPa, 7112 kN, 368 kN m).
+    The utilisation is governed near the top by the frequency-domain totals: about
+    (T_max / A + M_max / Z) / sigma_allow with the analysis's maximum tension and bending moment
+    (axial stress dominates; 0.5 %: the von Mises stress also holds the small hoop and radial
+    stresses and its maxima need not sit at the same station), and at least T_top / A /
+    sigma_allow (5689.65 kN / 0.0140743 m2 / 505.333 MPa = 0.8000)."""
+    baseline = load_baseline(CASES / "expected" / stem / "summary.json")
+    entry = baseline["checks"]["api_rp_2rd"]
     area = math.pi / 4 * (0.244**2 - 0.204**2)
     z = math.pi * (0.244**4 - 0.204**4) / (32 * 0.244)
     sigma = 2.0 / 3.0 * 758e6
@@ -147,9 +152,13 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9():
     assert entry["moment_limit_kNm"] == pytest.approx(z * sigma / 1e3, rel=1e-12)
     assert abs(entry["tension_limit_kN"] - 7112.0) < 0.5
     assert abs(entry["moment_limit_kNm"] - 368.0) < 1.0
-    top = _baseline("mining-riser-5000m")["properties"]["top_effective_tension_kN"] * 1e3
-    # the static analysis adds a little bending near the top (well under 1 MPa of the 404 MPa)
-    assert entry["max_utilisation"] == pytest.approx(top / area / sigma, rel=2e-3)
+    analyses = baseline["analyses"]
+    top = analyses["properties"]["top_effective_tension_kN"] * 1e3
+    fd = analyses["frequency_domain"]
+    axial = fd["max_effective_tension_kN"] * 1e3 / area
+    by_hand = (axial + fd["max_bending_moment_kNm"] * 1e3 / z) / sigma
+    assert entry["governing_analysis"] == "frequency_domain"
+    assert entry["max_utilisation"] == pytest.approx(by_hand, rel=5e-3)
     assert entry["max_utilisation"] >= top / area / sigma * (1 - 1e-9)
     assert entry["pass"] is True and entry["governing_arc_length_m"] < 10.0
 
@@ -307,6 +316,16 @@ def test_random_sea_frequency_domain_sources(stem):
     assert fd["min_effective_tension_kN"] == pytest.approx(props["min_effective_tension_kN"], rel=1e-9)
     assert fd["wave_components"] == 200 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
+
+
+def test_mining_risk_frequency_domain_settings():
+    """The Monte Carlo case's per-sample settings: 50 components, fe, the default 3 h storm; the
+    vessel heaves (illustrative RAOs), so the hanging riser's top tension varies (issue 9)."""
+    fd = _baseline("mining-riser-5000m-risk")["frequency_domain"]
+    props = _baseline("mining-riser-5000m-risk")["properties"]
+    assert fd["wave_components"] == 50 and fd["method"] == "fe"
+    assert fd["storm_duration_s"] == 10800.0
+    assert fd["max_effective_tension_kN"] > props["top_effective_tension_kN"]
 def test_catenary_mooring_closed_form():
     """The chain's static baseline values against the elastic catenary with a grounded length
     (Irvine 1981; Jonkman 2007), from the case data by hand: 0.5 % (issue 8)."""

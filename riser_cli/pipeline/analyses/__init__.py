@@ -12,11 +12,12 @@ from riser_cli.pipeline.analyses import (
     frequency_domain,
     lumped_mass,
     natural_frequency,
+    operability,
     properties,
     static,
 )
 
 ANALYSES: dict[str, ModuleType] = {
     module.NAME: module
-    for module in (properties, natural_frequency, static, frequency_domain, lumped_mass)
+    for module in (properties, natural_frequency, static, frequency_domain, lumped_mass, operability)
 }
