@@ -127,8 +127,8 @@ def test_report_compares_load_cases(tmp_path):
 def test_fail_on_check_exit_codes(tmp_path):
     """The drill ship with a 6705 kN top tension fails the API RP 16Q minimum top tension
     (T_min = 6701 kN from its data > 6600 kN at the tension ring): --fail-on-check exits 1
-    after writing the results, plain run exits 0; the mining riser passes API RP 2RD (0.80)
-    and exits 0 with the flag."""
+    after writing the results, plain run exits 0; the mining riser passes API RP 2RD (0.81,
+    governed by the frequency-domain totals) and exits 0 with the flag."""
     low = tmp_path / "drillship-low.yaml"
     low.write_text(DRILLSHIP.read_text().replace("top_tension: 7000 kN", "top_tension: 6705 kN"))
     failing = runner.invoke(
@@ -147,6 +147,6 @@ def test_fail_on_check_exit_codes(tmp_path):
     summary = json.loads((tmp_path / "m" / "summary.json").read_text())
     entry = summary["checks"]["api_rp_2rd"]
     assert set(entry) >= {"max_utilisation", "governing_arc_length_m", "governing_analysis", "pass"}
-    assert entry["governing_analysis"] == "static" and entry["pass"] is True
+    assert entry["governing_analysis"] == "frequency_domain" and entry["pass"] is True
     report = (tmp_path / "m" / "report.md").read_text()
     assert "## Design checks" in report and "PASS" in report

@@ -107,47 +107,89 @@ class _Banded:
         return ab
 
     def solve(self, ab_c, load, prescribed, omega) -> np.ndarray:
-        """``(K - w^2 M + i w C) x = load`` with prescribed constrained values, per column.
+        """``(K - w^2 M + i w C) x = load`` with prescribed constrained values, per column."""
+        return self.solve_many([(ab_c, load, prescribed)], omega)[0]
 
-        The components are independent: their banded matrices are stacked into one
-        block-diagonal band of the same bandwidth and factorised by one ``zgbsv`` call per
-        chunk of components (the LU of a block-diagonal matrix is that of each block: rows of
-        the next block hold zeros in a block's columns, so partial pivoting never crosses a
-        block boundary and the arithmetic is that of separate solves).
+    def solve_many(self, systems, omega) -> list[np.ndarray]:
+        """:meth:`solve` for several damping matrices at once: ``[(ab_c, load, prescribed)]``.
+
+        The components are independent: their banded matrices (of every system) are stacked
+        into one block-diagonal band of the same bandwidth and factorised by one ``zgbsv``
+        call per chunk of components (the LU of a block-diagonal matrix is that of each block:
+        rows of the next block hold zeros in a block's columns, so partial pivoting never
+        crosses a block boundary and the arithmetic is that of separate solves).
         """
-        c_columns = self.columns(ab_c)
-        ab_c0 = self.zero_constrained(ab_c.copy(), unit=False)
-        out = np.zeros((self.size, omega.size), complex)
-        active = np.flatnonzero(np.any(load != 0.0, axis=0) | np.any(prescribed != 0.0, axis=0))
-        if active.size == 0:
-            return out
-        w = omega[active]
-        uc = prescribed[:, active]
-        rhs = (
-            load[:, active]
-            - self.k_columns @ uc
-            + (self.m_columns @ uc) * (w * w)
-            - (c_columns @ uc) * (1j * w)
-        )
-        rhs[self.constrained] = uc
-        rhs = rhs.T  # (components, size)
+        outs = [np.zeros((self.size, omega.size), complex) for _ in systems]
+        blocks = []  # (system, active components, w, rhs (m, size), ab_c0)
+        for index, (ab_c, load, prescribed) in enumerate(systems):
+            active = np.flatnonzero(np.any(load != 0.0, axis=0) | np.any(prescribed != 0.0, axis=0))
+            if active.size == 0:
+                continue
+            c_columns = self.columns(ab_c)
+            ab_c0 = self.zero_constrained(ab_c.copy(), unit=False)
+            w = omega[active]
+            uc = prescribed[:, active]
+            rhs = (
+                load[:, active]
+                - self.k_columns @ uc
+                + (self.m_columns @ uc) * (w * w)
+                - (c_columns @ uc) * (1j * w)
+            )
+            rhs[self.constrained] = uc
+            blocks.append((index, active, w, rhs.T, ab_c0))
         chunk = max(1, int(CHUNK_BYTES // (16 * self.rows * self.size)))
-        for first in range(0, active.size, chunk):
-            wj = w[first : first + chunk]
-            m = wj.size
-            band = np.empty((self.rows, m * self.size), complex, order="F")
-            # the Fortran band seen as (component, DOF, band row): filled in place
-            view = band.T.reshape(m, self.size, self.rows)
-            np.multiply(self.ab_m0.T[None], -(wj * wj)[:, None, None], out=view.real)
-            view.real += self.ab_k0.T[None]
-            np.multiply(ab_c0.T[None], wj[:, None, None], out=view.imag)
-            b = np.ascontiguousarray(rhs[first : first + chunk]).reshape(-1)
-            _, _, x, info = zgbsv(self.kl, self.ku, band, b, overwrite_ab=1, overwrite_b=1)
-            if info != 0:
-                j = first + (abs(info) - 1) // self.size
-                raise np.linalg.LinAlgError(f"singular dynamic stiffness at w = {w[j]:.6g} rad/s")
-            out[:, active[first : first + m]] = x.reshape(m, self.size).T
-        return out
+        # pieces of blocks, grouped into chunks of at most `chunk` components
+        pieces = [
+            (b, first, min(first + chunk, blk[1].size))
+            for b, blk in enumerate(blocks)
+            for first in range(0, blk[1].size, chunk)
+        ]
+        group: list = []
+        count = 0
+        for piece in [*pieces, None]:
+            size = 0 if piece is None else piece[2] - piece[1]
+            if group and (piece is None or count + size > chunk):
+                self._factorise(group, blocks, outs)
+                group, count = [], 0
+            if piece is not None:
+                group.append(piece)
+                count += size
+        return outs
+
+    def _factorise(self, group, blocks, outs) -> None:
+        """One ``zgbsv`` of the stacked components of ``group`` (pieces of blocks)."""
+        m = sum(last - first for _, first, last in group)
+        band = np.empty((self.rows, m * self.size), complex, order="F")
+        # the Fortran band seen as (component, DOF, band row): filled in place
+        view = band.T.reshape(m, self.size, self.rows)
+        rhs = np.empty((m, self.size), complex)
+        at = 0
+        for b, first, last in group:
+            _, _, w, block_rhs, ab_c0 = blocks[b]
+            wj = w[first:last]
+            part = view[at : at + wj.size]
+            np.multiply(self.ab_m0.T[None], -(wj * wj)[:, None, None], out=part.real)
+            part.real += self.ab_k0.T[None]
+            np.multiply(ab_c0.T[None], wj[:, None, None], out=part.imag)
+            rhs[at : at + wj.size] = block_rhs[first:last]
+            at += wj.size
+        _, _, x, info = zgbsv(
+            self.kl, self.ku, band, rhs.reshape(-1), overwrite_ab=1, overwrite_b=1
+        )
+        if info != 0:
+            j = (abs(info) - 1) // self.size
+            for b, first, last in group:
+                if j < last - first:
+                    w = blocks[b][2][first + j]
+                    break
+                j -= last - first
+            raise np.linalg.LinAlgError(f"singular dynamic stiffness at w = {w:.6g} rad/s")
+        x = x.reshape(m, self.size)
+        at = 0
+        for b, first, last in group:
+            index, active = blocks[b][0], blocks[b][1]
+            outs[index][:, active[first:last]] = x[at : at + last - first].T
+            at += last - first
 
 
 class _Structure:
@@ -301,7 +343,10 @@ class FeSolver:
         """Consistent loads (2, n1, k) of loads per length (n_el, k, 2) linear in each element."""
         st = self.structure
         # element loads (n_el, 4, k, 2), then the chain assembly: element e adds to DOFs 2e..2e+3
-        fe = st.load_start[:, :, None, None] * start[:, None] + st.load_end[:, :, None, None] * end[:, None]
+        fe = (
+            st.load_start[:, :, None, None] * start[:, None]
+            + st.load_end[:, :, None, None] * end[:, None]
+        )
         out = np.zeros((st.n1,) + fe.shape[2:], dtype=fe.dtype)
         n_el = fe.shape[0]
         out[: 2 * n_el] += fe[:, :2].reshape((2 * n_el,) + fe.shape[2:])
@@ -402,17 +447,26 @@ class FeSolver:
                 # the off-diagonal drag -i w C12 v of the other plane, from the last solution
                 c12 = self._plane_damping(c0 * rotated[:-1, 0, 1], c0 * rotated[1:, 0, 1])
                 iw = 1j * p.omega[None, :]
-                prev = [frame[0, i] * self._previous[0] + frame[1, i] * self._previous[1] for i in range(2)]
+                prev = [
+                    frame[0, i] * self._previous[0] + frame[1, i] * self._previous[1]
+                    for i in range(2)
+                ]
                 load_r = [
                     load_r[0] - iw * _band_matvec(c12, self.single.offset, prev[1]),
                     load_r[1] - iw * _band_matvec(c12, self.single.offset, prev[0]),
                 ]
-            out = [np.zeros_like(load_r[0]), np.zeros_like(load_r[0])]
-            for i in range(2):
-                if not (np.any(load_r[i]) or np.any(pres_r[i])):
-                    continue  # nothing drives this plane: its response is zero
-                ab_c = self._plane_damping(c0 * rotated[:-1, i, i], c0 * rotated[1:, i, i])
-                out[i] = self.single.solve(ab_c, load_r[i], pres_r[i], p.omega)
+            # both planes in one factorisation (a plane without load gets a zero answer)
+            out = self.single.solve_many(
+                [
+                    (
+                        self._plane_damping(c0 * rotated[:-1, i, i], c0 * rotated[1:, i, i]),
+                        load_r[i],
+                        pres_r[i],
+                    )
+                    for i in range(2)
+                ],
+                p.omega,
+            )
             if frame[0, 0] == 1.0 and frame[1, 1] == 1.0:
                 u = np.stack(out)
             else:
