@@ -21,13 +21,13 @@
 #   (a moonpool at midships; the 5 m height of the hang-off above the waterline is left out of
 #   the lever arm);
 # - per-sample frequency-domain settings (docs/monte-carlo.md; the convergence check is
-#   `python benchmarks/monte_carlo_mining.py --convergence`): 50 JONSWAP components, a graded
+#   `python benchmarks/monte_carlo_mining.py --convergence`): 40 JONSWAP components, a graded
 #   mesh of 54 elements (0.625 m over the top 10 m, 2.5 m over the bottom 10 m, growing by 1.7
 #   per element to 300 m) and a drag-linearisation tolerance of 1e-3. Over 24 samples of the
 #   design, against 0.156 m elements at the ends and 200 components, the maxima of effective
 #   tension, von Mises stress and top angle agree within 0.1 % and the bending moment within
-#   2.9 % (mean +0.6 %). The bending moment needs the fine top elements: the short waves of the
-#   many Tp = 4 s samples load the riser within a metre or two of MWL.
+#   3 %. The bending moment needs the fine top elements: the short waves of the many
+#   Tp = 4 s samples load the riser within a metre or two of MWL.
 name: Deep-sea mining riser 5000 m, Monte Carlo risk (Wang, Zhou & Hu 2025)
 description: >
   5000 m rigid mining riser (244 x 20 mm P110 pipe) with a 20 t buffer at its free lower end,
@@ -40,7 +40,7 @@ environment:
   current:
     heading: 0
     profile: {type: power_law, surface_speed: 1.0, exponent: 0.142857142857}
-  waves: {type: jonswap, height: 6.0, period: 10.0, heading: 0, components: 50, seed: 1}
+  waves: {type: jonswap, height: 6.0, period: 10.0, heading: 0, components: 40, seed: 1}
   seabed: {stiffness: 100 kN/m/m}
 vessel:
   motion:

@@ -319,11 +319,11 @@ def test_random_sea_frequency_domain_sources(stem):
 
 
 def test_mining_risk_frequency_domain_settings():
-    """The Monte Carlo case's per-sample settings: 50 components, fe, the default 3 h storm; the
+    """The Monte Carlo case's per-sample settings: 40 components, fe, the default 3 h storm; the
     vessel heaves (illustrative RAOs), so the hanging riser's top tension varies (issue 9)."""
     fd = _baseline("mining-riser-5000m-risk")["frequency_domain"]
     props = _baseline("mining-riser-5000m-risk")["properties"]
-    assert fd["wave_components"] == 50 and fd["method"] == "fe"
+    assert fd["wave_components"] == 40 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
     assert fd["max_effective_tension_kN"] > props["top_effective_tension_kN"]
 def test_catenary_mooring_closed_form():
