@@ -388,8 +388,9 @@ def present(
             f"current (negative: up-current), {grid.line.mesh.n_elements} elements. Response: "
             f"{dyn}; static states by {how}. Each grid point is checked against the API RP 16Q "
             f"limits of the case ({limits}); the watch circle is the interval of offsets around "
-            "the best one where the governing utilisation stays at or below 1, its ends "
-            "interpolated linearly between grid offsets. Flex-joint angles: mean = static, "
+            "the best one where every criterion stays at or below 1, each end the nearest of "
+            "the criteria's own crossings of 1, interpolated linearly between grid offsets "
+            "(exact for the angles, linear in the offset). Flex-joint angles: mean = static, "
             "max = static and dynamic; the upper joint's angle is taken relative to the vessel."
         ),
         Paragraph(_circle_text(grid, checked)),
