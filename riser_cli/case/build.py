@@ -26,8 +26,10 @@ from riser_cli.model.analyses import (
     FrequencyDomainSettings,
     LiftSettings,
     LumpedMassSettings,
+    MeshRefinement,
     MeshSettings,
     NaturalFrequencySettings,
+    OperabilitySettings,
     PeriodReference,
     PropertiesSettings,
     StaticSettings,
@@ -240,9 +242,17 @@ def _attachment(a: dict, index: int) -> Attachment:
 def mesh_settings(options: dict) -> MeshSettings:
     """Mesh options shared by every analysis."""
     elements = options.get("elements")
+    refinements = tuple(
+        MeshRefinement(
+            start=float(r["from"]), end=float(r["to"]), element_length=float(r["element_length"])
+        )
+        for r in options.get("refine") or ()
+    )
     return MeshSettings(
         elements=int(elements) if elements is not None else None,
         element_length=options.get("element_length"),
+        refinements=refinements,
+        growth=float(options.get("growth", 1.3)),
     )
 
 
@@ -366,6 +376,21 @@ def _time_domain_settings(options: dict) -> TimeDomainSettings:
 
 
 #: Settings builder per analysis key; each analysis adds its own.
+def _operability_settings(options: dict) -> OperabilitySettings:
+    speeds = options.get("current_speeds")
+    return OperabilitySettings(
+        mesh=mesh_settings(options),
+        max_offset=float(options.get("max_offset", 6.0)) / 100.0,
+        offset_points=int(options.get("offset_points", 25)),
+        current_speeds=tuple(float(v) for v in speeds) if speeds else None,
+        dynamics=bool(options.get("dynamics", True)),
+        iso_angles=tuple(
+            math.radians(float(a)) for a in options.get("iso_angles", (1.0, 2.0, 3.0, 4.0))
+        ),
+        method=options.get("method", "auto"),
+    )
+
+
 ANALYSIS_BUILDERS: dict[str, Callable[[dict], object]] = {
     "properties": _properties_settings,
     "static": _static_settings,
@@ -374,6 +399,7 @@ ANALYSIS_BUILDERS: dict[str, Callable[[dict], object]] = {
     "frequency_domain": _frequency_domain_settings,
     "lumped_mass": _lumped_mass_settings,
     "time_domain": _time_domain_settings,
+    "operability": _operability_settings,
 }
 
 

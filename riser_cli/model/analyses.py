@@ -11,6 +11,24 @@ from typing import ClassVar, Literal
 
 
 @dataclass(frozen=True)
+class MeshRefinement:
+    """A stretch of the riser meshed finer than the rest (a graded mesh).
+
+    Attributes
+    ----------
+    start, end : float
+        Arc lengths of the stretch [m] (clipped to the riser).
+    element_length : float
+        Element length inside the stretch [m]; away from it the elements grow by the mesh's
+        ``growth`` ratio per element up to the base length.
+    """
+
+    start: float
+    end: float
+    element_length: float
+
+
+@dataclass(frozen=True)
 class MeshSettings:
     """Discretisation along the riser: an element count or a target element length.
 
@@ -20,10 +38,17 @@ class MeshSettings:
         Number of elements over the whole riser.
     element_length : float or None
         Target element length [m]; each section gets ceil(length / element_length) elements.
+    refinements : tuple of MeshRefinement
+        Stretches meshed finer (graded mesh, :func:`riser_cli.physics.mesh.build_mesh`); the
+        base length is ``element_length`` (or the riser length over ``elements``).
+    growth : float
+        Largest ratio of neighbouring element lengths away from a refinement [-].
     """
 
     elements: int | None = None
     element_length: float | None = None
+    refinements: tuple[MeshRefinement, ...] = ()
+    growth: float = 1.3
 
 
 @dataclass(frozen=True)
@@ -384,3 +409,45 @@ class TimeDomainSettings:
     snapshot_times: tuple[float, ...] = ()
     convergence_study: bool = False
     history_every_station: bool = False
+
+
+@dataclass(frozen=True)
+class OperabilitySettings:
+    """Operability envelope of a drilling riser (issue 9): offsets x current speeds.
+
+    Attributes
+    ----------
+    mesh : MeshSettings
+        Mesh of the static and frequency-domain solves.
+    max_offset : float
+        Largest vessel offset, as a fraction of the water depth [-]; the grid runs from
+        ``-max_offset`` (up-current) to ``+max_offset`` (down-current) along the current.
+    offset_points : int
+        Offsets of the grid (odd: zero is one of them).
+    current_speeds : tuple of float or None
+        Surface current speeds [m/s]; the case's current profile is scaled to each. None =
+        0 to 1.5 times the case's surface speed in seven steps.
+    dynamics : bool
+        Add the frequency-domain response to the static state (when the case has waves or
+        vessel motion).
+    iso_angles : tuple of float
+        Flex-joint angles of the iso-angle curves [rad].
+    method : {"auto", "superposition", "direct"}
+        Static states: superposition of an offset and a current solution (exact for the
+        linear beam model), a solve per grid point, or ``auto`` (direct only when a flex
+        joint has a nonlinear ``moment_angle`` law).
+    """
+
+    name: ClassVar[str] = "operability"
+    mesh: MeshSettings = MeshSettings()
+    max_offset: float = 0.06
+    offset_points: int = 25
+    current_speeds: tuple[float, ...] | None = None
+    dynamics: bool = True
+    iso_angles: tuple[float, ...] = (
+        0.017453292519943295,
+        0.03490658503988659,
+        0.05235987755982989,
+        0.06981317007977318,
+    )
+    method: Literal["auto", "superposition", "direct"] = "auto"

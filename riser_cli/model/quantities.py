@@ -204,6 +204,9 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("fatigue_stress", "MPa", "Axial stress at a point of the wall from wall tension and bending, SCF not applied"),
         _q("wall_angle", "deg", "Angle around the pipe wall from the local x axis toward y"),
         _q("fatigue_damage_share", "pct", "Share of the long-term fatigue damage at a station"),
+        # operability envelope
+        _q("vessel_offset", "m", "Mean vessel offset along the current (negative: up-current)"),
+        _q("offset_fraction", "pct", "Mean vessel offset along the current as a fraction of the water depth (negative: up-current)"),
     )
 }
 

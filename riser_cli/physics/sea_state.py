@@ -11,6 +11,8 @@ phase, heading and wave number (``eta = sum a cos(w t + eps - k x . e_beta)``, s
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -129,21 +131,39 @@ def _record_fourier(waves: Waves) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     tapered = wave_record.taper(waves.record_elevation, dt, record_taper(waves))
     omega, amplitude, phase, _ = wave_record.record_components(tapered, dt)
     return omega, amplitude, phase
+#: Spectrum grids of the last sea states (the case checks and the solver of one run, or the
+#: samples of a batch, ask for the same sea state more than once).
+_GRIDS: OrderedDict = OrderedDict()
+_GRIDS_SIZE = 8
+_GRIDS_LOCK = threading.Lock()
 
 
 def spectrum_grid(waves: Waves) -> tuple[np.ndarray, np.ndarray]:
     """Fine grid over the components' range and S on it, ([rad/s], [m^2 s/rad]).
 
     A record gives its Fourier frequencies in the range and its periodogram ``a^2 / (2 dw)``.
+    A spectrum's grid is memoised on the (frozen) sea state; the arrays are read-only.
     """
     if waves.type == "record":
         lo, hi = frequency_range(waves)
         omega, amplitude, _ = _record_fourier(waves)
         keep = (omega >= lo) & (omega <= hi)
         return omega[keep], wave_record.periodogram(amplitude, omega)[keep]
+    with _GRIDS_LOCK:
+        hit = _GRIDS.get(waves)
+        if hit is not None:
+            _GRIDS.move_to_end(waves)
+            return hit
     lo, hi = frequency_range(waves)
     grid = np.linspace(lo, hi, GRID_POINTS)
-    return grid, spectral_density(waves, grid)
+    density = spectral_density(waves, grid)
+    grid.setflags(write=False)
+    density.setflags(write=False)
+    with _GRIDS_LOCK:
+        _GRIDS[waves] = (grid, density)
+        while len(_GRIDS) > _GRIDS_SIZE:
+            _GRIDS.popitem(last=False)
+    return grid, density
 
 
 def wave_components(waves: Waves, environment: Environment) -> WaveComponents:

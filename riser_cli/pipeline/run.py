@@ -65,11 +65,15 @@ def run_loaded(
     only: Sequence[str] | None = None,
     progress: ProgressHook | None = None,
     step_progress: StepProgressHook | None = None,
+    summary_only: bool = False,
 ) -> CaseResults:
     """Run the analyses of an already loaded case.
 
     ``step_progress`` goes to the analyses that step in time (their module sets
     ``REPORTS_PROGRESS``); input problems they find are reported against the case file.
+    ``summary_only`` (batches that keep only summary values): an adapter with a
+    ``run_summary(case, settings)`` lays out its summary alone (no tables, figures or report),
+    and the design checks are skipped.
     """
     outputs: list[AnalysisOutput] = []
     chosen = selected_analyses(loaded, only)
@@ -78,8 +82,11 @@ def run_loaded(
             progress(loaded.case.name, name, index, len(chosen))
         start = time.perf_counter()
         module = ANALYSES[name]
+        runner = getattr(module, "run_summary", None) if summary_only else None
         try:
-            if step_progress is not None and getattr(module, "REPORTS_PROGRESS", False):
+            if runner is not None:
+                output = runner(loaded.case, settings)
+            elif step_progress is not None and getattr(module, "REPORTS_PROGRESS", False):
                 output = module.run(loaded.case, settings, progress=partial(step_progress, name))
             else:
                 output = module.run(loaded.case, settings)
@@ -88,7 +95,7 @@ def run_loaded(
         elapsed = time.perf_counter() - start
         outputs.append(_with_time(output, elapsed))
     start = time.perf_counter()
-    checks, check_output = present_checks(loaded.case, outputs)
+    checks, check_output = ({}, None) if summary_only else present_checks(loaded.case, outputs)
     if check_output is not None:
         check_output = _with_time(check_output, time.perf_counter() - start)
     fatigue, fatigue_output = present_fatigue_section(loaded.case, outputs)

@@ -124,27 +124,29 @@ def test_mining_hand_calculation():
     assert submerged == pytest.approx(112.5, abs=0.1)  # Table 4 "weight in water"
     buffer = G * (20000.0 - 1030.0 * 2.5)
     top = G * (5.0 * in_air + 4995.0 * submerged) + buffer
-    props = _baseline("mining-riser-5000m")["properties"]
-    assert props["bottom_mass_weight_kN"] == pytest.approx(buffer / 1e3, rel=1e-12)
-    assert props["min_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
-    assert props["riser_length_m"] == pytest.approx(5000.0, rel=1e-12)
-    assert props["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-9)
-    assert props["bottom_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
+    for stem in ("mining-riser-5000m", "mining-riser-5000m-risk"):  # the same riser
+        props = _baseline(stem)["properties"]
+        assert props["bottom_mass_weight_kN"] == pytest.approx(buffer / 1e3, rel=1e-12)
+        assert props["min_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
+        assert props["riser_length_m"] == pytest.approx(5000.0, rel=1e-12)
+        assert props["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-9)
+        assert props["bottom_effective_tension_kN"] == pytest.approx(buffer / 1e3, rel=1e-9)
 
 
-def test_mining_api_rp_2rd_limits_are_wang_table_9():
+@pytest.mark.parametrize("stem", ["mining-riser-5000m", "mining-riser-5000m-risk"])
+def test_mining_api_rp_2rd_limits_are_wang_table_9(stem):
     """Wang et al. (2025) Table 9 from the Table 4 pipe (OD 244, ID 204 mm, 758 MPa, C_f 1):
     by hand 505.33 MPa, 7112.2 kN, 368.55 kN m (the paper prints 505 MPa, 7112 kN, 368 kN m).
     Near the top the utilisation is about T_top / A / sigma_allow = 5689.65 / 0.0140743 /
     505.333 = 0.8000 (axial stress dominates); the waves add a little bending. When the
-    frequency domain governs, its utilisation at MWL (s = 5 m) by hand: effective tension
+    frequency domain governs at MWL (s = 5 m), its utilisation by hand: effective tension
     T_5 = T_top - g (m_s + rho_c A_i) 5 m (no buoyancy above MWL), contents pressure
     p_i = rho_c g 5 m, wall tension T_5 + p_i A_i, axial stress T_wall / A plus the total
     bending stress (mean + most probable maximum), Lame hoop stress 2 p_i r_i^2 / (r_o^2 - r_i^2)
     at the outer fibre (p_o = 0), von Mises over 2/3 x 758 MPa; when the time domain governs,
     its von Mises maximum over the allowable."""
-    checks = load_baseline(CASES / "expected" / "mining-riser-5000m" / "summary.json")["checks"]
-    entry = checks["api_rp_2rd"]
+    baseline = load_baseline(CASES / "expected" / stem / "summary.json")
+    entry = baseline["checks"]["api_rp_2rd"]
     area = math.pi / 4 * (0.244**2 - 0.204**2)
     z = math.pi * (0.244**4 - 0.204**4) / (32 * 0.244)
     sigma = 2.0 / 3.0 * 758e6
@@ -153,10 +155,19 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9():
     assert entry["moment_limit_kNm"] == pytest.approx(z * sigma / 1e3, rel=1e-12)
     assert abs(entry["tension_limit_kN"] - 7112.0) < 0.5
     assert abs(entry["moment_limit_kNm"] - 368.0) < 1.0
-    analyses = _baseline("mining-riser-5000m")
+    analyses = baseline["analyses"]
     top = analyses["properties"]["top_effective_tension_kN"] * 1e3
-    td, fd = analyses["time_domain"], analyses["frequency_domain"]
+    fd = analyses["frequency_domain"]
     assert top / area / sigma * (1 - 1e-9) <= entry["max_utilisation"]
+    if stem == "mining-riser-5000m-risk":
+        # its base sea is rougher: the frequency-domain totals govern near the top, about
+        # (T_max / A + M_max / Z) / sigma_allow (0.5 %: the von Mises stress also holds the small
+        # hoop and radial stresses, and the maxima need not sit at the same station)
+        axial = fd["max_effective_tension_kN"] * 1e3 / area
+        by_hand = (axial + fd["max_bending_moment_kNm"] * 1e3 / z) / sigma
+        assert entry["governing_analysis"] == "frequency_domain"
+        assert entry["max_utilisation"] == pytest.approx(by_hand, rel=5e-3)
+        return
     assert entry["max_utilisation"] == pytest.approx(top / area / sigma, rel=2e-2)
     if entry["governing_analysis"] == "frequency_domain":
         assert entry["governing_arc_length_m"] == 5.0 == fd["max_bending_stress_arc_length_m"]
@@ -170,7 +181,7 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9():
     else:
         assert entry["governing_analysis"] == "time_domain"
         assert entry["max_utilisation"] == pytest.approx(
-            td["max_von_mises_stress_MPa"] * 1e6 / sigma, rel=1e-9
+            analyses["time_domain"]["max_von_mises_stress_MPa"] * 1e6 / sigma, rel=1e-9
         )
     assert entry["pass"] is True and entry["governing_arc_length_m"] < 10.0
 
@@ -344,6 +355,16 @@ def test_random_sea_frequency_domain_sources(stem):
     assert fd["min_effective_tension_kN"] == pytest.approx(props["min_effective_tension_kN"], rel=1e-9)
     assert fd["wave_components"] == 200 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
+
+
+def test_mining_risk_frequency_domain_settings():
+    """The Monte Carlo case's per-sample settings: 40 components, fe, the default 3 h storm; the
+    vessel heaves (illustrative RAOs), so the hanging riser's top tension varies (issue 9)."""
+    fd = _baseline("mining-riser-5000m-risk")["frequency_domain"]
+    props = _baseline("mining-riser-5000m-risk")["properties"]
+    assert fd["wave_components"] == 40 and fd["method"] == "fe"
+    assert fd["storm_duration_s"] == 10800.0
+    assert fd["max_effective_tension_kN"] > props["top_effective_tension_kN"]
 def test_catenary_mooring_closed_form():
     """The chain's static baseline values against the elastic catenary with a grounded length
     (Irvine 1981; Jonkman 2007), from the case data by hand: 0.5 % (issue 8)."""

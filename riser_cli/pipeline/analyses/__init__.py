@@ -12,6 +12,7 @@ from riser_cli.pipeline.analyses import (
     frequency_domain,
     lumped_mass,
     natural_frequency,
+    operability,
     properties,
     static,
     time_domain,
@@ -19,5 +20,13 @@ from riser_cli.pipeline.analyses import (
 
 ANALYSES: dict[str, ModuleType] = {
     module.NAME: module
-    for module in (properties, natural_frequency, static, frequency_domain, time_domain, lumped_mass)
+    for module in (
+        properties,
+        natural_frequency,
+        static,
+        frequency_domain,
+        time_domain,
+        lumped_mass,
+        operability,
+    )
 }

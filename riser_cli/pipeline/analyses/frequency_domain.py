@@ -32,7 +32,6 @@ from riser_cli.solvers.frequency_domain import (
     MethodResult,
     solve_frequency_domain,
 )
-from riser_cli.solvers.frequency_domain.response import joint_angle_extremes
 
 NAME = "frequency_domain"
 TITLE = "Frequency-domain dynamics"
@@ -40,13 +39,17 @@ TITLE = "Frequency-domain dynamics"
 _ROTATIONS = ("roll", "pitch", "yaw")
 
 
+def _solve(case: Case, settings: FrequencyDomainSettings) -> FrequencyDomainResult:
+    try:
+        return solve_frequency_domain(case, settings)
+    except FrequencyDomainError as exc:
+        raise CaseError([Problem(str(exc), path=("analyses", NAME), hint=exc.hint)]) from None
+
+
 def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
     """Run the analysis (and, with ``fatigue:``, its sea states); a case it cannot handle is
     reported as an input problem."""
-    try:
-        result = solve_frequency_domain(case, settings)
-    except FrequencyDomainError as exc:
-        raise CaseError([Problem(str(exc), path=("analyses", NAME), hint=exc.hint)]) from None
+    result = _solve(case, settings)
     fatigue, fatigue_warnings = None, ()
     if case.fatigue is not None:
         fatigue, fatigue_warnings = frequency_domain_fatigue(case, settings, result)
@@ -58,24 +61,35 @@ def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
     )
 
 
-def joint_angles(case: Case, settings, result: FrequencyDomainResult, m: MethodResult) -> dict:
-    """Angles across the end joints [rad]: ``{"top"|"bottom": (mean, dynamic, total max)}``.
+def run_summary(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
+    """Run the analysis and give its summary only (batches: no tables, figures or report)."""
+    result = _solve(case, settings)
+    return AnalysisOutput(
+        name=NAME, title=TITLE, summary=summary_of(case, settings, result), warnings=result.warnings
+    )
 
-    The top angle is the riser's slope relative to the vessel's vertical, which turns with
-    the vessel's pitch and roll (RAOs); the bottom one relative to the wellhead (fixed). The
-    mean is the static angle (vessel and wellhead vertical in the mean).
-    """
+
+def summary_of(
+    case: Case, settings: FrequencyDomainSettings, result: FrequencyDomainResult
+) -> dict:
+    """``summary.json`` keys of the analysis: the first method's, and each method's (a method
+    that gives no numbers for this riser: ``{"skipped": reason}``)."""
     p = result.problem
-    mean = result.mean_state.slope
-    duration = settings.storm_duration
-    return {
-        "top": joint_angle_extremes(
-            m.slope[0] - p.top.slope, mean[0], p.omega, m.envelope.regular, duration
-        ),
-        "bottom": joint_angle_extremes(
-            m.slope[-1], mean[-1], p.omega, m.envelope.regular, duration
-        ),
-    }
+    if not result.methods:
+        name, reason = next(iter(result.skipped.items()))
+        summary = {"method": name, "skipped": reason, "wave_components": int(p.omega.size)}
+        summary.update({k: {"skipped": r} for k, r in result.skipped.items()})
+        return summary
+    first = result.methods[0]
+    summary = {"method": first.method, "wave_components": int(p.omega.size)}
+    summary.update(method_summary(case, settings, result, first))
+    if len(settings.methods) > 1:
+        for name in settings.methods:
+            if name in result.skipped:
+                summary[name] = {"skipped": result.skipped[name]}
+            else:
+                summary[name] = method_summary(case, settings, result, result.method(name))
+    return summary
 
 
 def envelope_of(case: Case, settings, result: FrequencyDomainResult, m: MethodResult):
@@ -84,27 +98,32 @@ def envelope_of(case: Case, settings, result: FrequencyDomainResult, m: MethodRe
     Effective tension mean -/+ the dynamic extreme (amplitude, or most probable maximum in a
     random sea); bending stress and moment the total of the mean and the dynamic extreme; von
     Mises from those extremes (:func:`riser_cli.checks.envelope.von_mises_from_extremes`);
-    flex-joint angles: mean = the static angle, maximum = static + dynamic.
+    flex-joint angles across the joints (the solver's
+    :func:`~riser_cli.solvers.frequency_domain.response.joint_angles`: the top's relative to the
+    vessel's vertical, which turns with pitch and roll), mean = the static angle, maximum =
+    static + dynamic extreme.
     """
     p = result.problem
     tot = m.envelope.total
-    moment_max = tot["bending_stress_max"] / result.stress_factor
-    angles = joint_angles(case, settings, result, m)
+    angles = m.joint_angles or {}
     return response_envelope(
         NAME,
         p.line,
         case.riser,
         effective_tension_min=tot["effective_tension_min"],
         effective_tension_max=tot["effective_tension_max"],
-        bending_moment_max=moment_max,
+        bending_moment_max=tot["bending_moment_max"],
         von_mises_max=von_mises_from_extremes(
-            p.line, tot["effective_tension_min"], tot["effective_tension_max"], moment_max
+            p.line,
+            tot["effective_tension_min"],
+            tot["effective_tension_max"],
+            tot["bending_moment_max"],
         ),
         bending_stress_max=tot["bending_stress_max"],
-        top_angle_mean=angles["top"][0],
-        top_angle_max=angles["top"][2],
-        bottom_angle_mean=angles["bottom"][0],
-        bottom_angle_max=angles["bottom"][2],
+        top_angle_mean=angles.get("top_mean"),
+        top_angle_max=angles.get("top_max"),
+        bottom_angle_mean=angles.get("bottom_mean"),
+        bottom_angle_max=angles.get("bottom_max"),
     )
 
 
@@ -112,13 +131,16 @@ def _out(value: float, quantity: str) -> float:
     return float(to_output(value, quantity))
 
 
-def method_summary(result: FrequencyDomainResult, m: MethodResult, settings) -> dict:
+def method_summary(
+    case: Case, settings: FrequencyDomainSettings, result: FrequencyDomainResult, m: MethodResult
+) -> dict:
     """Summary keys of one method (output units)."""
     env = m.envelope
     nodes = result.problem.nodes
     dyn, ext, tot = env.dynamic, env.extreme, env.total
     i_stress = int(np.argmax(ext["bending_stress"]))
     i_total = int(np.argmax(tot["bending_stress_max"]))
+    von_mises = envelope_of(case, settings, result, m).von_mises_max
     out = {
         "max_bending_stress_amplitude_MPa": _out(ext["bending_stress"][i_stress], "bending_stress"),
         "max_bending_stress_amplitude_arc_length_m": float(nodes[i_stress]),
@@ -136,9 +158,13 @@ def method_summary(result: FrequencyDomainResult, m: MethodResult, settings) -> 
         "max_bottom_angle_deg": _out(tot["angle_max"][-1], "angle"),
         "max_effective_tension_kN": _out(tot["effective_tension_max"].max(), "effective_tension"),
         "min_effective_tension_kN": _out(tot["effective_tension_min"].min(), "effective_tension"),
+        "max_bending_moment_kNm": _out(tot["bending_moment_max"].max(), "bending_moment"),
         "linearisation_iterations": int(m.iterations),
         "linearisation_residual": float(m.residual),
     }
+    if von_mises is not None and von_mises.size:
+        out["max_von_mises_stress_MPa"] = _out(float(np.max(von_mises)), "von_mises_stress")
+        out["max_von_mises_stress_arc_length_m"] = float(nodes[int(np.argmax(von_mises))])
     if not env.regular:
         i_std = int(np.argmax(dyn["bending_stress"]))
         out.update(
@@ -372,25 +398,15 @@ def present(
         for name, reason in result.skipped.items()
     ]
     if not result.methods:
-        name, reason = next(iter(result.skipped.items()))
-        summary = {"method": name, "skipped": reason, "wave_components": int(p.omega.size)}
-        summary.update({k: {"skipped": r} for k, r in result.skipped.items()})
         return AnalysisOutput(
             name=NAME,
             title=TITLE,
-            summary=summary,
+            summary=summary_of(case, settings, result),
             report=tuple(skipped_blocks),
             warnings=result.warnings,
         )
     first = result.methods[0]
-    summary = {"method": first.method, "wave_components": int(p.omega.size)}
-    summary.update(method_summary(result, first, settings))
-    if len(settings.methods) > 1:
-        for name in settings.methods:
-            if name in result.skipped:
-                summary[name] = {"skipped": result.skipped[name]}
-            else:
-                summary[name] = method_summary(result, result.method(name), settings)
+    summary = summary_of(case, settings, result)
     tables = [_station_table(case, result, first, NAME)]
     for m in result.methods[1:]:
         tables.append(_station_table(case, result, m, f"{NAME}_{m.method}"))

@@ -46,7 +46,8 @@ class Envelope:
         Random: Tz of each response [s] (empty for a regular wave).
     total : dict of str -> ndarray (n,)
         Mean combined with the dynamic extreme: ``displacement_max``, ``angle_max``,
-        ``bending_stress_max``, ``effective_tension_max``, ``effective_tension_min``.
+        ``bending_moment_max``, ``bending_stress_max``, ``effective_tension_max``,
+        ``effective_tension_min``.
     """
 
     regular: bool
@@ -132,10 +133,12 @@ def envelope(
         dynamic["effective_tension"] = np.abs(tension[:, 0])
         dynamic["bending_stress"] = dynamic["bending_moment"] * stress_factor
         extreme = dict(dynamic)
+        moment_max = max_over_cycle(mean.bending_moment, moment[:, 0])
         total = {
             "displacement_max": max_over_cycle(mean.displacement, displacement[:, 0]),
             "angle_max": max_over_cycle(mean.slope, slope[:, 0]),
-            "bending_stress_max": max_over_cycle(mean.bending_moment, moment[:, 0]) * stress_factor,
+            "bending_moment_max": moment_max,
+            "bending_stress_max": moment_max * stress_factor,
         }
     else:
         for key, z in vectors.items():
@@ -158,11 +161,12 @@ def envelope(
         def magnitude(v: np.ndarray) -> np.ndarray:
             return np.hypot(v[:, 0], v[:, 1])
 
+        moment_max = magnitude(mean.bending_moment) + extreme["bending_moment"]
         total = {
             "displacement_max": magnitude(mean.displacement) + extreme["displacement"],
             "angle_max": magnitude(mean.slope) + extreme["angle"],
-            "bending_stress_max": (magnitude(mean.bending_moment) + extreme["bending_moment"])
-            * stress_factor,
+            "bending_moment_max": moment_max,
+            "bending_stress_max": moment_max * stress_factor,
         }
     total["effective_tension_max"] = mean.effective_tension + extreme["effective_tension"]
     total["effective_tension_min"] = mean.effective_tension - extreme["effective_tension"]
@@ -177,29 +181,31 @@ def response_spectra(z: np.ndarray, bin_width: np.ndarray, factor: float = 1.0) 
     return 0.5 * np.abs(proj * factor) ** 2 / bin_width
 
 
-def joint_angle_extremes(
-    relative_slope: np.ndarray,
-    mean_slope: np.ndarray,
-    omega: np.ndarray,
-    regular: bool,
-    duration: float,
-) -> tuple[float, float, float]:
-    """Angle across an end joint: its mean, dynamic (amplitude or sigma) and total maximum [rad].
+def joint_angles(slope: np.ndarray, vessel_slope: np.ndarray, mean, omega, regular: bool, duration):
+    """Mean and largest angle across the end connections (flex joints) [rad].
 
-    ``relative_slope`` (k, 2) is the complex slope of the riser relative to what it is
-    connected to (the vessel's vertical at the top, which turns with pitch and roll; the
-    wellhead at the bottom); ``mean_slope`` (2,) the static slope (vessel and wellhead
-    vertical in the mean). Regular wave: total ``max over the cycle |S + Re(Z e^{i theta})|``;
-    random sea: ``|S| + sigma sqrt(2 ln N)`` (Rayleigh most probable maximum over
-    ``duration``, as :func:`envelope`). Small angles: the slope is the angle.
+    At the top the joint turns by the riser's slope less the vessel's (``vessel_slope``, the
+    slope of the vessel's vertical, (k, 2)); at the bottom the wellhead does not move, so the
+    angle is the riser's slope. The largest value is the mean combined with the dynamic
+    extreme as for the other totals (regular: over the cycle; random: ``|mean| + MPM``).
+
+    Returns
+    -------
+    dict
+        ``top_mean``, ``top_max``, ``bottom_mean``, ``bottom_max`` [rad].
     """
-    z = np.asarray(relative_slope)[None, :, :]
-    mean = np.asarray(mean_slope, dtype=float)[None, :]
-    static = float(np.hypot(mean[0, 0], mean[0, 1]))
-    if regular:
-        dynamic = float(ellipse_amplitude(z[:, 0])[0])
-        total = float(max_over_cycle(mean, z[:, 0])[0])
-        return static, dynamic, total
-    sigma, m0, m2, _ = principal_statistics(z, omega)
-    extreme, _ = most_probable_maximum(sigma, m0, m2, duration)
-    return static, float(sigma[0]), static + float(extreme[0])
+    out = {}
+    for where, z, s0 in (
+        ("top", slope[0] - vessel_slope, mean.slope[0]),
+        ("bottom", slope[-1], mean.slope[-1]),
+    ):
+        mean_angle = float(np.hypot(s0[0], s0[1]))
+        if regular:
+            peak = float(max_over_cycle(s0[None, :], z[None, 0, :])[0])
+        else:
+            sigma, m0, m2, _ = principal_statistics(z[None], omega)
+            extreme, _ = most_probable_maximum(sigma, m0, m2, duration)
+            peak = mean_angle + float(extreme[0])
+        out[f"{where}_mean"] = mean_angle
+        out[f"{where}_max"] = peak
+    return out
