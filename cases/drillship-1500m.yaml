@@ -157,18 +157,19 @@ criteria:
     bare_buoyancy_diameter: 0.6228   # pipe plus auxiliary lines, as the bare joints
   api_rp_2rd: {design_case: operating}
   dnv_st_f201: {safety_class: normal, tensile_strength: 621 MPa}
-# Fatigue of the riser joints' girth welds in the frequency domain: DNV-RP-C203 E curve in
+# Fatigue of the riser joints' girth welds: DNV-RP-C203 E curve in
 # seawater with cathodic protection, SCF 1.2 at the girth welds and DFF 3 for inspectable
 # drilling-riser joints (standards.md 3.5, riser fatigue practice), 20-year design life. The
 # scatter diagram is an assumed, coarse operating-season diagram (Hs [m], Tp [s], probability;
-# waves along the current); each sea state is one frequency-domain solve.
+# waves along the current); each sea state is one frequency-domain solve and one 10-minute
+# time-domain simulation (rainflow counting); the shorter life governs.
 fatigue:
   sn_curve: E
   environment: seawater_cp
   scf: 1.2
   design_fatigue_factor: 3
   design_life: 20
-  method: dirlik
+  method: rainflow   # time domain: rainflow counting; frequency domain: Dirlik stands for it
   scatter_diagram:
     - [1.0, 7.0, 0.30]
     - [2.0, 8.5, 0.35]

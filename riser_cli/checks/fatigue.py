@@ -56,6 +56,11 @@ SECONDS_PER_YEAR = 365.25 * 86400.0
 MPA = 1.0e6
 
 
+#: Time samples x stations of stress history :func:`fatigue_from_histories` turns into stress
+#: around the wall at once (times the points around the wall: about 60 MB of floats).
+HISTORY_BLOCK_VALUES = 1_000_000
+
+
 def circumferential_angles(n_points: int = 8) -> np.ndarray:
     """Angles of the points around the wall [rad], 0 first, equally spaced."""
     if n_points < 1:
@@ -372,20 +377,35 @@ def fatigue_from_histories(
     from riser_cli.checks.sn_curves import sn_curve
 
     curve = sn_curve(settings.sn_curve, settings.environment)
-    thickness = wall_thickness if settings.thickness is None else settings.thickness
-    cells = []
-    for state in sea_states:
-        stress = circumferential_stress(
-            state.wall_tension,
-            state.moment_x,
-            state.moment_y,
+    n_s = np.asarray(sea_states[0].wall_tension).shape[-1] if sea_states else 0
+    area, inertia, diameter, thickness = (
+        np.broadcast_to(np.asarray(v, dtype=float), (n_s,))
+        for v in (
             steel_area,
             second_moment,
             outer_diameter,
-            settings.circumferential_points,
+            wall_thickness if settings.thickness is None else settings.thickness,
         )
-        damage = station_damage(stress, state.duration, curve, settings.scf, thickness)
-        rate = damage.damage_points / damage.duration
+    )
+    cells = []
+    for state in sea_states:
+        rate = np.empty((n_s, settings.circumferential_points))
+        # a block of stations at a time: the stress around the wall of a 3-hour record at
+        # every node would otherwise be (n_t, n_s, n_points) floats at once
+        block = max(1, HISTORY_BLOCK_VALUES // max(1, np.shape(state.wall_tension)[0]))
+        for j0 in range(0, n_s, block):
+            j = slice(j0, min(n_s, j0 + block))
+            stress = circumferential_stress(
+                np.asarray(state.wall_tension)[:, j],
+                np.asarray(state.moment_x)[:, j],
+                np.asarray(state.moment_y)[:, j],
+                area[j],
+                inertia[j],
+                diameter[j],
+                settings.circumferential_points,
+            )
+            damage = station_damage(stress, state.duration, curve, settings.scf, thickness[j])
+            rate[j] = damage.damage_points / damage.duration
         cells.append(SeaStateDamage(state.hs, state.tp, state.probability, rate))
     return long_term_damage(cells, settings.design_fatigue_factor, settings.design_life)
 
@@ -529,7 +549,9 @@ def spectral_damage_rates(
     m0, m2, m4 = moments[0], moments[2], moments[4]
     with np.errstate(divide="ignore", invalid="ignore"):
         tz = np.where(m2 > 0.0, np.sqrt(m0 / np.where(m2 > 0.0, m2, 1.0)), np.inf)
-        irregularity = np.where(m0 * m4 > 0.0, m2 / np.sqrt(np.where(m0 * m4 > 0, m0 * m4, 1.0)), 1.0)
+        irregularity = np.where(
+            m0 * m4 > 0.0, m2 / np.sqrt(np.where(m0 * m4 > 0, m0 * m4, 1.0)), 1.0
+        )
     return SpectralRates(rates, np.sqrt(m0), tz, irregularity)
 
 

@@ -1,6 +1,6 @@
-"""Fatigue of a run: the spectral fatigue of the frequency domain and the fatigue section.
+"""Fatigue of a run: spectral (frequency domain), rainflow (time domain), the fatigue section.
 
-Two parts:
+Three parts:
 
 - :func:`frequency_domain_fatigue`: one frequency-domain solve per sea state of the case's
   ``fatigue:`` scatter diagram (the solver of the analysis, the same mesh, settings and static
@@ -8,37 +8,36 @@ Two parts:
   stress spectra at points around the wall and into narrow-band and Dirlik damage rates
   (:func:`riser_cli.checks.fatigue.fatigue_from_spectra`), summed over the diagram. The
   frequency-domain adapter puts the result in ``AnalysisOutput.fatigue``.
+- :func:`time_domain_fatigue`: one time-domain simulation per sea state, the stress histories
+  at every node rainflow-counted around the wall
+  (:func:`riser_cli.checks.fatigue.fatigue_from_histories`); the time-domain adapter puts the
+  result in ``AnalysisOutput.fatigue``, and the section compares it with the frequency
+  domain's.
 - :func:`present_fatigue_section`: gathers the :class:`~riser_cli.model.checks.FatigueAssessment`
   of every analysis of the run, names the governing one (shortest life of its headline
   method) and lays out ``fatigue.csv`` (damage per year, life and utilisation per station and
   method), ``fatigue_sea_states.csv``, the plots, the report section and ``checks.fatigue`` of
   summary.json (``max_utilisation``, ``governing_arc_length_m``, ``governing_analysis``,
   ``pass``, ``min_fatigue_life_yr``...).
-
-Time-domain hook (issue 6): in the time-domain adapter, when ``case.fatigue`` is set, simulate
-each sea state of :func:`fatigue_sea_states` (cell waves from :func:`cell_waves`), pass the
-per-station wall tension and the bending moments of the two planes of the statistics window to
-:func:`riser_cli.checks.fatigue.fatigue_from_histories` (one
-:class:`~riser_cli.checks.fatigue.SeaStateHistories` per cell; M_x = M^y and M_y = -M^x of the
-planes, see :func:`riser_cli.checks.fatigue.circumferential_stress_amplitudes`), wrap the
-:class:`~riser_cli.checks.fatigue.FatigueLife` with :func:`assessment_from_lives` (method
-``rainflow``) and return it in ``AnalysisOutput(fatigue=(assessment,))``. Nothing here changes:
-the section then compares it with the frequency domain and names the governing analysis.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.checks.envelope import governing_elements
 from riser_cli.checks.fatigue import (
+    HISTORY_BLOCK_VALUES,
     SECONDS_PER_YEAR,
     FatigueLife,
+    SeaStateHistories,
     SeaStateSpectra,
+    circumferential_stress,
+    fatigue_from_histories,
     fatigue_from_spectra,
 )
 from riser_cli.model.case import Case
@@ -61,6 +60,8 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
+from riser_cli.solvers.frequency_domain import FrequencyDomainError, solve_frequency_domain
+from riser_cli.solvers.time_domain import TimeDomainResult, solve_time_domain
 
 NAME = "fatigue"
 TITLE = "Fatigue"
@@ -204,8 +205,6 @@ def frequency_domain_fatigue(case: Case, settings, result):
         method ran).
     warnings : tuple of Diagnostic
     """
-    from riser_cli.solvers.frequency_domain import FrequencyDomainError, solve_frequency_domain
-
     fatigue = case.fatigue
     waves = case.environment.waves
     if not result.methods:
@@ -320,6 +319,258 @@ def frequency_domain_fatigue(case: Case, settings, result):
         tuple(notes),
     )
     return assessment, tuple(warnings)
+
+
+#: Samples per peak period of the stress histories a fatigue simulation records by default: a
+#: sine sampled 40 times a cycle keeps its range within 0.3 % (cos(pi / 40)), its damage
+#: within 1 % for S-N slopes up to 5.
+FATIGUE_SAMPLES_PER_PERIOD = 40
+
+
+def _fatigue_settings(settings, period: float):
+    """The time-domain settings of a fatigue simulation: stress histories at every node
+    (``history_every_station``), sampled ``history_interval`` or Tp / 40 (at most 0.1 s), no
+    convergence study."""
+    interval = settings.history_interval
+    if interval is None and math.isfinite(period) and period > 0.0:
+        interval = min(0.1, period / FATIGUE_SAMPLES_PER_PERIOD)
+    return replace(
+        settings,
+        history_every_station=True,
+        history_stations=(),
+        history_interval=interval,
+        convergence_study=False,
+    )
+
+
+def _case_period(case: Case) -> float:
+    """Peak (or wave / motion) period of the case's own loading [s]; nan without one."""
+    waves = case.environment.waves
+    if waves is not None and math.isfinite(waves.period):
+        return float(waves.period)
+    period = getattr(case.vessel.motion, "period", None)
+    return float(period) if period else math.nan
+
+
+def _history_statistics(states, area, inertia, d_o, n_points):
+    """Per cell, the largest standard deviation of the stress around the wall at each station
+    and its zero-up-crossing period (counted about the mean) [Pa], [s]."""
+    out = []
+    for state in states:
+        n_t, n_s = np.shape(state.wall_tension)
+        std = np.zeros(n_s)
+        period = np.full(n_s, np.nan)
+        block = max(1, HISTORY_BLOCK_VALUES // max(1, n_t))
+        for j0 in range(0, n_s, block):
+            j = slice(j0, min(n_s, j0 + block))
+            stress = circumferential_stress(
+                state.wall_tension[:, j],
+                state.moment_x[:, j],
+                state.moment_y[:, j],
+                area[j],
+                inertia[j],
+                d_o[j],
+                n_points,
+            )
+            deviation = stress - stress.mean(axis=0)
+            sigma = deviation.std(axis=0)
+            worst = np.argmax(sigma, axis=1)
+            rows = np.arange(worst.size)
+            std[j] = sigma[rows, worst]
+            x = deviation[:, rows, worst]
+            crossings = np.count_nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0), axis=0)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                period[j] = np.where(crossings > 0, state.duration / crossings, np.nan)
+        out.append((std, period))
+    return out
+
+
+def time_domain_fatigue(case: Case, settings, result, progress=None):
+    """Rainflow fatigue of the time-domain analysis over the case's sea states.
+
+    One simulation per sea state of :func:`fatigue_sea_states` (the analysis's settings, with
+    the stress histories recorded at every node, see :func:`_fatigue_settings`); the case's own
+    run stands for a cell equal to its sea state when it recorded every node. Per cell, the
+    statistics window's wall tension and the moments of the two planes become the axial stress
+    at ``fatigue.circumferential_points`` around the wall, rainflow-counted (ASTM E1049) and
+    summed with Miner's rule on the S-N curve (DNV-RP-C203), then weighted by the cells'
+    probabilities (:func:`riser_cli.checks.fatigue.fatigue_from_histories`). Without a scatter
+    diagram the case's own loading (waves, vessel motion, vortex lift) is one state of
+    probability 1, so a regular wave or a harmonic vessel motion also gives a fatigue life.
+
+    Parameters
+    ----------
+    case : Case
+        With ``case.fatigue`` set.
+    settings : TimeDomainSettings
+    result : TimeDomainResult
+        The analysis of the case's own loading.
+    progress : callable or None
+        ``progress(t, t_end)`` of each simulation.
+
+    Returns
+    -------
+    assessment : FatigueAssessment or None
+    warnings : tuple of Diagnostic
+        Of the fatigue simulations (their sea state named), not already in ``result``.
+    """
+    fatigue = case.fatigue
+    waves = case.environment.waves
+    seen = {(w.code, w.message) for w in result.warnings}
+    warnings: list[Diagnostic] = []
+    if fatigue.scatter_diagram:
+        cells = fatigue.scatter_diagram
+        cell_cases = [
+            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
+            for c in cells
+        ]
+        periods = [c.tp for c in cells]
+    else:
+        hs = waves.height if waves is not None else 0.0
+        period = _case_period(case)
+        cells = (SeaState(hs, period, 1.0, waves.heading if waves is not None else None),)
+        cell_cases = [case]
+        periods = [period]
+    states, headings = [], []
+    for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
+        own = cell_case.environment.waves == waves
+        if own and settings.history_every_station:
+            solved = result
+        else:
+            solved = solve_time_domain(
+                cell_case, _fatigue_settings(settings, period), progress=progress
+            )
+            for w in solved.warnings:
+                if (w.code, w.message) not in seen:
+                    seen.add((w.code, w.message))
+                    label = (
+                        f"fatigue sea state {index + 1}"
+                        if fatigue.scatter_diagram
+                        else "fatigue run"
+                    )
+                    warnings.append(replace(w, message=f"{label}: {w.message}"))
+        histories = stress_histories(solved)
+        states.append(histories.sea_state(cell.hs, cell.tp, cell.probability))
+        cell_waves_ = cell_case.environment.waves
+        headings.append(float(cell_waves_.heading) if cell_waves_ is not None else 0.0)
+    line = result.line
+    area, inertia, d_o, wall = _section_arrays(line)
+    life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall)
+    statistics = _history_statistics(states, area, inertia, d_o, fatigue.circumferential_points)
+    sea_states = tuple(
+        FatigueSeaState(
+            hs=cell.hs,
+            tp=cell.tp,
+            probability=cell.probability,
+            heading=heading,
+            stress_std=std,
+            zero_crossing_period=tz,
+        )
+        for cell, heading, (std, tz) in zip(cells, headings, statistics, strict=True)
+    )
+    window = states[0].duration
+    notes = [
+        "One time-domain simulation per sea state (the analysis's scheme, time step, mesh, "
+        "duration and ramp), the stress histories of the statistics window at every node: "
+        f"{window:.0f} s per sea state"
+        + (" (the case's own run)." if len(cells) == 1 and settings.history_every_station else "."),
+        "Stress at each point around the wall: wall tension / A_s plus the bending stress of the "
+        "two planes' moments, (M^x cos theta + M^y sin theta) D_o / (2 I), with the section that "
+        "carries the larger bending stress at a change of section; rainflow counting (ASTM "
+        "E1049) of each point's history, Miner's sum on the S-N curve.",
+    ]
+    if fatigue.scatter_diagram:
+        notes.append(
+            "Scatter-diagram sea states: each cell's Hs, Tp (and heading) with the case's "
+            "spectrum type, components, seed and discretisation; current, offset and vessel "
+            "motion as in the case. A short window under-counts the rare large cycles: compare "
+            "the damage of two durations (or seeds) before relying on it."
+        )
+    else:
+        notes.append("No scatter diagram: the case's own loading with probability 1.")
+    assessment = assessment_from_lives(
+        "time_domain",
+        line.mesh.nodes,
+        line.elevation,
+        {"rainflow": life},
+        fatigue,
+        sea_states,
+        tuple(notes),
+    )
+    return assessment, tuple(warnings)
+
+
+@dataclass(frozen=True)
+class StressHistories:
+    """Stress resultants of a time-domain run at its history stations, for fatigue.
+
+    :func:`time_domain_fatigue` runs one simulation per scatter-diagram cell, then
+    ``stress_histories(result).sea_state(hs, tp, probability)`` gives its
+    :class:`~riser_cli.checks.fatigue.SeaStateHistories` for
+    :func:`riser_cli.checks.fatigue.fatigue_from_histories`. Over the statistics window only (the ramp left out), every
+    ``history_interval`` (default every step, at most 0.1 s apart), at the history stations
+    (the top, ``history_stations``, the bottom; every node with ``history_every_station:
+    true``).
+
+    Attributes
+    ----------
+    arc_length : ndarray (n_s,)
+        Stations [m].
+    times : ndarray (n_t,)
+        [s].
+    wall_tension : ndarray (n_t, n_s)
+        True wall tension [N] (static plus the heave-driven change).
+    moment_x, moment_y : ndarray (n_t, n_s)
+        Bending moments about the x and y axes [N*m], as ``fatigue.circumferential_stress``
+        takes them: about x = the moment of the deflection in y (EI v_y''), about y = minus
+        that of the deflection in x (-EI v_x''), so that the stress at the angle theta from x
+        is ``T / A + (EI v_x'' cos(theta) + EI v_y'' sin(theta)) r_o / I``.
+    duration : float
+        Time the window covers [s] (samples times the interval).
+    steel_area, second_moment, outer_diameter, wall_thickness : ndarray (n_s,)
+        Section of each station [m^2], [m^4], [m], [m] (the element below the node).
+    """
+
+    arc_length: np.ndarray
+    times: np.ndarray
+    wall_tension: np.ndarray
+    moment_x: np.ndarray
+    moment_y: np.ndarray
+    duration: float
+    steel_area: np.ndarray
+    second_moment: np.ndarray
+    outer_diameter: np.ndarray
+    wall_thickness: np.ndarray
+
+    def sea_state(self, hs: float, tp: float, probability: float) -> SeaStateHistories:
+        """The histories as one scatter-diagram cell (Hs [m], Tp [s], probability [-])."""
+        return SeaStateHistories(
+            hs, tp, probability, self.wall_tension, self.moment_x, self.moment_y, self.duration
+        )
+
+
+def stress_histories(result: TimeDomainResult) -> StressHistories:
+    """The per-station stress resultants of ``result`` for fatigue (see :class:`StressHistories`)."""
+    nodes = result.history_nodes
+    times = result.history_times
+    window = times >= result.statistics_start - 1e-9
+    t = times[window]
+    interval = float(np.median(np.diff(times))) if times.size > 1 else result.time_step
+    line = result.line
+    element = np.minimum(nodes, line.mesh.n_elements - 1)
+    h = result.histories
+    return StressHistories(
+        arc_length=line.mesh.nodes[nodes],
+        times=t,
+        wall_tension=h["wall_tension"][window],
+        moment_x=h["bending_moment_y"][window],
+        moment_y=-h["bending_moment_x"][window],
+        duration=float(t.size * interval),
+        steel_area=line.steel_area[element],
+        second_moment=line.second_moment[element],
+        outer_diameter=line.outer_diameter[element],
+        wall_thickness=0.5 * (line.outer_diameter[element] - line.inner_diameter[element]),
+    )
 
 
 # --- the section of the run ----------------------------------------------------------------

@@ -133,12 +133,16 @@ def test_fail_on_check_exit_codes(tmp_path):
     low = tmp_path / "drillship-low.yaml"
     low.write_text(DRILLSHIP.read_text().replace("top_tension: 7000 kN", "top_tension: 6705 kN"))
     failing = runner.invoke(
-        app, ["run", str(low), "--out", str(tmp_path / "d"), "--no-plots", "--fail-on-check"]
+        app,
+        ["run", str(low), "--out", str(tmp_path / "d"), "--no-plots", "--fail-on-check",
+         "--only", "static"],  # the minimum top tension is checked on any envelope
     )
     assert failing.exit_code == 1, failing.output
     assert "check FAIL api_rp_16q" in failing.stdout
     assert (tmp_path / "d" / "summary.json").exists()
-    plain = runner.invoke(app, ["run", str(low), "--out", str(tmp_path / "d2"), "--no-plots"])
+    plain = runner.invoke(
+        app, ["run", str(low), "--out", str(tmp_path / "d2"), "--no-plots", "--only", "static"]
+    )
     assert plain.exit_code == 0
     passing = runner.invoke(
         app, ["run", str(MINING), "--out", str(tmp_path / "m"), "--no-plots", "--fail-on-check"]

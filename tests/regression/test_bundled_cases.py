@@ -188,18 +188,23 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9(stem):
 
 def test_drillship_fatigue_settings_by_hand():
     """The drill ship's fatigue: the case's DFF 3 and 20-year design life, required life
-    3 x 20 = 60 years, five sea states, Dirlik as asked (fatigue.method); the shortest life
-    and its utilisation agree: utilisation = 60 years / life."""
+    3 x 20 = 60 years, five sea states, rainflow as asked (fatigue.method; the frequency
+    domain's Dirlik stands for it); the shortest life and its utilisation agree: utilisation
+    = 60 years / life, and it is the shorter of the two analyses' lives."""
     entry = load_baseline(CASES / "expected" / "drillship-1500m" / "summary.json")["checks"][
         "fatigue"
     ]
     assert entry["design_fatigue_factor"] == 3.0 and entry["design_life_yr"] == 20.0
     assert entry["required_life_yr"] == 60.0 and entry["sea_states"] == 5
-    assert entry["method"] == "dirlik" and entry["governing_analysis"] == "frequency_domain"
+    assert entry["method"] == "rainflow" and entry["governing_analysis"] == "time_domain"
     assert entry["max_utilisation"] == pytest.approx(60.0 / entry["min_fatigue_life_yr"], rel=1e-9)
-    assert entry["dirlik"]["min_fatigue_life_yr"] == entry["min_fatigue_life_yr"]
+    fd, td = entry["frequency_domain"], entry["time_domain"]
+    assert td["rainflow"]["min_fatigue_life_yr"] == entry["min_fatigue_life_yr"]
+    assert entry["min_fatigue_life_yr"] < fd["dirlik"]["min_fatigue_life_yr"]
+    # both at the same station, the termination pup below the outer barrel
+    assert td["rainflow"]["min_fatigue_life_arc_length_m"] == fd["dirlik"]["min_fatigue_life_arc_length_m"]
     # narrow band bounds Dirlik from above on damage (below on life)
-    assert entry["narrow_band"]["min_fatigue_life_yr"] < entry["dirlik"]["min_fatigue_life_yr"]
+    assert fd["narrow_band"]["min_fatigue_life_yr"] < fd["dirlik"]["min_fatigue_life_yr"]
 
 
 def test_static_tensions_are_those_of_the_properties_analysis():

@@ -95,7 +95,15 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
         assert "## Fatigue" in report
         assert (out / "fatigue.csv").exists() and (out / "fatigue_life.png").exists()
         entry = summary["checks"]["fatigue"]
-        assert entry["governing_analysis"] == "frequency_domain"
+        fatigue_analyses = {"frequency_domain", "time_domain"} & set(analyses)
+        assert entry["governing_analysis"] in fatigue_analyses
+        if len(fatigue_analyses) == 2:  # each analysis's own tables, the shorter life governs
+            assert (out / "fatigue_time_domain.csv").exists()
+            # each analysis's headline method: the case's, or Dirlik standing for rainflow
+            headline = {a: entry["method"] if entry["method"] in entry[a] else "dirlik"
+                        for a in fatigue_analyses}
+            lives = {a: entry[a][headline[a]]["min_fatigue_life_yr"] for a in fatigue_analyses}
+            assert entry["governing_analysis"] == min(lives, key=lives.get)
         assert f"{entry['min_fatigue_life_yr']:.4g} years" in report
     if raw["riser"]["top"].get("connection") == "flex_joint" and "api_rp_16q" in (
         raw.get("criteria") or {}

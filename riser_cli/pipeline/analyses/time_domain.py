@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import replace
 
 import numpy as np
 
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.checks.envelope import response_envelope
-from riser_cli.checks.fatigue import SeaStateHistories
 from riser_cli.model.analyses import TimeDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
@@ -24,6 +23,7 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
+from riser_cli.pipeline.fatigue import stress_histories, time_domain_fatigue  # noqa: F401
 from riser_cli.solvers.time_domain import (
     ENVELOPE_QUANTITIES,
     HISTORY_QUANTITIES,
@@ -55,10 +55,15 @@ _SPATIAL_TEXT = {
 def run(
     case: Case, settings: TimeDomainSettings, progress: Callable[[float, float], None] | None = None
 ) -> AnalysisOutput:
-    """Run the analysis (and its convergence study when asked) and lay out its outputs."""
+    """Run the analysis (its convergence study when asked, and with ``fatigue:`` one simulation
+    per sea state, :func:`riser_cli.pipeline.fatigue.time_domain_fatigue`) and lay out its
+    outputs."""
     try:
         result = solve_time_domain(case, settings, progress=progress)
         study = convergence_study(case, settings, result, progress=progress) if settings.convergence_study else None
+        fatigue, fatigue_warnings = None, ()
+        if case.fatigue is not None:
+            fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
     except HistoryTooLargeError as exc:
         raise CaseError(
             [
@@ -87,7 +92,12 @@ def run(
                 [Problem(str(exc), path=("vessel", "motion", "period"), hint="give vessel.motion.period [s]")]
             ) from None
         raise
-    return present(case, settings, result, study)
+    output = present(case, settings, result, study)
+    return replace(
+        output,
+        fatigue=() if fatigue is None else (fatigue,),
+        warnings=output.warnings + tuple(fatigue_warnings),
+    )
 
 
 def _station_labels(n: int) -> tuple[str, ...]:
@@ -496,76 +506,4 @@ def design_envelope(case: Case, result: TimeDomainResult):
         top_angle_max=top_max,
         bottom_angle_mean=result.mean_end_angles[1],
         bottom_angle_max=float(angle.maximum[-1]),
-    )
-
-
-@dataclass(frozen=True)
-class StressHistories:
-    """Stress resultants of a time-domain run at its history stations, for fatigue.
-
-    The hook for ``riser_cli.checks.fatigue.fatigue_from_histories``: one run per
-    scatter-diagram cell, then ``stress_histories(result).sea_state(hs, tp, probability)``
-    gives its :class:`~riser_cli.checks.fatigue.SeaStateHistories`, and the section arrays
-    below its remaining arguments. Over the statistics window only (the ramp left out), every
-    ``history_interval`` (default every step, at most 0.1 s apart), at the history stations
-    (the top, ``history_stations``, the bottom; every node with ``history_every_station:
-    true``).
-
-    Attributes
-    ----------
-    arc_length : ndarray (n_s,)
-        Stations [m].
-    times : ndarray (n_t,)
-        [s].
-    wall_tension : ndarray (n_t, n_s)
-        True wall tension [N] (static plus the heave-driven change).
-    moment_x, moment_y : ndarray (n_t, n_s)
-        Bending moments about the x and y axes [N*m], as ``fatigue.circumferential_stress``
-        takes them: about x = the moment of the deflection in y (EI v_y''), about y = minus
-        that of the deflection in x (-EI v_x''), so that the stress at the angle theta from x
-        is ``T / A + (EI v_x'' cos(theta) + EI v_y'' sin(theta)) r_o / I``.
-    duration : float
-        Time the window covers [s] (samples times the interval).
-    steel_area, second_moment, outer_diameter, wall_thickness : ndarray (n_s,)
-        Section of each station [m^2], [m^4], [m], [m] (the element below the node).
-    """
-
-    arc_length: np.ndarray
-    times: np.ndarray
-    wall_tension: np.ndarray
-    moment_x: np.ndarray
-    moment_y: np.ndarray
-    duration: float
-    steel_area: np.ndarray
-    second_moment: np.ndarray
-    outer_diameter: np.ndarray
-    wall_thickness: np.ndarray
-
-    def sea_state(self, hs: float, tp: float, probability: float) -> SeaStateHistories:
-        """The histories as one scatter-diagram cell (Hs [m], Tp [s], probability [-])."""
-        return SeaStateHistories(hs, tp, probability, self.wall_tension, self.moment_x,
-                                 self.moment_y, self.duration)
-
-
-def stress_histories(result: TimeDomainResult) -> StressHistories:
-    """The per-station stress resultants of ``result`` for fatigue (see :class:`StressHistories`)."""
-    nodes = result.history_nodes
-    times = result.history_times
-    window = times >= result.statistics_start - 1e-9
-    t = times[window]
-    interval = float(np.median(np.diff(times))) if times.size > 1 else result.time_step
-    line = result.line
-    element = np.minimum(nodes, line.mesh.n_elements - 1)
-    h = result.histories
-    return StressHistories(
-        arc_length=line.mesh.nodes[nodes],
-        times=t,
-        wall_tension=h["wall_tension"][window],
-        moment_x=h["bending_moment_y"][window],
-        moment_y=-h["bending_moment_x"][window],
-        duration=float(t.size * interval),
-        steel_area=line.steel_area[element],
-        second_moment=line.second_moment[element],
-        outer_diameter=line.outer_diameter[element],
-        wall_thickness=0.5 * (line.outer_diameter[element] - line.inner_diameter[element]),
     )

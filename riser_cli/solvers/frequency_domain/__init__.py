@@ -7,9 +7,10 @@
 (:mod:`.response`). The mean state (:mod:`.mean_state`) is the static analysis's ``fe``
 answer on the same mesh unless a ``mean_state`` is passed.
 
-Comparison with the time-domain solver (issue 6): ``tests/consistency/test_frequency_domain.py``
-holds a skipped test, ``test_fe_matches_time_domain_steady_state``, to fill in once
-``riser_cli.solvers.time_domain`` exists (target: max bending stress amplitude within 10 %).
+Against the time-domain solver: ``tests/consistency/test_time_domain_vs_frequency_domain.py``
+(harmonic motion with and without drag, random seas) and
+``tests/consistency/test_frequency_domain.py::test_fe_matches_time_domain_steady_state``
+(the bundled regular case: maximum bending stress amplitude within 10 %, measured 2.3 %).
 """
 
 from __future__ import annotations
