@@ -131,22 +131,31 @@ def _kill_when(out, rows_at_least, process, sig=signal.SIGKILL, only_main=False,
 
 
 @pytest.mark.parametrize(
-    "workers, sig",
-    [(1, signal.SIGKILL), (2, signal.SIGKILL), (2, signal.SIGINT)],
-    ids=["in-process-SIGKILL", "pool-SIGKILL", "pool-Ctrl-C"],
+    "workers, sig, kind",
+    [
+        (1, signal.SIGKILL, "matrix"),
+        (2, signal.SIGKILL, "matrix"),
+        (2, signal.SIGINT, "matrix"),
+        (2, signal.SIGKILL, "monte_carlo"),
+    ],
+    ids=["in-process-SIGKILL", "pool-SIGKILL", "pool-Ctrl-C", "monte-carlo-pool-SIGKILL"],
 )
-def test_killed_batch_resumes_with_nothing_lost_and_nothing_repeated(tmp_path, workers, sig):
+def test_killed_batch_resumes_with_nothing_lost_and_nothing_repeated(tmp_path, workers, sig, kind):
     """`riser batch` is SIGKILLed (its pool workers then exit by themselves) or gets Ctrl-C
     (SIGINT to the group: exit 130) once some rows are committed; the same command then
     completes it. Rows committed before the stop are kept untouched (same session 1, start time
     and worker), every other variant runs exactly once in session 2, and the results equal an
-    uninterrupted run."""
-    case = matrix_case(
-        matrix={
-            "riser.top_tension": [400e3 + 1e3 * i for i in range(30)],
-            "riser.sections[0].mass_per_length": [200.0 + 5 * i for i in range(20)],
-        }
-    )
+    uninterrupted run: for a seeded Monte Carlo batch (600 LHS samples) the same samples, the
+    same outputs and the same statistics."""
+    if kind == "monte_carlo":
+        case = monte_carlo_case(**dict(MC, samples=600))
+    else:
+        case = matrix_case(
+            matrix={
+                "riser.top_tension": [400e3 + 1e3 * i for i in range(30)],
+                "riser.sections[0].mass_per_length": [200.0 + 5 * i for i in range(20)],
+            }
+        )
     path = _write(tmp_path, case)
     out = tmp_path / "out"
     command = [
@@ -197,6 +206,9 @@ def test_killed_batch_resumes_with_nothing_lost_and_nothing_repeated(tmp_path, w
     reference = tmp_path / "reference"
     _run(path, reference, workers=1)
     assert _results(out)[0] == _results(reference)[0]
+    if kind == "monte_carlo":
+        assert _results(out)[1] == _results(reference)[1]  # the statistics too
+        return
     for row in after.values():
         t, m = row.inputs["riser.top_tension"], row.inputs["riser.sections[0].mass_per_length"]
         assert row.outputs["analyses.properties.bottom_effective_tension_kN"] == pytest.approx(

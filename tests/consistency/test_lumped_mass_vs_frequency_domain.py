@@ -8,8 +8,8 @@ iterated) gives complex amplitudes per node; the lumped-mass solver integrates t
 equations (Morison drag on the relative velocity, 3-D geometry) for 150 s and the first
 harmonic at the forcing frequency is fitted to the last six periods of every node's in-line
 position and in-plane bending moment. Issue 8 asks for the dynamic results within 10 % of the
-beam-column solvers; the time-domain beam-column solver is merged separately, so the
-comparison is with the frequency domain. The two models differ in the drag (linearised vs
+beam-column solvers; here the comparison is with the frequency domain (the maxima against the
+beam-column time domain: tests/regression/test_bundled_cases.py). The two models differ in the drag (linearised vs
 nonlinear: the nonlinear drag with current also makes higher harmonics and a mean drift that
 the first harmonic leaves out, and which raise the lumped-mass maximum stress above the
 frequency-domain total) and in the discretisation (lumped chain vs Hermite beam).

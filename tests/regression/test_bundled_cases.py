@@ -482,3 +482,27 @@ def test_mining_time_domain_hand_calculation():
     _time_domain_defaults(td, 320.0, 10.0)
     assert td["max_effective_tension_kN"] == pytest.approx(props["top_effective_tension_kN"], rel=1e-9)
     assert td["min_effective_tension_kN"] == pytest.approx(props["bottom_effective_tension_kN"], rel=1e-9)
+
+
+def test_api2j_lumped_mass_and_time_domain_agree_within_10_percent():
+    """Issue 8: the 3-D lumped-mass model against the beam-column time domain on the bundled
+    API 2J case (regular 20 ft wave, 2 ft surge, current, 15 ft offset). Both integrate the
+    nonlinear drag of the relative velocity in time, so unlike the linearised frequency domain
+    both carry its higher harmonics and the maxima are comparable: within 10 % (issue 8's
+    tolerance; the models differ in bending (segments with rotational springs against Hermite
+    elements), in axial stiffness (elastic against inextensible) and in the top's flex joint).
+    Measured: bending stress 25.55 / 24.94 MPa (2.4 %), bottom angle 3.557 / 3.566 deg
+    (0.3 %), top angle 1.679 / 1.545 deg (8.6 %), von Mises 54.8 / 58.5 MPa (6.4 %), minimum
+    tension 412.6 / 418.6 kN (1.4 %). The values are the baseline's, which `riser check`
+    recomputes in CI (test_matches_baseline)."""
+    analyses = _baseline("api2j-500-20-1")
+    lm, td = analyses["lumped_mass"], analyses["time_domain"]
+    for key in (
+        "max_bending_stress_MPa",
+        "max_bottom_angle_deg",
+        "max_top_angle_deg",
+        "max_von_mises_stress_MPa",
+        "min_effective_tension_kN",
+        "max_effective_tension_kN",
+    ):
+        assert lm[key] == pytest.approx(td[key], rel=0.10), key

@@ -179,3 +179,39 @@ def test_sobol_indices_of_a_linear_response(tmp_path):
     assert top["sobol_total"]["m1"] == pytest.approx(0.0, abs=1e-9)
     # ordinary statistics use the 2N independent rows of A and B only
     assert bottom["samples"] == 512
+
+
+def test_time_domain_per_sample(tmp_path):
+    """`analysis: time_domain`: each sample is a full time-domain run. The base riser (drag
+    off, no current, no waves) under a harmonic surge of sampled amplitude is linear, so every
+    sample's maximum bending stress over the amplitude is the same (1e-6: the ramp and the
+    statistics window scale with the motion, nothing else changes) and the rank correlation
+    with the amplitude is exactly 1."""
+    case = monte_carlo_case(
+        analysis="time_domain",
+        samples=4,
+        seed=3,
+        sampler="lhs",
+        variables={
+            "vessel.motion.surge.amplitude": {
+                "distribution": "uniform", "low": 0.5, "high": 2.0, "label": "A"
+            }
+        },
+        responses=[{"key": "max_bending_stress_MPa", "name": "bending_stress"}],
+    )
+    for section in case["riser"]["sections"]:
+        section["drag_coefficient"] = 0.0
+    case["vessel"] = {"motion": {"type": "harmonic", "period": 8.0, "surge": {"amplitude": 1.0}}}
+    case["analyses"]["time_domain"] = {"elements": 20, "duration": 56.0, "time_step": 0.08}
+    path = tmp_path / "case.yaml"
+    path.write_text(yaml.safe_dump(case, sort_keys=False))
+    report = run_batch(path, RunOptions(out=tmp_path / "out", plots=False, workers=1))
+    assert report.ok == 4 and report.failed == 0
+    samples = pd.read_csv(tmp_path / "out" / "monte_carlo_samples.csv", comment="#")
+    amplitude = samples["A"].to_numpy()
+    stress = samples["bending_stress"].to_numpy()
+    assert np.ptp(amplitude) > 0.5 and stress.min() > 0.1  # [MPa]: the surge bends the riser
+    np.testing.assert_allclose(stress / amplitude, stress[0] / amplitude[0], rtol=1e-6)
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    rho = summary["analyses"]["monte_carlo"]["responses"]["bending_stress"]["spearman"]["A"]
+    assert rho == pytest.approx(1.0, abs=1e-12)
