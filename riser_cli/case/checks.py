@@ -140,6 +140,7 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 )
     out += _natural_frequency_problems(doc, marks, filename)
     out += attachment_problems(doc, marks, filename)
+    out += step_problems(doc, marks, filename)
     return out
 
 
@@ -168,6 +169,43 @@ def attachment_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 add(f"{key} {a[key]:.6g} m is beyond the end of the line ({length:.6g} m)", key)
         if spread and a["from"] >= a["to"]:
             add(f"from ({a['from']:.6g} m) must be below to ({a['to']:.6g} m)", "to")
+    return out
+
+
+#: Most time steps a time-domain or lumped-mass run may ask for (a 3-hour storm at 1 ms); the
+#: default step of either is at most 0.1 s, so a duration alone is checked against it.
+MAX_TIME_STEPS = 10_000_000
+#: Default time step [s] of the time-domain and lumped-mass analyses at the most.
+_DEFAULT_STEP_AT_MOST = 0.1
+
+
+def step_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
+    """Time-stepping analyses asking for more than :data:`MAX_TIME_STEPS` steps.
+
+    A typo in a duration or a time step (``1e9`` s, ``1e-6`` s) would otherwise run for days
+    or fill the memory; the schema can bound each number but not their ratio.
+    """
+    out: list[Problem] = []
+    for name in ("time_domain", "lumped_mass"):
+        options = doc.get("analyses", {}).get(name) or {}
+        duration, step = options.get("duration"), options.get("time_step")
+        if duration is None:
+            continue
+        steps = duration / (step if step else _DEFAULT_STEP_AT_MOST)
+        if steps > MAX_TIME_STEPS:
+            path = ("analyses", name, "duration")
+            out.append(
+                Problem(
+                    f"{duration:.6g} s of simulation at "
+                    + (f"a {step:.6g} s time step" if step else "the default time step (at most 0.1 s)")
+                    + f" is {steps:.3g} steps, more than {MAX_TIME_STEPS:.0e}",
+                    path=path,
+                    line=marks.line(path),
+                    hint="check the units of duration and time_step; a 3-hour storm is 10800 s, a "
+                    "time step 0.01 to 0.1 s",
+                    file=filename,
+                )
+            )
     return out
 
 

@@ -210,3 +210,32 @@ def test_one_bad_case_stops_all(minimal, write_case, tmp_path):
     result = runner.invoke(app, ["run", str(good), str(bad), "--out", str(tmp_path / "r")])
     assert result.exit_code == 2
     assert not (tmp_path / "r").exists()
+
+
+def test_absurd_step_count_refused(minimal, write_case, tmp_path):
+    """A duration / time step ratio beyond 1e7 steps (a typo in a unit) is refused at load time,
+    naming the duration's line, instead of running for days."""
+    minimal["analyses"] = {"time_domain": {"duration": 1e9, "time_step": 0.01}}
+    stderr = _both_commands(write_case(minimal), tmp_path)
+    _assert_line(stderr, "analyses.time_domain.duration", r"1e\+11 steps, more than 1e\+07")
+
+
+def test_internal_errors_exit_3_and_show_a_traceback_only_with_debug(
+    minimal, write_case, monkeypatch
+):
+    """A bug (not a user mistake) exits 3 with one line that asks for --debug; with --debug the
+    traceback is printed."""
+    import riser_cli.cli.validate as validate
+
+    def broken(path):
+        raise RuntimeError("simulated bug")
+
+    monkeypatch.setattr(validate, "load_case", broken)
+    path = write_case(minimal)
+    plain = runner.invoke(app, ["validate", str(path)])
+    assert plain.exit_code == 3
+    assert "internal error: RuntimeError: simulated bug" in plain.stderr
+    assert "--debug" in plain.stderr and "Traceback" not in plain.output
+    debug = runner.invoke(app, ["--debug", "validate", str(path)])
+    assert debug.exit_code == 3
+    assert "Traceback" in debug.stderr and "simulated bug" in debug.stderr

@@ -153,6 +153,7 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9(stem):
     assert entry["allowable_stress_MPa"] == pytest.approx(sigma / 1e6, rel=1e-12)
     assert entry["tension_limit_kN"] == pytest.approx(area * sigma / 1e3, rel=1e-12)
     assert entry["moment_limit_kNm"] == pytest.approx(z * sigma / 1e3, rel=1e-12)
+    assert entry["design_factor"] == 1.0  # operating design case, C_f = 1.0 (API RP 2RD)
     assert abs(entry["tension_limit_kN"] - 7112.0) < 0.5
     assert abs(entry["moment_limit_kNm"] - 368.0) < 1.0
     analyses = baseline["analyses"]
@@ -167,6 +168,7 @@ def test_mining_api_rp_2rd_limits_are_wang_table_9(stem):
         by_hand = (axial + fd["max_bending_moment_kNm"] * 1e3 / z) / sigma
         assert entry["governing_analysis"] == "frequency_domain"
         assert entry["max_utilisation"] == pytest.approx(by_hand, rel=5e-3)
+        assert entry["pass"] is (entry["max_utilisation"] <= 1.0) is True
         return
     assert entry["max_utilisation"] == pytest.approx(top / area / sigma, rel=2e-2)
     if entry["governing_analysis"] == "frequency_domain":
@@ -506,3 +508,12 @@ def test_api2j_lumped_mass_and_time_domain_agree_within_10_percent():
         "max_effective_tension_kN",
     ):
         assert lm[key] == pytest.approx(td[key], rel=0.10), key
+
+
+def test_drillship_api_rp_16q_tensions_by_hand():
+    """The drill ship's API RP 16Q entry: the top tension compared is the case's 7000 kN, and
+    with no vessel heave the frequency domain's maximum tension is that static top tension."""
+    base = load_baseline(CASES / "expected" / "drillship-1500m" / "summary.json")
+    assert base["checks"]["api_rp_16q"]["top_tension_kN"] == pytest.approx(7000.0, rel=1e-12)
+    fd = base["analyses"]["frequency_domain"]
+    assert fd["max_effective_tension_kN"] == pytest.approx(7000.0, rel=1e-9)
