@@ -154,3 +154,26 @@ def test_eq8_itself_differs_from_the_eq_8_column_in_mode_1(depth_run):
     relative = computed / printed - 1
     assert 0.027 < relative[0] < 0.041
     assert np.all(np.abs(relative[1:]) < 0.006)
+
+
+def test_kirk_is_eq_8_exactly_at_every_depth(depth_run):
+    """Kirk's method at T_r = 1 is eq 8 exactly at every depth of Table 2:
+    omega_m^2 = [EI k^4 + k^2 T(d/2)] / mu_t with k = m pi / d and, at T_r = 1, the tension at
+    mid-length half the effective weight w d (hand calculation from the Table 1 pipe in US
+    units, as in test_natural_frequency.py for the case's own tension). Tolerance 1e-10 (the
+    code integrates the sine modes numerically)."""
+    import math
+
+    depth, _, refs = depth_run
+    ft, inch, lb, lbf = 0.3048, 0.0254, 0.45359237, 4.4482216152605
+    g = 9.80665
+    d = depth * ft
+    a_i, a_o = math.pi / 4 * (14.75 * inch) ** 2, math.pi / 4 * (16 * inch) ** 2
+    rho_w, rho_m = 64.0 * lb / ft**3, 89.8 * lb / ft**3
+    mu_t = 172.42 * lb / ft + rho_m * a_i + rho_w * a_o
+    w = g * (172.42 * lb / ft + rho_m * a_i - rho_w * a_o)
+    ei = 30e6 * lbf / inch**2 * math.pi / 64 * ((16 * inch) ** 4 - (14.75 * inch) ** 4)
+    k = np.arange(1, 5) * math.pi / d
+    eq8 = 2 * math.pi / np.sqrt((ei * k**4 + k**2 * w * d / 2) / mu_t)
+    computed = np.asarray(_periods(refs["eq_8"], "kirk"))
+    np.testing.assert_allclose(computed, eq8, rtol=1e-10)
