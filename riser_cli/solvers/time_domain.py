@@ -1119,11 +1119,14 @@ class ConvergenceStudy:
 
 
 def refined_mesh(case: Case, mesh: MeshSettings) -> MeshSettings:
-    """The mesh with every element halved."""
+    """The mesh with every element halved (a graded mesh: its base and refined lengths)."""
+    refinements = tuple(
+        replace(r, element_length=r.element_length / 2.0) for r in mesh.refinements
+    )
     if mesh.element_length is not None:
-        return MeshSettings(element_length=mesh.element_length / 2.0)
+        return replace(mesh, element_length=mesh.element_length / 2.0, refinements=refinements)
     elements = mesh.elements if mesh.elements is not None else DEFAULT_ELEMENTS
-    return MeshSettings(elements=2 * elements)
+    return replace(mesh, elements=2 * elements, refinements=refinements)
 
 
 def convergence_study(
