@@ -131,7 +131,12 @@ analyses:
   frequency_domain: {methods: [fe], element_length: 5.0}
   # the same JONSWAP sea in the time domain: 10 minutes after a 20 s ramp (a 3-hour storm is
   # the default duration of a random sea; shortened here to keep the regression run quick)
-  time_domain: {element_length: 5.0, duration: 620}
+  # the wave zone meshed at 1.25 m (the elements grow back to 5 m below): the beam elements'
+  # nodal moment converges slowly just below MWL (docs/time_domain.md)
+  time_domain:
+    element_length: 5.0
+    refine: [{from: 0, to: 60, element_length: 1.25}]
+    duration: 620
   # operability envelope (watch circle): offsets to 6 % of the water depth both ways along the
   # current, the current profile scaled from 0 to 1.5 times its 0.6 m/s; the API RP 16Q limits
   # of the criteria block below (2 deg mean, 4 deg maximum flex-joint angles, 0.40 yield)
