@@ -527,13 +527,16 @@ def evaluate(
             fz = np.where(pulls, 0.0, fz)
             seabed_force = fz
             force[:, 2] += fz
+            dn = None
             if want:
                 partial = (ramp < 1.0) & contact
                 dk = k_line * ramp - line.seabed_damping * ell * v[:, 2] * partial / depth
                 x_diag[:, 2, 2] -= np.where(pulls, 0.0, dk)
                 v_diag[:, 2, 2] -= np.where(pulls, 0.0, cz)
+                # dN/dz and dN/dv_z, through which the friction depends on the vertical motion
+                dn = (-np.where(pulls, 0.0, dk), -np.where(pulls, 0.0, cz))
             if friction and (line.axial_friction > 0.0 or line.lateral_friction > 0.0):
-                _friction(line, force, v_diag, t, v, fz * contact, want)
+                _friction(line, force, x_diag, v_diag, t, v, fz * contact, dn)
 
     # --- tethers
     tether_tension = np.zeros(line.tether_node.size)
@@ -627,19 +630,87 @@ def _assemble(reach, n, opp, same, avg, diag, bend, bend_sign):
     return out
 
 
-def _friction(line, force, v_diag, t, v, normal, jacobian):
-    """Regularised Coulomb friction on nodes in contact (along and across the line).
-
-    ``F = -mu N g(v)`` with ``g(v) = v / sqrt(|v|^2 + v_c^2)`` per direction: Coulomb above the
-    regularisation speed v_c, viscous below it (so the implicit schemes see a smooth law).
-    """
-    n = v.shape[0]
+def _horizontal_tangent(t: np.ndarray, n: int) -> np.ndarray:
+    """Unit horizontal direction of the line at each node (mean of its segments; 0 if vertical)."""
     tn = np.zeros((n, 3))
     tn[:-1] += t
     tn[1:] += t
     tn[:, 2] = 0.0
     norm = np.linalg.norm(tn, axis=1)
-    th = np.where(norm[:, None] > 1e-12, tn / np.maximum(norm, 1e-12)[:, None], 0.0)
+    return np.where(norm[:, None] > 1e-12, tn / np.maximum(norm, 1e-12)[:, None], 0.0)
+
+
+def limit_friction_step(
+    line: LineArrays, x: np.ndarray, v: np.ndarray, dx: np.ndarray, c_v: float
+) -> np.ndarray:
+    """A Newton correction ``dx`` of an implicit step with no sliding velocity jumping across zero.
+
+    Beyond the regularisation speed v_c the friction of :func:`_friction` is nearly constant, so
+    a Newton step from there does not see it and can carry a node's sliding velocity to the far
+    side of zero, from where the next step carries it back: the iteration cycles (with an
+    amplitude of about mu N over the inertia's m c_a / c_v), whatever the time step. Where the
+    velocity after the correction, ``v + c_v dx`` (``c_v = dv/dq`` of the scheme), would change
+    sign along or across the line coming from beyond v_c, that component of the correction is
+    cut to bring it to zero instead: inside the band, where the law is steep and its slope
+    guides the next step (Newton on the sigmoid converges from its inflection point).
+
+    Parameters
+    ----------
+    line : LineArrays
+    x, v : ndarray, shape (n, 3)
+        Positions [m] and velocities [m/s] of the current iterate.
+    dx : ndarray, shape (n, 3)
+        Newton correction of the positions [m].
+    c_v : float
+        Change of the velocities per unit change of the positions [1/s].
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        The correction, limited (a new array; ``dx`` itself when nothing is cut).
+    """
+    if line.seabed_stiffness <= 0.0 or max(line.axial_friction, line.lateral_friction) <= 0.0:
+        return dx
+    contact = x[:, 2] < line.seabed_level
+    if not contact.any():
+        return dx
+    d = x[1:] - x[:-1]
+    th = _horizontal_tangent(d / np.linalg.norm(d, axis=1)[:, None], x.shape[0])
+    vc = line.friction_velocity
+    vh, dvh = v.copy(), c_v * dx
+    vh[:, 2] = dvh[:, 2] = 0.0
+    va = np.einsum("ij,ij->i", vh, th)
+    dva = np.einsum("ij,ij->i", dvh, th)
+    vl = vh - va[:, None] * th
+    dvl = dvh - dva[:, None] * th
+    cut_a = contact & (line.axial_friction > 0.0) & (np.abs(va) > vc) & (va * (va + dva) < 0.0)
+    lat2 = np.einsum("ij,ij->i", vl, vl)
+    cut_l = (
+        contact
+        & (line.lateral_friction > 0.0)
+        & (lat2 > vc * vc)
+        & (np.einsum("ij,ij->i", vl, vl + dvl) < 0.0)
+    )
+    if not (cut_a.any() or cut_l.any()):
+        return dx
+    out = dx.copy()
+    # new sliding velocity component zero: correction -v / c_v in place of the step's own
+    out[cut_a] -= ((dva[cut_a] + va[cut_a]) / c_v)[:, None] * th[cut_a]
+    out[cut_l] -= (dvl[cut_l] + vl[cut_l]) / c_v
+    return out
+
+
+def _friction(line, force, x_diag, v_diag, t, v, normal, dn):
+    """Regularised Coulomb friction on nodes in contact (along and across the line).
+
+    ``F = -mu N g(v)`` with ``g(v) = v / sqrt(|v|^2 + v_c^2)`` per direction: Coulomb above the
+    regularisation speed v_c, viscous below it (so the implicit schemes see a smooth law).
+    With ``dn = (dN/dz, dN/dv_z)`` per node the Jacobian blocks get the derivatives with respect
+    to the horizontal velocity and, through the normal force N, to the vertical position and
+    velocity (so dF/dv is exact, and nodes touching down take fewer Newton iterations); the
+    dependence on the line's direction is left out of dF/dx.
+    """
+    th = _horizontal_tangent(t, v.shape[0])
     vh = v.copy()
     vh[:, 2] = 0.0
     va = np.einsum("ij,ij->i", vh, th)
@@ -650,14 +721,20 @@ def _friction(line, force, v_diag, t, v, normal, jacobian):
     rl = np.sqrt(vl2 + c2)
     fa = line.axial_friction * normal
     fl = line.lateral_friction * normal
-    force -= (fa * va / ra)[:, None] * th + (fl / rl)[:, None] * vl
-    if jacobian:
+    # friction per unit normal force
+    unit = (line.axial_friction * va / ra)[:, None] * th
+    unit += (line.lateral_friction / rl)[:, None] * vl
+    force -= normal[:, None] * unit
+    if dn is not None:
         tth = _outer(th, th)
         plat = _EYE - tth
         plat[:, 2, :] = 0.0
         plat[:, :, 2] = 0.0
         v_diag -= (fa * c2 / ra**3)[:, None, None] * tth
         v_diag -= (fl / rl)[:, None, None] * (plat - _outer(vl, vl) / (rl**2)[:, None, None])
+        dn_dz, dn_dvz = dn
+        x_diag[:, :, 2] -= unit * dn_dz[:, None]
+        v_diag[:, :, 2] -= unit * dn_dvz[:, None]
 
 
 def potential_energy(line: LineArrays, x: np.ndarray) -> float:

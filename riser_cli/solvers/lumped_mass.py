@@ -47,6 +47,7 @@ from riser_cli.numerics.lumped_mass import (
     Houbolt,
     LineArrays,
     evaluate,
+    limit_friction_step,
 )
 from riser_cli.physics.lumped_line import (
     CurrentKinematics,
@@ -976,7 +977,14 @@ def _integrate(
                 if not bm.factor(ev.matrix):
                     raise LumpedMassError(f"singular Newton matrix at t = {t:.3f} s")
                 factored_at = it
-            dx = bm.solve(r)
+            # sea-bed friction: no sliding velocity carried across zero from beyond the
+            # regularisation band, where Newton would cycle (limit_friction_step); a node so
+            # cut lands where the friction's slope is orders of magnitude steeper, so the
+            # next iteration gets a fresh matrix
+            raw = bm.solve(r)
+            dx = limit_friction_step(work, q, v, raw, c_v)
+            if dx is not raw:
+                factored_at = -10
             q_prev, dx_prev, norm_prev = q, dx, norm
             q = q + dx
             if float(np.max(np.abs(dx))) < tol_x:
