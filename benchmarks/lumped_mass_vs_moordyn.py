@@ -18,17 +18,22 @@ amplitude at the motion frequency over the last four periods of 120 s. MoorDyn's
 
 Speed: each code runs at several steps; "converged" means within 0.5 % of the same code's finest
 run (an explicit step beyond MoorDyn's stability limit gives finite but wrong tensions, hence
-the check), and the last line gives the wall and CPU times of the coarsest converged run of
-each (riser's time includes its statics and the quasi-static solves of the DTA).
-The issue asks for a top tension amplitude within 5 % of MoorDyn and riser faster at the same
-accuracy. Run:
+the check), and the last lines give the wall and CPU times of the coarsest converged run of
+each (riser's time includes its statics and the quasi-static solves of the DTA, MoorDyn's its
+initial-condition dynamic relaxation), and the CPU time of the time stepping alone (less
+riser's statics-only run, less MoorDyn's Create and Init). "init CPU" in the table is that
+initial part. With ``--repeat N`` each run is repeated N times and the fastest kept (a shared
+machine's noise only adds time). The issue asks for a top tension amplitude within 5 % of
+MoorDyn and riser faster at the same accuracy. Run:
 
-    python benchmarks/lumped_mass_vs_moordyn.py
+    python benchmarks/lumped_mass_vs_moordyn.py [--repeat 3] [--thresh-ic 1e-3]
 """
 
 from __future__ import annotations
 
+import argparse
 import math
+import os
 import sys
 import tempfile
 import time
@@ -88,6 +93,9 @@ def run_riser(case, settings, time_step: float) -> dict:
         output_interval=SAMPLE,
         history_arc_lengths=(0.0,),
     )
+    cpu0 = time.process_time()
+    solve_lumped_mass(case, replace(s, duration=0.0))
+    init_cpu = time.process_time() - cpu0
     start, cpu = time.perf_counter(), time.process_time()
     result = solve_lumped_mass(case, s)
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
@@ -98,13 +106,18 @@ def run_riser(case, settings, time_step: float) -> dict:
         "fairten": hist.top_tension,
         "wall": wall,
         "cpu": cpu,
+        "init_cpu": init_cpu,
         "static": result.static.segment_tension[0],
         "iterations": result.dynamic.newton_iterations / result.dynamic.steps,
     }
 
 
-def moordyn_input(case, settings, dt_m: float) -> str:
-    """MoorDyn v2 input text for the case's line (conventions in the module docstring)."""
+def moordyn_input(case, settings, dt_m: float, thresh_ic: float = 1e-5) -> str:
+    """MoorDyn v2 input text for the case's line (conventions in the module docstring).
+
+    ``thresh_ic`` is MoorDyn's convergence threshold of its initial-condition dynamic
+    relaxation (1e-5: statics within 0.005 % of riser's; looser is faster and less exact).
+    """
     riser, env = case.riser, case.environment
     sec = riser.sections[0]
     props = section_properties(sec, riser.contents_density, env)
@@ -137,7 +150,7 @@ ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 {env.water_depth:.8g}  WtrDpth
 {kbot:.8g}  kBot
 {cbot:.8g}  cBot
-1.0e-5  threshIC
+{thresh_ic:g}  threshIC
 300     TmaxIC
 0       writeLog
 1       disableOutput
@@ -146,7 +159,7 @@ ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 """
 
 
-def run_moordyn(case, settings, dt_m: float, ramp: float) -> dict:
+def run_moordyn(case, settings, dt_m: float, ramp: float, thresh_ic: float = 1e-5) -> dict:
     """MoorDyn run driven by the same fairlead motion; top segment tension history."""
     import moordyn
 
@@ -157,12 +170,13 @@ def run_moordyn(case, settings, dt_m: float, ramp: float) -> dict:
     move = motion(case, ramp)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "lines.txt"
-        path.write_text(moordyn_input(case, settings, dt_m))
+        path.write_text(moordyn_input(case, settings, dt_m, thresh_ic))
         start, cpu = time.perf_counter(), time.process_time()
         system = moordyn.Create(str(path))
         moordyn.SetVerbosity(system, moordyn.LEVEL_ERR)
         x0 = list(move.position(0.0))
         moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+        init_cpu = time.process_time() - cpu
         line = moordyn.GetLine(system, 1)
 
         def top_tension():
@@ -196,6 +210,7 @@ def run_moordyn(case, settings, dt_m: float, ramp: float) -> dict:
         "fairten": np.array(fairten),
         "wall": wall,
         "cpu": cpu,
+        "init_cpu": init_cpu,
         "static": tension[0],
     }
 
@@ -204,8 +219,13 @@ def compare(
     riser_steps=(0.3, 0.2, 0.1, 0.05),
     moordyn_steps=(6e-3, 5e-3, 4e-3, 2e-3, 1e-3, 5e-4),
     report=print,
+    repeat: int = 1,
+    thresh_ic: float = 1e-5,
 ) -> dict:
-    """Run both codes at several steps; return the figures (and print a table)."""
+    """Run both codes at several steps; return the figures (and print a table).
+
+    Each run is made ``repeat`` times and the one of least CPU time kept.
+    """
     case, settings = load()
     ramp = settings.ramp_duration
     omega = 2 * math.pi / case.vessel.motion.period
@@ -213,11 +233,11 @@ def compare(
     rows = []
     for name, steps, runner in (
         ("riser", riser_steps, lambda dt: run_riser(case, settings, dt)),
-        ("MoorDyn", moordyn_steps, lambda dt: run_moordyn(case, settings, dt, ramp)),
+        ("MoorDyn", moordyn_steps, lambda dt: run_moordyn(case, settings, dt, ramp, thresh_ic)),
     ):
         for dt in steps:
             try:
-                out = runner(dt)
+                out = min((runner(dt) for _ in range(max(1, repeat))), key=lambda o: o["cpu"])
             except Exception as exc:  # an unstable explicit step
                 report(f"{name:8s} dt {dt:<8g} failed: {exc}")
                 continue
@@ -238,17 +258,20 @@ def compare(
                     "static": float(out["static"]),
                     "wall": out["wall"],
                     "cpu": out["cpu"],
+                    "init_cpu": out["init_cpu"],
                 }
             )
     report(
         f"{'code':8s} {'dt [s]':>8s} {'static kN':>10s} {'mean kN':>9s} {'ampl kN':>9s} "
-        f"{'max kN':>9s} {'min kN':>9s} {'FairTen ampl':>12s} {'wall s':>8s}"
+        f"{'max kN':>9s} {'min kN':>9s} {'FairTen ampl':>12s} {'wall s':>8s} {'CPU s':>7s} "
+        f"{'init CPU':>8s}"
     )
     for r in rows:
         report(
             f"{r['code']:8s} {r['dt']:8g} {r['static'] / 1e3:10.2f} {r['mean'] / 1e3:9.2f} "
             f"{r['amplitude'] / 1e3:9.3f} {r['max'] / 1e3:9.2f} {r['min'] / 1e3:9.2f} "
-            f"{r['fairten_amplitude'] / 1e3:12.3f} {r['wall']:8.2f} {r['cpu']:7.2f}"
+            f"{r['fairten_amplitude'] / 1e3:12.3f} {r['wall']:8.2f} {r['cpu']:7.2f} "
+            f"{r['init_cpu']:8.2f}"
         )
     best = {}
     for code in ("riser", "MoorDyn"):
@@ -277,9 +300,24 @@ def compare(
             f"CPU (dt {tr['dt']:g} s), MoorDyn {tm['wall']:.2f} s / {tm['cpu']:.2f} s "
             f"(dtM {tm['dt']:g} s), CPU ratio {tm['cpu'] / tr['cpu']:.1f}"
         )
+        dr, dm = tr["cpu"] - tr["init_cpu"], tm["cpu"] - tm["init_cpu"]
+        report(
+            f"time stepping alone (CPU): riser {dr:.2f} s, MoorDyn {dm:.2f} s, ratio {dm / dr:.1f}; "
+            f"their amplitudes off their finest runs by "
+            f"{100 * (tr['amplitude'] / best['riser']['finest']['amplitude'] - 1):+.2f} % and "
+            f"{100 * (tm['amplitude'] / best['MoorDyn']['finest']['amplitude'] - 1):+.2f} %"
+        )
         best["amplitude_difference"] = a / b - 1.0
     return best
 
 
 if __name__ == "__main__":
-    compare()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=1, help="runs per step, fastest kept")
+    parser.add_argument(
+        "--thresh-ic", type=float, default=1e-5, help="MoorDyn's threshIC (initial conditions)"
+    )
+    args = parser.parse_args()
+    print(f"load average at start: {os.getloadavg()[0]:.2f} (1 min), {os.cpu_count()} cores")
+    compare(repeat=args.repeat, thresh_ic=args.thresh_ic)
+    print(f"load average at end: {os.getloadavg()[0]:.2f} (1 min)")
