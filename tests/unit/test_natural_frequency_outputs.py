@@ -40,7 +40,7 @@ def api_files(tmp_path_factory):
 @pytest.fixture(scope="module")
 def drillship_files(tmp_path_factory):
     out = tmp_path_factory.mktemp("drillship")
-    write_results(run_case(DRILLSHIP), out, plots=False)
+    write_results(run_case(DRILLSHIP, only=["natural_frequency"]), out, plots=False)
     return out
 
 
