@@ -454,7 +454,8 @@ def time_domain_fatigue(case: Case, settings, result, progress=None):
         cell_waves_ = cell_case.environment.waves
         headings.append(float(cell_waves_.heading) if cell_waves_ is not None else 0.0)
     line = result.line
-    area, inertia, d_o, wall = _section_arrays(line)
+    area, inertia, d_o = histories.steel_area, histories.second_moment, histories.outer_diameter
+    wall = histories.wall_thickness
     life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall)
     statistics = _history_statistics(states, area, inertia, d_o, fatigue.circumferential_points)
     sea_states = tuple(
@@ -528,7 +529,8 @@ class StressHistories:
     duration : float
         Time the window covers [s] (samples times the interval).
     steel_area, second_moment, outer_diameter, wall_thickness : ndarray (n_s,)
-        Section of each station [m^2], [m^4], [m], [m] (the element below the node).
+        Section of each station [m^2], [m^4], [m], [m]: at a change of section the one that
+        carries the larger bending stress, as in the frequency-domain fatigue.
     """
 
     arc_length: np.ndarray
@@ -557,7 +559,7 @@ def stress_histories(result: TimeDomainResult) -> StressHistories:
     t = times[window]
     interval = float(np.median(np.diff(times))) if times.size > 1 else result.time_step
     line = result.line
-    element = np.minimum(nodes, line.mesh.n_elements - 1)
+    area, inertia, d_o, wall = (a[nodes] for a in _section_arrays(line))
     h = result.histories
     return StressHistories(
         arc_length=line.mesh.nodes[nodes],
@@ -566,10 +568,10 @@ def stress_histories(result: TimeDomainResult) -> StressHistories:
         moment_x=h["bending_moment_y"][window],
         moment_y=-h["bending_moment_x"][window],
         duration=float(t.size * interval),
-        steel_area=line.steel_area[element],
-        second_moment=line.second_moment[element],
-        outer_diameter=line.outer_diameter[element],
-        wall_thickness=0.5 * (line.outer_diameter[element] - line.inner_diameter[element]),
+        steel_area=area,
+        second_moment=inertia,
+        outer_diameter=d_o,
+        wall_thickness=wall,
     )
 
 
