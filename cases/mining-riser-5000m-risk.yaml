@@ -4,7 +4,7 @@
 # random variables, 10,000 Latin-hypercube samples of the frequency-domain analysis, their
 # Table 9 API RP 2RD limits. Run: riser batch cases/mining-riser-5000m-risk.yaml
 #
-# From the paper (Table 7; /work/notes/wang2025_data.md section 4):
+# From the paper (Table 7; transcribed in docs/data/wang2025-mining-riser.md section 4):
 # - Hs ~ Weibull(scale 3.5 m, shape 2) truncated to [0.5, 15] m;
 # - Tp = 1.1 Hs + N(0, 1) s clipped to [4, 18] s, as printed (most samples sit at the 4 s bound);
 # - wave direction uniform on [0, 360) deg, in the rank correlations as its cos and sin;

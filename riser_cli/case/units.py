@@ -1,7 +1,7 @@
 """Unit strings in case files, through pint: ``"520 ft"`` -> 158.496 (m).
 
 Case-file quantities are SI numbers except angles, headings and phases, which are degrees
-(``shared/spec/case-format.md``). A string with a unit is converted to that canonical unit here
+(``docs/case-format.md``). A string with a unit is converted to that canonical unit here
 and nowhere else.
 """
 

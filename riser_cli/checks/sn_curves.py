@@ -8,11 +8,11 @@ concentration factor multiplies it as well (hot-spot stress).
 Sources of the numbers (pin the edition: the October 2024 edition changed the in-air B-C curves):
 
 - ``seawater_cp``, Table 2-2, seawater with cathodic protection, knee at N = 10^6: [S] the table
-  of ``shared/reference/standards.md`` section 3.5, itself from the fatpack DNVGL-RP-C203
+  of ``docs/standards.md`` section 3.5, itself from the fatpack DNVGL-RP-C203
   example (Gunnstein/fatpack); the same numbers appear in several public repositories.
 - ``air``, Table 2-1, knee at N = 10^7: [S] third-party copies of the same fatpack example
-  ("DNVGL-RP-C203 Ed.: Apr 2016, Tab. 2-1 S-N curves in air") found with the project's search
-  tool; standards.md confirms the D (12.164) and F1 (11.699) intercepts.
+  ("DNVGL-RP-C203 Ed.: Apr 2016, Tab. 2-1 S-N curves in air") found in public
+  repositories; standards.md confirms the D (12.164) and F1 (11.699) intercepts.
 - ``free_corrosion``, Table 2-4, one slope m = 3 (no fatigue limit): [S] third-party copy
   ("DNVGL-RP-C203 - Edition April 2016, Table 2-4 S-N curves in seawater for free corrosion");
   standards.md confirms D (11.687) and F1 (11.222).

@@ -237,7 +237,7 @@ class CodeCheck:
         return all(r.passed for r in self.results)
 
     def summary(self) -> dict:
-        """``checks.<code>`` of summary.json (shared/spec/results.md), output units."""
+        """``checks.<code>`` of summary.json (docs/results.md), output units."""
         g = self.governing()
         if g is None:
             return {"max_utilisation": None, "pass": True, "evaluated": False}

@@ -1,7 +1,7 @@
 """Design criteria, fatigue settings and output options of a case (frozen, SI units, radians).
 
 Every limit is configurable; the defaults are the codes' values as collected in
-``shared/reference/standards.md``. Values tagged [M] there (recalled from the standard, no
+``docs/standards.md``. Values tagged [M] there (recalled from the standard, no
 readable copy seen) are defaults to confirm against the licensed document; the docstrings say
 which.
 """

@@ -1,6 +1,6 @@
 """Derived section properties and the effective tension: the one place they are computed.
 
-Formulas (``shared/spec/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-3):
+Formulas (``docs/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-3):
 
 - steel area ``A_s = pi/4 (OD^2 - ID^2)``, bore area ``A_i = pi/4 ID^2``,
   second moment ``I = pi/64 (OD^4 - ID^4)``, ``EI = E I``, ``EA = E A_s`` (unless overridden);

@@ -1,6 +1,6 @@
 """Motion of the riser's top connection: prescribed harmonic motion or vessel RAOs.
 
-Conventions (docs/conventions.md):
+Conventions (docs/case-format.md, "Conventions"):
 
 - vessel axes are parallel to the global axes (x, y horizontal, z up), origin at the RAO
   reference point, which is also the wave reference point: a wave component's elevation there

@@ -25,7 +25,7 @@ def _clean(value):
 
 
 def summary_dict(results: CaseResults, files: list[str] | None = None) -> dict:
-    """The summary as a dict (layout of ``shared/spec/results.md``)."""
+    """The summary as a dict (layout of ``docs/results.md``)."""
     return _clean(
         {
             "case": results.case_name,

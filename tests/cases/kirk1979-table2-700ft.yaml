@@ -36,7 +36,7 @@ analyses:
         tension_ratio: 1.0
         methods: [fe, power_series]
         periods: [20.29, 8.81, null, 3.38]
-        note: The printed mode 3 value, 5.90 s, is out of sequence with its neighbours (a misprint; shared/papers/README.md) and is not compared.
+        note: The printed mode 3 value, 5.90 s, is out of sequence with its neighbours (a misprint; docs/standards.md section 4.2) and is not compared.
       - name: eq_8
         source: Kirk et al. (1979) Table 2, 700 ft, approximate natural period (eqn 8)
         tension_ratio: 1.0

@@ -15,7 +15,7 @@ every value 13 % or 6 % low (docs/natural_frequency.md), so the assumption is pi
 Published numbers that are not matched, and why:
 
 - 700 ft mode 3 of the Frobenius column, 5.90 s: a misprint (out of sequence; the exact value
-  is 5.13 s); not compared (shared/papers/README.md).
+  is 5.13 s); not compared (docs/standards.md 4.2).
 - 800 ft mode 2 of the Frobenius column, 10.08 s: the exact solution of this model is 9.90 s
   (fe, power_series and a 50-term Galerkin agree to 1e-5), 1.76 % below the printed value,
   while every other exact value agrees within 0.35 %. The ratio Frobenius / eq 8 of the paper
@@ -53,7 +53,7 @@ PRINTED_DECIMALS = {
     700: ([2] * 4, [2] * 4, [2] * 4),
     800: ([2] * 4, [2] * 4, [2] * 4),
 }
-MISPRINT = {(700, 3)}  # Frobenius column, shared/papers/README.md
+MISPRINT = {(700, 3)}  # Frobenius column, docs/standards.md 4.2
 PAPER_ERROR = {(800, 2): 0.0176}  # Frobenius column, see the module docstring
 
 

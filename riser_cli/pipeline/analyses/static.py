@@ -35,7 +35,7 @@ def run(case: Case, settings: StaticSettings) -> AnalysisOutput:
 
 
 def method_summary(result: StaticResult) -> dict:
-    """Summary keys of one method (``shared/spec/results.md``), output units."""
+    """Summary keys of one method (``docs/results.md``), output units."""
     tension = result.effective_tension
     index = result.max_bending_stress_index
     out = {
@@ -60,7 +60,7 @@ def method_summary(result: StaticResult) -> dict:
 
 
 def station_table(case: Case, result: StaticResult, name: str) -> Table:
-    """One row per station: the columns of ``shared/spec/results.md`` and a few more."""
+    """One row per station: the columns of ``docs/results.md`` and a few more."""
     s = result.stresses
     speed = current_speed(case.environment.current, case.environment.water_depth, result.elevation)
     speed = np.where(result.elevation < 0.0, speed, 0.0)
