@@ -50,10 +50,10 @@ class HarmonicMotion:
 class RaoTable:
     """Vessel motion RAOs: 6 DOF, per wave heading and period (SI, radians).
 
-    Conventions (docs/case-format.md, "Conventions"): vessel axes parallel to the global x, y, z (z up) with the
-    origin at the RAO reference point; the wave elevation at that point is ``a cos(w t)``; the
-    motion of DOF j is ``a |R_j| cos(w t - phase_j)`` (phase = lag). Roll, pitch and yaw are
-    right-handed rotations about +x, +y and +z.
+    Conventions (docs/case-format.md, "Conventions"): vessel axes parallel to the global x, y,
+    z (z up) with the origin at the RAO reference point; the wave elevation at that point is
+    ``a cos(w t)``; the motion of DOF j is ``a |R_j| cos(w t - phase_j)`` (phase = lag). Roll,
+    pitch and yaw are right-handed rotations about +x, +y and +z.
 
     Attributes
     ----------
