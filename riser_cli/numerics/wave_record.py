@@ -9,14 +9,17 @@ a reference point as the output of a linear filter (a first-order Volterra serie
 
 with H_v(w) the linear (Airy) transfer function from the elevation at the reference point to
 the kinematic quantity at the point, e.g. ``w cosh(k (z + h)) / sinh(k h) exp(-i k x)`` for
-the horizontal velocity at distance x down-wave and elevation z.
+the horizontal velocity at distance x down-wave and elevation z, and
+``i w sinh(k (z + h)) / sinh(k h) exp(-i k x)`` for the vertical one (at MWL ``i w``: the time
+derivative of the elevation, the kinematic free-surface condition), with ``q(t) = Re[Q
+exp(i w t)]`` as in :mod:`riser_cli.numerics.waves`.
 
 The FFT equivalent used here: a record of N samples at a step dt is a Fourier series of N/2
 components at ``w_m = 2 pi m / (N dt)`` (:func:`record_components`); multiplying each
 component by H(w_m) and summing is the convolution of eq 12 with the record taken as periodic
 (:func:`filter_record` does exactly that on the sample times, :func:`impulse_response` gives the
 h of eq 13). The solvers evaluate the same components at any time and point
-(:class:`riser_cli.numerics.wave_field.AiryField`), which is the filter's output interpolated
+(:class:`riser_cli.numerics.waves.AiryField`), which is the filter's output interpolated
 with the record's own band limit.
 
 Edge effects. The record is first brought smoothly to zero at both ends (:func:`taper`), so

@@ -14,10 +14,19 @@ Airy kinematics below the mean water level (z <= 0, sea bed at z = -h; DNV-RP-C2
 sec. 3.2.2, table 3-1; Dean & Dalrymple, *Water Wave Mechanics* (1991) ch. 4):
 
 - horizontal velocity along beta: ``u = w a cosh(k (z + h)) / sinh(k h) cos(theta)``,
-- vertical velocity: ``w_z = w a sinh(k (z + h)) / sinh(k h) sin(theta)``,
+- vertical velocity: ``w_z = -w a sinh(k (z + h)) / sinh(k h) sin(theta)``,
 - accelerations: the time derivatives (``i w`` times the complex velocity),
+  ``du/dt = -w^2 a cosh(k (z + h)) / sinh(k h) sin(theta)`` and
+  ``dw_z/dt = -w^2 a sinh(k (z + h)) / sinh(k h) cos(theta)``,
 
-with theta the phase of eta at the point. The hyperbolic ratios are evaluated in a form that
+with theta = w t + eps - k (x cos beta + y sin beta) the phase of eta at the point. The minus
+sign of w_z belongs to this phase (the textbooks write ``k x - w t``, the opposite sign, and
+``+ sin``): at MWL ``w_z = d(eta)/dt`` (kinematic free-surface condition), a particle under
+the crest moves with the wave and rises before the crest arrives (clockwise orbits for waves
+travelling +x, seen with +y into the page), and ``du/dx + dw_z/dz = 0``. As complex amplitudes,
+with ``E = a exp(i (eps - k (x cos beta + y sin beta)))``: ``U = w E cosh / sinh`` along beta
+and ``W = i w E sinh / sinh``, the derivatives of the potential
+``Phi = i g E / w cosh(k (z + h)) / cosh(k h)``. The hyperbolic ratios are evaluated in a form that
 cannot overflow in deep water. Linear theory gives no kinematics above MWL; this module returns
 zero there (no stretching: in a linear frequency-domain analysis the splash zone is not modelled).
 :class:`AiryField` evaluates the same waves in the time domain, with stretching to the
@@ -156,7 +165,8 @@ def airy_kinematics(amplitude, omega, k, phase, heading, depth, x, y, z):
     velocity = np.empty(ch.shape + (3,), dtype=complex)
     velocity[..., 0] = horizontal * np.cos(beta)[None, :]
     velocity[..., 1] = horizontal * np.sin(beta)[None, :]
-    velocity[..., 2] = -1j * eta * sh  # sin(theta) = Re[-i exp(i theta)]
+    # w_z = d(eta)/dt at MWL, the sinh ratio below: i w times the elevation's amplitude
+    velocity[..., 2] = 1j * eta * sh
     acceleration = 1j * w[None, :, None] * velocity
     return velocity, acceleration
 
@@ -336,7 +346,8 @@ class AiryField:
         zs = np.where(wet, np.minimum(zs, 0.0), -np.inf)
         with np.errstate(under="ignore"):
             d = np.exp(np.multiply.outer(zs, self._wn))
-        # u ~ sum a w ch cos(theta), w_z ~ sum a w sh sin(theta); accelerations i w times these
+        # u ~ sum a w ch cos(theta), w_z ~ -sum a w sh sin(theta) (module docstring: the sign
+        # of theta = w t + eps - k x); du/dt ~ -sum a w^2 ch sin, dw_z/dt ~ -sum a w^2 sh cos
         ns = self._n_shallow
         if ns:
             ds = d[:, :ns]
@@ -348,8 +359,8 @@ class AiryField:
         p_c, p_s = d * c, d * s
         if self._one_heading:
             cu, sa = p_c @ self._w_axis, p_s @ self._w_axis  # (n, 2): [w a, w^2 a] weights
-            u, az = cu[:, 0], cu[:, 1]
-            wz, ax = sa[:, 0], -sa[:, 1]
+            u, az = cu[:, 0], -cu[:, 1]
+            wz, ax = -sa[:, 0], -sa[:, 1]
             cb, sb = math.cos(self._beta0), math.sin(self._beta0)
             velocity[:, 0], velocity[:, 1] = u * cb, u * sb
             acceleration[:, 0], acceleration[:, 1] = ax * cb, ax * sb
@@ -357,12 +368,12 @@ class AiryField:
             cu, sa = p_c @ self._w_dirs, p_s @ self._w_dirs
             velocity[:, 0], velocity[:, 1] = cu[:, 0], cu[:, 1]
             acceleration[:, 0], acceleration[:, 1] = -sa[:, 2], -sa[:, 3]
-            wz = p_s @ self._w_axis[:, 0]
-            az = p_c @ self._w_axis[:, 1]
+            wz = -(p_s @ self._w_axis[:, 0])
+            az = -(p_c @ self._w_axis[:, 1])
         if ns:
             # the vertical components use the sinh ratio: replace the shallow block's cosh one
-            wz = wz + (d_sh * s[:, :ns] - p_s[:, :ns]) @ self._w_axis[:ns, 0]
-            az = az + (d_sh * c[:, :ns] - p_c[:, :ns]) @ self._w_axis[:ns, 1]
+            wz = wz - (d_sh * s[:, :ns] - p_s[:, :ns]) @ self._w_axis[:ns, 0]
+            az = az - (d_sh * c[:, :ns] - p_c[:, :ns]) @ self._w_axis[:ns, 1]
         velocity[:, 2] = wz
         acceleration[:, 2] = az
         if scale != 1.0:

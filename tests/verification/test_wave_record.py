@@ -111,6 +111,28 @@ def test_fft_filter_is_the_fourier_series_of_the_record(sea):
     assert eta[inside] == pytest.approx(zeta[:400][inside] - zeta.mean() - level, abs=1e-10)
 
 
+def test_vertical_velocity_at_mwl_is_the_rate_of_rise_of_the_record(sea):
+    """Kinematic free-surface condition on a record: the vertical velocity at MWL of the
+    waves built from the record equals d(zeta)/dt of the (tapered) record, here the FFT filter
+    of eq 12 with the transfer function of a time derivative, H = i w (numpy's FFT convention
+    ``x = sum X exp(+i w t)``: no wave formula involved), at the first 400 sample times, to
+    1e-9 of its largest value (round-off). The horizontal velocity 50 m down-wave and 10 m deep
+    and the vertical one at MWL also match the Airy sum of the known components inside the
+    record (1e-3 of their standard deviations, as the horizontal velocity above)."""
+    exact, filtered, t, zeta = sea
+    tapered = wave_record.taper(zeta, DT, 20.0)
+    rate = wave_record.filter_record(tapered, DT, lambda omega: 1j * omega)
+    times = t[:400]
+    w_mwl = _series(filtered, (0.0, 0.0, 0.0), times)[:, 2]
+    assert np.abs(w_mwl - rate[:400]).max() < 1e-9 * np.abs(rate).max()
+    times = t[::8]
+    inside = (times >= 60.0) & (times <= DURATION - 60.0)
+    for point in ((0.0, 0.0, 0.0), (50.0, 0.0, -10.0)):
+        w_exact = _series(exact, point, times)[:, 2]
+        w_filt = _series(filtered, point, times)[:, 2]
+        assert np.abs(w_filt - w_exact)[inside].max() < 1e-3 * w_exact.std()
+
+
 def test_taper_removes_the_leakage_at_the_surface(sea):
     """Without the taper the jump between the record's end and start leaks energy up to the
     Nyquist frequency; at MWL, where short components do not decay, the horizontal
