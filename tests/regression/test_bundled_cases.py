@@ -493,9 +493,10 @@ def test_api2j_lumped_mass_and_time_domain_agree_within_10_percent():
     both carry its higher harmonics and the maxima are comparable: within 10 % (issue 8's
     tolerance; the models differ in bending (segments with rotational springs against Hermite
     elements), in axial stiffness (elastic against inextensible) and in the top's flex joint).
-    Measured: bending stress 25.55 / 24.94 MPa (2.4 %), bottom angle 3.557 / 3.566 deg
-    (0.3 %), top angle 1.679 / 1.545 deg (8.6 %), von Mises 54.8 / 58.5 MPa (6.4 %), minimum
-    tension 412.6 / 418.6 kN (1.4 %). The values are the baseline's, which `riser check`
+    Measured: bending stress 26.09 / 24.94 MPa (4.6 %), bottom angle 3.583 / 3.566 deg
+    (0.5 %), top angle 1.663 / 1.545 deg (7.6 %), von Mises 54.9 / 58.5 MPa (6.3 %), minimum
+    tension 417.5 / 418.6 kN (0.3 %) (the lumped-mass model also takes the vertical wave
+    kinematics, the beam model the horizontal ones only). The values are the baseline's, which `riser check`
     recomputes in CI (test_matches_baseline)."""
     analyses = _baseline("api2j-500-20-1")
     lm, td = analyses["lumped_mass"], analyses["time_domain"]
