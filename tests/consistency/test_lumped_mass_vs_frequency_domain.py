@@ -97,8 +97,8 @@ def pair(request):
 
 def test_bending_stress_amplitude_matches_frequency_domain(pair):
     """Largest first-harmonic bending stress amplitude within 10 % (issue 8; measured: surge
-    +1.7 %, regular wave -1.1 %), and the amplitude along the riser within 10 % of the
-    largest (measured 2.2 % and 3.2 %)."""
+    +1.7 %, regular wave -1.5 %), and the amplitude along the riser within 10 % of the
+    largest (measured 2.2 % and 2.1 %)."""
     drive, fd, lm, moment, _ = pair
     m = fd.methods[0]
     line = lm.line
@@ -111,7 +111,7 @@ def test_bending_stress_amplitude_matches_frequency_domain(pair):
 
 def test_displacement_amplitude_matches_frequency_domain(pair):
     """Largest first-harmonic in-line displacement amplitude within 10 % (measured: surge
-    +0.14 %, regular wave -4.0 %) and the profile within 10 % of it (0.8 %, 4.0 %)."""
+    +0.14 %, regular wave -2.0 %) and the profile within 10 % of it (0.8 %, 2.0 %)."""
     drive, fd, lm, _, disp = pair
     fd_disp = np.abs(fd.methods[0].displacement[:, 0, 0])
     assert disp.max() == pytest.approx(fd_disp.max(), rel=0.10)
