@@ -52,7 +52,11 @@ sys.path.insert(0, str(ROOT))
 
 from riser_cli.case import resolve  # noqa: E402
 from riser_cli.case.yamlio import load_yaml  # noqa: E402
-from riser_cli.physics.lumped_line import build_lumped_line, sea_components, wave_kinematics  # noqa: E402
+from riser_cli.physics.lumped_line import (  # noqa: E402
+    build_lumped_line,
+    sea_components,
+    wave_kinematics,
+)
 from riser_cli.solvers.lumped_mass import solve_lumped_mass  # noqa: E402
 
 CASE = ROOT / "cases" / "catenary-mooring.yaml"

@@ -26,8 +26,8 @@ the crest moves with the wave and rises before the crest arrives (clockwise orbi
 travelling +x, seen with +y into the page), and ``du/dx + dw_z/dz = 0``. As complex amplitudes,
 with ``E = a exp(i (eps - k (x cos beta + y sin beta)))``: ``U = w E cosh / sinh`` along beta
 and ``W = i w E sinh / sinh``, the derivatives of the potential
-``Phi = i g E / w cosh(k (z + h)) / cosh(k h)``. The hyperbolic ratios are evaluated in a form that
-cannot overflow in deep water. Linear theory gives no kinematics above MWL; this module returns
+``Phi = i g E / w cosh(k (z + h)) / cosh(k h)``. The hyperbolic ratios are evaluated in a form
+that cannot overflow in deep water. Linear theory gives no kinematics above MWL; this module returns
 zero there (no stretching: in a linear frequency-domain analysis the splash zone is not modelled).
 :class:`AiryField` evaluates the same waves in the time domain, with stretching to the
 instantaneous surface.

@@ -258,10 +258,11 @@ def test_orbits_turn_with_the_wave(kind, name):
     heading, z up): under the crest the particle moves forward (+s), a quarter period earlier
     (the surface rising at the point) it moves up, half a period after the crest backward and
     three quarters after down. Integrating the velocity over one period (its Fourier series
-    from 32 samples) gives the orbit, whose signed area ``1/2 closed-integral (s dz - z ds)`` is negative
-    (clockwise for travel toward +s with the third axis into the page) and equals -pi A_s A_z,
-    the ellipse of semi-axes a cosh(k (z + h)) / sinh(k h) and a sinh(...) / sinh(k h)
-    (Dean & Dalrymple 1991, sec. 4.3; deep water a exp(k z) for both), to 1e-5."""
+    from 32 samples) gives the orbit, whose signed area ``1/2 closed-integral (s dz - z ds)``
+    is negative (clockwise for travel toward +s with the third axis into the page) and equals
+    -pi A_s A_z, the ellipse of semi-axes a cosh(k (z + h)) / sinh(k h) and
+    a sinh(k (z + h)) / sinh(k h) (Dean & Dalrymple 1991, sec. 4.3; deep water a exp(k z) for
+    both), to 1e-5."""
     sea = _Sea(kind, name)
     (w,), (k,), (beta,), (eps,) = sea.omega, sea.k, sea.heading, sea.phase
     along = np.array([math.cos(beta), math.sin(beta), 0.0])
