@@ -6,22 +6,35 @@ and its two points are dropped, unless Y contains the starting point, in which c
 half cycle and only its first point is dropped; the ranges left at the end are half cycles.
 
 Reading point by point is a Python loop, too slow for 10^6-point stress histories at every
-station and circumferential point. :func:`rainflow` obtains the same counts in two stages:
+station and circumferential point. :func:`rainflow` obtains the same counts with array
+operations from an equivalent rule on the turning points p_0, p_1, ... and their ranges
+r_i = |p_{i+1} - p_i|:
 
-1. Full cycles by simultaneous extraction: an interior range ``r_i`` (between turning points
-   i and i+1) with ``r_i <= r_{i-1}`` and ``r_i <= r_{i+1}`` is closed by both its neighbours
-   whichever order the points are read in, so it is a full cycle of the three-point method;
-   all such ranges (non-overlapping ones) are removed at once with array operations, and the
-   step is repeated until none is left. This is the four-point form of rainflow counting
-   (Amzallag et al. 1994, Int. J. Fatigue 16, 287-293), whose full cycles are those of ASTM's
-   three-point method away from the starting point.
-2. The residue left (a sequence of diverging then converging ranges, short for any stationary
-   history) is run through the literal ASTM three-point procedure, which counts its half
-   cycles (and any full cycles it still closes) exactly as the standard does.
+    the range r_j (points j, j+1) is a full cycle when r_j < r_{j-1} and r_j <= r_{j+1};
+    remove its two points and repeat; every range left is a half cycle.
 
-``tests/verification/test_rainflow.py`` checks the two stages against the literal procedure
-(:func:`rainflow_astm_reference`) on thousands of random sequences, with ties, and against the
-worked example of ASTM E1049 Fig. 6.
+Why this is the standard's count, ties included: the ASTM stack (the points read and not yet
+dropped) always has strictly decreasing ranges, and the ranges dropped as half cycles from the
+start form a non-decreasing chain that ends no higher than the stack's first range. Keep the
+dropped starting points in front of the stack: a new point then removes the pair below it as
+a full cycle exactly when X >= Y and the range before Y is strictly larger than Y (inside the
+stack it always is; at the join with the chain it never is, and ASTM drops the starting point
+instead, which removes nothing from this extended stack). So ASTM is the four-point method
+(Amzallag et al. 1994, Int. J. Fatigue 16, 287-293) with a strict inequality on the left and a
+non-strict one on the right, and its residue, the extended stack, is all half cycles. With the
+strict left inequality two candidates never share a point, removing one keeps the others
+candidates and leaves the standard's count of the rest unchanged, so all are removed at once in
+each pass. (The four-point method with <= on both sides counts [1, 0, 3, 0, 3] as a full cycle
+and a half of range 3; ASTM gives three half cycles.)
+
+A history whose cycles nest one per pass (an oscillation growing inside a large first cycle)
+would need as many passes as points; after a budget of passes the rest is counted by the
+literal procedure, which is exact on any partly reduced sequence.
+
+``tests/verification/test_rainflow.py`` checks the count, full and half cycles apart, against
+the literal procedure (:func:`rainflow_astm_reference`) and the ``rainflow`` package on
+tie-rich integer histories and on random floats, and against the worked example of ASTM E1049
+Fig. 6.
 """
 
 from __future__ import annotations
@@ -46,9 +59,10 @@ def turning_points(series) -> np.ndarray:
         The reversals, shape (m,), m <= n; alternately up and down.
     """
     x = np.asarray(series, dtype=float).ravel()
-    if x.size < 3:
+    if x.size < 2:
         return x.copy()
-    # drop repeated values so that plateaus become single points
+    # drop repeated values so that plateaus become single points (also for two points: a
+    # constant history has no reversal, whatever its length)
     keep = np.concatenate(([True], np.diff(x) != 0.0))
     x = x[keep]
     if x.size < 3:
@@ -59,23 +73,34 @@ def turning_points(series) -> np.ndarray:
     return x[mask]
 
 
+# passes of the vectorised extraction allowed, in total points handled per turning point,
+# before the rest goes to the point-by-point procedure (stationary histories need 2 to 3)
+_WORK_PER_POINT = 10
+
+
 def _extract_full_cycles(tp: np.ndarray):
-    """Stage 1: remove every range enclosed by its two neighbours, repeatedly (vectorised)."""
+    """Remove every range r_j with r_{j-1} > r_j <= r_{j+1}, repeatedly (vectorised).
+
+    Returns the full cycles' ranges and means, the remaining points and whether the removal
+    is complete (False when the work budget ran out first).
+    """
     ranges, means = [], []
     x = tp
+    budget = _WORK_PER_POINT * max(tp.size, 1)
+    complete = True
     while x.size >= 4:
-        r = np.abs(np.diff(x))
-        # interior range j (points j, j+1) for j = 1 .. size-3 needs neighbours j-1 and j+1
-        inner = r[1:-1]
-        candidate = (inner <= r[:-2]) & (inner <= r[2:])
-        # next to the first range a tie is not enough: ASTM then drops the starting point
-        # (step 5) and counts two half cycles instead of a full one
-        candidate[0] &= inner[0] < r[0]
-        if not candidate.any():
+        if budget < x.size:
+            complete = False
             break
-        # two adjacent candidates share a point: keep the first of each run this pass
-        candidate[1:] &= ~candidate[:-1]
-        j = np.flatnonzero(candidate) + 1
+        budget -= x.size
+        r = np.abs(np.diff(x))
+        # interior range j (points j, j+1) for j = 1 .. size-3 and its two neighbours; strict
+        # on the left: a tie with the range before is a half cycle when that range reaches
+        # back to the starting point (ASTM step for Y containing the starting point)
+        inner = r[1:-1]
+        j = np.flatnonzero((inner < r[:-2]) & (inner <= r[2:])) + 1
+        if j.size == 0:
+            break
         ranges.append(r[j])
         means.append(0.5 * (x[j] + x[j + 1]))
         keep = np.ones(x.size, dtype=bool)
@@ -83,8 +108,8 @@ def _extract_full_cycles(tp: np.ndarray):
         keep[j + 1] = False
         x = x[keep]
     if ranges:
-        return np.concatenate(ranges), np.concatenate(means), x
-    return np.empty(0), np.empty(0), x
+        return np.concatenate(ranges), np.concatenate(means), x, complete
+    return np.empty(0), np.empty(0), x, complete
 
 
 def _astm_three_point(points) -> tuple[list, list, list]:
@@ -142,11 +167,18 @@ def rainflow(series) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     tp = turning_points(series)
     if tp.size < 2:
         return np.empty(0), np.empty(0), np.empty(0)
-    full_ranges, full_means, residue = _extract_full_cycles(tp)
-    r_ranges, r_means, r_counts = _astm_three_point(residue)
-    ranges = np.concatenate((full_ranges, np.asarray(r_ranges, dtype=float)))
-    means = np.concatenate((full_means, np.asarray(r_means, dtype=float)))
-    counts = np.concatenate((np.ones(full_ranges.size), np.asarray(r_counts, dtype=float)))
+    full_ranges, full_means, residue, complete = _extract_full_cycles(tp)
+    if complete:
+        # no range is enclosed any more: every one left is a half cycle
+        r_ranges = np.abs(np.diff(residue))
+        r_means = 0.5 * (residue[:-1] + residue[1:])
+        r_counts = np.full(r_ranges.size, 0.5)
+    else:
+        lists = _astm_three_point(residue)
+        r_ranges, r_means, r_counts = (np.asarray(v, dtype=float) for v in lists)
+    ranges = np.concatenate((full_ranges, r_ranges))
+    means = np.concatenate((full_means, r_means))
+    counts = np.concatenate((np.ones(full_ranges.size), r_counts))
     return ranges, means, counts
 
 
