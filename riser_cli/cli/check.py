@@ -99,6 +99,10 @@ def command(
                 for d in shown:
                     rel = "-" if d.relative is None else f"{d.relative:.2e}"
                     print(f"{d.status}\t{d.key}\t{_value(d.expected)}\t{_value(d.actual)}\t{rel}")
+            # which element of a list differs, and by how much
+            for d in bad:
+                if d.detail and isinstance(d.expected, list):
+                    out.print(f"  {d.message}", markup=False, soft_wrap=True)
             compared = sum(1 for d in diffs if d.status != "new")
             verdict = "FAIL" if bad else "ok"
             out.print(

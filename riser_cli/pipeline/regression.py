@@ -8,7 +8,10 @@ A baseline is a ``summary.json`` (its ``analyses`` and ``checks``) plus two opti
 - ``_tolerances``: dotted key (or a prefix ending in ``.*``) -> ``{"rtol": .., "atol": ..}`` or
   ``"ignore"``.
 
-Wall times are never compared.
+Wall times are never compared. A leaf is a number, a string, a boolean, None or a list (of any
+of these, of lists or of mappings); lists and mappings inside a leaf are compared element by
+element with the leaf's rtol and atol, and a difference names the element, e.g.
+``analyses.operability.watch_circle[3].up_current_offset_m: -31.2 != -31.3 (...)``.
 """
 
 from __future__ import annotations
@@ -37,7 +40,11 @@ class Difference:
     status : {"ok", "changed", "missing", "new"}
         ``changed`` and ``missing`` fail the check.
     relative : float or None
-        |actual - expected| / |expected| for numbers.
+        |actual - expected| / |expected| for numbers; for a list, that of the first element
+        beyond the tolerance, or the largest one when all are within it.
+    detail : str
+        What differs, element by element: ``"[3].offset_m: 12.000001 != 12.0 (rtol 1e-06,
+        atol 1e-09)"``; empty when nothing does.
     """
 
     key: str
@@ -45,11 +52,21 @@ class Difference:
     actual: object
     status: str
     relative: float | None = None
+    detail: str = ""
 
     @property
     def fails(self) -> bool:
         """True when this difference fails the check."""
         return self.status in ("changed", "missing")
+
+    @property
+    def message(self) -> str:
+        """One line naming the key (and element) that differs and how."""
+        if self.status == "missing":
+            return f"{self.key}: missing (expected {_short(self.expected)})"
+        if self.status == "new":
+            return f"{self.key}: new ({_short(self.actual)})"
+        return f"{self.key}{self.detail}" if self.detail else f"{self.key}: {self.status}"
 
 
 def flatten(tree: dict, prefix: str = "") -> dict[str, object]:
@@ -81,26 +98,70 @@ def _tolerance(key: str, tolerances: dict, rtol: float, atol: float):
     return rtol, atol
 
 
-def _close(expected, actual, rtol: float, atol: float) -> tuple[bool, float | None]:
-    if isinstance(expected, bool) or isinstance(actual, bool):
-        return expected == actual, None
-    if isinstance(expected, int | float) and isinstance(actual, int | float):
-        if math.isnan(expected) and math.isnan(actual):
-            return True, 0.0
+def _is_number(value) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _differences(expected, actual, rtol: float, atol: float, where: str = ""):
+    """Compare two leaf values element by element.
+
+    Returns the failing elements as ``(where, message, relative)`` and the largest relative
+    difference of the numbers compared. Numbers pass when |actual - expected| <= atol + rtol
+    |expected| (NaN equals NaN); strings, booleans and None must be equal; lists must have the
+    same length; a mapping must have the expected keys (added keys pass, as new keys do at the
+    top level).
+    """
+    if _is_number(expected) and _is_number(actual):
+        if expected == actual or (math.isnan(expected) and math.isnan(actual)):
+            return [], 0.0
         diff = abs(actual - expected)
-        relative = diff / abs(expected) if expected else (0.0 if diff == 0 else math.inf)
-        return diff <= atol + rtol * abs(expected), relative
+        relative = diff / abs(expected) if expected else math.inf
+        if diff <= atol + rtol * abs(expected):
+            return [], relative
+        text = f"{actual!r} != {expected!r} (rtol {rtol:g}, atol {atol:g})"
+        return [(where, text, relative)], relative
     if isinstance(expected, list) and isinstance(actual, list):
+        failures, worst = [], 0.0
         if len(expected) != len(actual):
-            return False, None
-        worst = 0.0
-        for e, a in zip(expected, actual, strict=True):
-            ok, rel = _close(e, a, rtol, atol)
-            if not ok:
-                return False, rel
-            worst = max(worst, rel or 0.0)
-        return True, worst
-    return expected == actual, None
+            failures.append((where, f"length {len(actual)} != {len(expected)}", None))
+        for i, (e, a) in enumerate(zip(expected, actual, strict=False)):
+            inner, relative = _differences(e, a, rtol, atol, f"{where}[{i}]")
+            failures.extend(inner)
+            worst = max(worst, relative)
+        return failures, worst
+    if isinstance(expected, dict) and isinstance(actual, dict):
+        failures, worst = [], 0.0
+        for key, e in expected.items():
+            if key not in actual:
+                failures.append((f"{where}.{key}", "missing", None))
+                continue
+            inner, relative = _differences(e, actual[key], rtol, atol, f"{where}.{key}")
+            failures.extend(inner)
+            worst = max(worst, relative)
+        return failures, worst
+    # strings, booleans, None and changes of type (True == 1 in Python, but not here)
+    if type(expected) is type(actual) and expected == actual:
+        return [], 0.0
+    return [(where, f"{_short(actual)} != {_short(expected)}", None)], 0.0
+
+
+def _short(value, width: int = 80) -> str:
+    text = repr(value)
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
+def _close(expected, actual, rtol: float, atol: float) -> tuple[bool, float | None, str]:
+    """Whether ``actual`` is within tolerance of ``expected``, the relative difference
+    (None when not numeric), and a description of the first failing element."""
+    failures, worst = _differences(expected, actual, rtol, atol)
+    numeric = _is_number(expected) and _is_number(actual)
+    if not failures:
+        return True, (worst if numeric or isinstance(expected, list) else None), ""
+    where, text, relative = failures[0]
+    detail = f"{where}: {text}"
+    if len(failures) > 1:
+        detail += f" (and {len(failures) - 1} more element{'s' if len(failures) > 2 else ''})"
+    return False, relative, detail
 
 
 def compare(baseline: dict, summary: dict, rtol: float, atol: float) -> list[Difference]:
@@ -116,8 +177,9 @@ def compare(baseline: dict, summary: dict, rtol: float, atol: float) -> list[Dif
         if key not in actual:
             out.append(Difference(key, value, None, "missing"))
             continue
-        ok, relative = _close(value, actual[key], *tol)
-        out.append(Difference(key, value, actual[key], "ok" if ok else "changed", relative))
+        ok, relative, detail = _close(value, actual[key], *tol)
+        status = "ok" if ok else "changed"
+        out.append(Difference(key, value, actual[key], status, relative, detail))
     for key in actual.keys() - expected.keys():
         out.append(Difference(key, None, actual[key], "new"))
     return sorted(out, key=lambda d: d.key)
@@ -152,7 +214,7 @@ def updated_baseline(
         if source is None:
             provenance[key] = f"{FROZEN} (riser_cli {version}, {date})"
         elif not source.startswith(FROZEN) and key in old_leaves:
-            ok, _ = _close(old_leaves[key], value, 1e-9, 0.0)
+            ok, _, _ = _close(old_leaves[key], value, 1e-9, 0.0)
             if not ok:
                 suspicious.append(key)
     for key in list(provenance):
