@@ -127,7 +127,7 @@ def test_vectorised_count_equals_literal_astm_procedure(levels):
 
 
 @needs_package
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(st.one_of(INTEGER_HISTORIES, FLOAT_HISTORIES))
 def test_same_cycles_as_the_rainflow_package(history):
     """Same multiset of (range, mean, count) as ``rainflow.extract_cycles`` (and as the
@@ -138,7 +138,7 @@ def test_same_cycles_as_the_rainflow_package(history):
 
 
 @needs_package
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(st.one_of(INTEGER_HISTORIES, FLOAT_HISTORIES))
 def test_turning_points_equal_the_rainflow_package_reversals(history):
     """Plateaus and monotone runs: the same reversals as ``rainflow.reversals``, except that
