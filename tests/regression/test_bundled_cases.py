@@ -36,7 +36,7 @@ def test_matches_baseline(case_run):
     baseline = load_baseline(baseline_path(CASES / "expected", path))
     diffs = compare(baseline, summary, rtol=1e-6, atol=1e-9)
     failures = [d for d in diffs if d.fails]
-    assert not failures, "\n".join(f"{d.key}: {d.expected} -> {d.actual}" for d in failures)
+    assert not failures, "\n".join(d.message for d in failures)
 
 
 @pytest.mark.parametrize("path", BUNDLED, ids=lambda p: p.stem)
