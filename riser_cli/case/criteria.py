@@ -152,7 +152,12 @@ def build_criteria(criteria: dict | None) -> Criteria:
             fabrication_factor=d["fabrication_factor"],
             poisson_ratio=d["poisson_ratio"],
         )
-    return Criteria(api_rp_2rd=api_2rd, api_rp_16q=api_16q, dnv_st_f201=dnv)
+    return Criteria(
+        api_rp_2rd=api_2rd,
+        api_rp_16q=api_16q,
+        dnv_st_f201=dnv,
+        not_evaluated=criteria.get("not_evaluated", "fail"),
+    )
 
 
 def build_fatigue(fatigue: dict | None) -> FatigueSettings | None:

@@ -119,6 +119,10 @@ def combined_external(m_d, t_ed, p_e, p_min, m_k, t_k, p_c, gamma_sc, gamma_m):
     return f * (np.abs(m_d) / m_k + (t_ed / t_k) ** 2) ** 2 + f * ((p_e - p_min) / p_c) ** 2
 
 
+#: Why a criterion whose resistance is a function of the yield strength was not evaluated.
+NO_YIELD = "no section has a yield_strength"
+
+
 def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
     """DNV-ST-F201 combined loading and burst of one analysis, per station."""
     c = criteria
@@ -179,12 +183,14 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
         ),
         utilisation=combined,
         passed=_passed(combined),
+        note=NO_YIELD if not np.isfinite(combined).any() else "",
     )
     burst_item = CriterionResult(
         name="burst",
         description="(p_li - p_e) <= p_b(t1) / (gamma_m gamma_SC)",
         utilisation=burst,
         passed=_passed(burst),
+        note=NO_YIELD if not np.isfinite(burst).any() else "",
     )
     i = comb.governing_index
     if i is not None:

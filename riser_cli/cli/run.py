@@ -51,17 +51,32 @@ def print_warnings(results) -> None:
 
 
 def print_checks(path: Path, results) -> None:
-    """One line per design code: ``check PASS|FAIL <code> <file>: utilisation, where``."""
+    """One line per design code: ``check PASS|FAIL|NOT EVALUATED <code> <file>: ...``.
+
+    PASS and FAIL give the utilisation and where; NOT EVALUATED gives the reason. A pass with
+    criteria that no analysis evaluated names them after the utilisation.
+    """
     for code, entry in results.checks.items():
-        verdict = "PASS" if entry.get("pass", True) else "FAIL"
+        passed = entry.get("pass")
+        if passed is None:
+            reason = entry.get("reason") or "no value was computed"
+            out.print(f"check NOT EVALUATED {code} {path.name}: {reason}", markup=False)
+            continue
+        verdict = "PASS" if passed else "FAIL"
         u = entry.get("max_utilisation")
         where = entry.get("governing_arc_length_m")
-        detail = "not evaluated" if u is None else f"max utilisation {u:.3f}"
+        detail = "no utilisation" if u is None else f"max utilisation {u:.3f}"
         if u is not None and where is not None:
             detail += f" at s = {where:.1f} m ({entry.get('governing_analysis')})"
         failed = entry.get("failed_criteria")
         if failed:
             detail += "; failed: " + ", ".join(failed)
+        missing = entry.get("not_evaluated")
+        if missing:
+            reasons = entry.get("not_evaluated_reasons") or {}
+            detail += "; NOT EVALUATED: " + ", ".join(
+                f"{name} ({reasons[name]})" if name in reasons else name for name in missing
+            )
         out.print(f"check {verdict} {code} {path.name}: {detail}", markup=False)
 
 
@@ -83,7 +98,9 @@ def command(
     fail_on_check: bool = typer.Option(
         False,
         "--fail-on-check",
-        help="Exit 1 when a design check of the case's criteria fails (results are written).",
+        help="Exit 1 when a design check of the case's criteria (or fatigue) fails, or was "
+        "not evaluated unless the case sets criteria: {not_evaluated: ignore} (results are "
+        "written).",
     ),
 ) -> None:
     """Run the analyses a case asks for and write summary.json, report.md, CSVs and plots."""
@@ -108,7 +125,7 @@ def command(
             files = write_results(results, directory, plots=not no_plots)
             out.print(f"wrote {directory}/ ({len(files)} files)", markup=False)
             print_checks(path, results)
-            failed |= not results.checks_passed
+            failed |= bool(results.failed_checks(item.case.criteria.not_evaluated))
         return EXIT_FAILED if (fail_on_check and failed) else EXIT_OK
 
     guarded(action)

@@ -4,6 +4,11 @@ An analysis hands the checks one :class:`StationEnvelope` (extremes of its respo
 station); the checks return a :class:`CheckResult` per code and analysis, and a
 :class:`CodeCheck` gathers them and names the governing one. ``summary.json`` gets
 ``checks.<code>`` = :meth:`CodeCheck.summary`.
+
+Verdicts have three states: ``"pass"``, ``"fail"`` and ``"not evaluated"`` (the analyses did
+not give what a criterion needs, or the case lacks a datum such as ``yield_strength``). A
+criterion or code that was not evaluated never counts as a pass: its ``pass`` is None in
+summary.json and its ``status`` says ``not evaluated`` with the reason.
 """
 
 from __future__ import annotations
@@ -11,6 +16,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+
+#: The three verdicts of a criterion, an analysis' check or a code.
+PASS, FAIL, NOT_EVALUATED = "pass", "fail", "not evaluated"
+
+
+def status_of(passed: bool | None) -> str:
+    """``"pass"``, ``"fail"`` or ``"not evaluated"`` (None) of a verdict."""
+    if passed is None:
+        return NOT_EVALUATED
+    return PASS if passed else FAIL
 
 
 @dataclass(frozen=True)
@@ -124,6 +139,11 @@ class CriterionResult:
         return self.passed is not None
 
     @property
+    def status(self) -> str:
+        """``"pass"``, ``"fail"`` or ``"not evaluated"``."""
+        return status_of(self.passed)
+
+    @property
     def per_station(self) -> bool:
         """True for an array of utilisations along the riser."""
         return isinstance(self.utilisation, np.ndarray)
@@ -210,14 +230,29 @@ class CheckResult:
         return g.arc_length
 
     @property
-    def passed(self) -> bool:
-        """True when every evaluated criterion passes."""
-        return all(c.passed for c in self.criteria if c.evaluated)
+    def passed(self) -> bool | None:
+        """False when an evaluated criterion fails, True when every evaluated criterion
+        passes, None when no criterion was evaluated (nothing was checked: not a pass)."""
+        evaluated = [c for c in self.criteria if c.evaluated]
+        if not evaluated:
+            return None
+        return all(c.passed for c in evaluated)
+
+    @property
+    def status(self) -> str:
+        """``"pass"``, ``"fail"`` or ``"not evaluated"``."""
+        return status_of(self.passed)
 
 
 @dataclass(frozen=True)
 class CodeCheck:
-    """A code checked against every analysis that gave an envelope."""
+    """A code checked against every analysis that gave an envelope.
+
+    Verdict of the code (docs/checks.md, "Not evaluated"): ``fail`` when a criterion of any
+    analysis fails; otherwise ``pass`` when at least one criterion was evaluated, with the
+    criteria that no analysis evaluated listed in :meth:`not_evaluated`; ``not evaluated``
+    when no analysis evaluated any criterion (or no analysis gave an envelope).
+    """
 
     code: str
     title: str
@@ -232,26 +267,77 @@ class CodeCheck:
         )
 
     @property
-    def passed(self) -> bool:
-        """True when every analysis passes."""
-        return all(r.passed for r in self.results)
+    def passed(self) -> bool | None:
+        """False when an analysis fails, True when at least one passes and none fails, None
+        when none was evaluated."""
+        verdicts = [r.passed for r in self.results if r.passed is not None]
+        if not verdicts:
+            return None
+        return all(verdicts)
+
+    @property
+    def status(self) -> str:
+        """``"pass"``, ``"fail"`` or ``"not evaluated"``."""
+        return status_of(self.passed)
+
+    def not_evaluated(self) -> dict[str, str]:
+        """Criterion name -> reason, for the criteria that no analysis evaluated."""
+        reasons: dict[str, str] = {}
+        evaluated = set()
+        for r in self.results:
+            for c in r.criteria:
+                if c.evaluated:
+                    evaluated.add(c.name)
+                else:
+                    reasons.setdefault(c.name, c.note or "the analyses give no value for it")
+        return {name: why for name, why in reasons.items() if name not in evaluated}
+
+    def reason(self) -> str:
+        """Why the code as a whole was not evaluated ("" when it was)."""
+        if self.passed is not None:
+            return ""
+        if not self.results:
+            return "no analysis of this case gives a response envelope to check"
+        missing = self.not_evaluated()
+        reasons = list(dict.fromkeys(missing.values()))
+        return "; ".join(reasons) if reasons else "no criterion could be evaluated"
 
     def summary(self) -> dict:
-        """``checks.<code>`` of summary.json (shared/spec/results.md), output units."""
+        """``checks.<code>`` of summary.json (shared/spec/results.md), output units.
+
+        ``pass`` is True/False for an evaluated code and None (null) for one that was not,
+        ``status`` one of ``pass``, ``fail``, ``not evaluated``; ``reason`` says why a code
+        was not evaluated; ``not_evaluated`` lists the criteria no analysis evaluated (with
+        their reasons in ``not_evaluated_reasons``).
+        """
         g = self.governing()
-        if g is None:
-            return {"max_utilisation": None, "pass": True, "evaluated": False}
+        if g is None or self.passed is None:
+            out = {
+                "max_utilisation": None,
+                "pass": None,
+                "status": NOT_EVALUATED,
+                "reason": self.reason(),
+            }
+            missing = self.not_evaluated()
+            if missing:
+                out["not_evaluated"] = sorted(missing)
+            return out
         criterion = g.governing()
         out = {
             "max_utilisation": g.max_utilisation,
             "governing_arc_length_m": g.governing_arc_length,
             "governing_analysis": g.analysis,
             "pass": self.passed,
+            "status": self.status,
             "governing_criterion": None if criterion is None else criterion.name,
         }
         failed = sorted({c.name for r in self.results for c in r.criteria if c.passed is False})
         if failed:
             out["failed_criteria"] = failed
+        missing = self.not_evaluated()
+        if missing:
+            out["not_evaluated"] = sorted(missing)
+            out["not_evaluated_reasons"] = dict(sorted(missing.items()))
         out.update(g.figures)
         return out
 

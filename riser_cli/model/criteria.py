@@ -182,11 +182,22 @@ class DnvStF201Criteria:
 
 @dataclass(frozen=True)
 class Criteria:
-    """The design codes a case is checked against (None = not checked)."""
+    """The design codes a case is checked against (None = not checked).
+
+    Attributes
+    ----------
+    api_rp_2rd, api_rp_16q, dnv_st_f201 : criteria or None
+        The codes' limits; None = the code is not checked.
+    not_evaluated : {"fail", "ignore"}
+        What ``riser run --fail-on-check`` makes of a check (a code, one of its criteria, or
+        fatigue) that the run could not evaluate: ``fail`` (exit 1, the default: nothing was
+        shown to pass) or ``ignore`` (only real failures exit 1).
+    """
 
     api_rp_2rd: ApiRp2rdCriteria | None = None
     api_rp_16q: ApiRp16qCriteria | None = None
     dnv_st_f201: DnvStF201Criteria | None = None
+    not_evaluated: Literal["fail", "ignore"] = "fail"
 
     def codes(self) -> tuple[str, ...]:
         """Keys of the codes asked for, in a fixed order."""

@@ -322,8 +322,25 @@ class CaseResults:
 
     @property
     def checks_passed(self) -> bool:
-        """False when a design check failed."""
-        return all(entry.get("pass", True) for entry in self.checks.values())
+        """False when a design check failed or was not evaluated (nothing shown to pass)."""
+        return not self.failed_checks()
+
+    def failed_checks(self, not_evaluated: str = "fail") -> list[str]:
+        """Codes (and ``fatigue``) that make ``--fail-on-check`` exit 1.
+
+        A check fails when its ``pass`` is False. With ``not_evaluated="fail"`` (the case's
+        ``criteria: {not_evaluated:}``) a check that was not evaluated (``pass`` null), or
+        one with criteria that no analysis evaluated (``not_evaluated`` listed), counts too;
+        ``"ignore"`` counts only real failures. A missing ``pass`` is never a pass.
+        """
+        out = []
+        for code, entry in self.checks.items():
+            verdict = entry.get("pass")
+            if verdict is False:
+                out.append(code)
+            elif not_evaluated != "ignore" and (verdict is None or entry.get("not_evaluated")):
+                out.append(code)
+        return out
 
     def case_file_name(self) -> str:
         """Base name of the case file."""

@@ -47,8 +47,29 @@ def _number(value: float | None, quantity: str) -> str:
     return f"{converted:.4g}{unit}"
 
 
-def _verdict(passed: bool | None) -> str:
-    return "not evaluated" if passed is None else ("PASS" if passed else "**FAIL**")
+def _verdict(passed: bool | None, reason: str = "") -> str:
+    if passed is None:
+        return "NOT EVALUATED" + (f": {reason}" if reason else "")
+    return "PASS" if passed else "**FAIL**"
+
+
+def entry_verdict(entry: dict) -> str:
+    """Markdown verdict of a ``checks.<code>`` summary entry: PASS, **FAIL** or NOT EVALUATED
+    with the reason; a pass with criteria that no analysis evaluated names them.
+
+    A missing ``pass`` is not a pass (it reads NOT EVALUATED).
+    """
+    passed = entry.get("pass")
+    if passed is None:
+        return _verdict(None, entry.get("reason", ""))
+    text = _verdict(passed)
+    missing = entry.get("not_evaluated")
+    if missing:
+        reasons = entry.get("not_evaluated_reasons") or {}
+        text += "; NOT EVALUATED: " + ", ".join(
+            f"{name} ({reasons[name]})" if name in reasons else name for name in missing
+        )
+    return text
 
 
 def _criterion_row(code: str, analysis: str, c: CriterionResult, arc: np.ndarray) -> str:
@@ -59,7 +80,7 @@ def _criterion_row(code: str, analysis: str, c: CriterionResult, arc: np.ndarray
     return (
         f"| {code} | {c.name} | {analysis} | {_number(where, 'arc_length')} | "
         f"{_number(c.value, c.quantity)} | {_number(c.limit, c.quantity)} | "
-        f"{'–' if u is None else f'{u:.3f}'} | {_verdict(c.passed)} |"
+        f"{'–' if u is None else f'{u:.3f}'} | {_verdict(c.passed, c.note)} |"
     )
 
 
@@ -87,7 +108,7 @@ def overview_markdown(checks: Sequence[CodeCheck], summary: dict) -> str:
         lines.append(
             f"| {check.title} (`{check.code}`) | {'–' if u is None else f'{u:.3f}'} | "
             f"{'–' if s is None else f'{s:.1f}'} | {entry.get('governing_analysis', '–')} | "
-            f"{'PASS' if entry['pass'] else '**FAIL**'} |"
+            f"{entry_verdict(entry)} |"
         )
     return "\n".join(lines)
 
@@ -107,7 +128,7 @@ def present_overview(
                 life = entry.get("min_fatigue_life_yr")
                 method = entry.get("method", "")
                 title = f"Fatigue, DNV-RP-C203 ({method.replace('_', ' ')})" if method else "Fatigue"
-                if entry.get("evaluated") is False:
+                if entry.get("pass") is None:
                     title += ", not assessed"
                 elif entry.get("max_utilisation") is not None:
                     shown = "infinite" if life is None else f"{life:.4g} years"
@@ -116,15 +137,16 @@ def present_overview(
                 title = f"{TITLES.get(code, code)}"
             u = entry.get("max_utilisation")
             s = entry.get("governing_arc_length_m")
-            verdict = "PASS" if entry.get("pass", True) else "**FAIL**"
-            if entry.get("evaluated") is False:
-                verdict = "not evaluated"
+            verdict = entry_verdict(entry)
             lines.append(
                 f"| {title} | {'–' if u is None else f'{u:.3f}'} | "
                 f"{'–' if s is None else f'{s:.1f}'} | {entry.get('governing_analysis', '–')} | "
                 f"{verdict} |"
             )
         blocks.append(Paragraph("\n".join(lines)))
+        missing = yield_strength_warning(case)
+        if missing is not None:
+            blocks.append(Paragraph(f"**Warning:** {missing.message}."))
     else:
         blocks.append(Paragraph("The case has no `criteria:` or `fatigue:` block: nothing is checked."))
     ran = ", ".join(f"`{o.name}` ({o.wall_time_s:.2f} s)" for o in outputs)
@@ -135,6 +157,40 @@ def present_overview(
         )
     )
     return AnalysisOutput(name="overview", title="Summary", summary={}, report=tuple(blocks))
+
+
+#: Codes whose stress criteria need the sections' yield strength.
+YIELD_CODES = ("api_rp_2rd", "api_rp_16q", "dnv_st_f201")
+
+
+def yield_strength_warning(case: Case) -> Diagnostic | None:
+    """The warning of a case whose criteria need a yield strength that no section has.
+
+    Without ``yield_strength`` the von Mises checks (API RP 2RD, API RP 16Q) and the DNV-ST-F201
+    combined-loading and burst checks have no capacity: they are not evaluated, which must not
+    read as a pass.
+    """
+    codes = [c for c in case.criteria.codes() if c in YIELD_CODES]
+    if not codes:
+        return None
+    sections = case.riser.sections
+    if any(s.yield_strength is not None and math.isfinite(s.yield_strength) for s in sections):
+        return None
+    affected = {
+        "api_rp_2rd": "API RP 2RD von Mises",
+        "api_rp_16q": "API RP 16Q von Mises",
+        "dnv_st_f201": "DNV-ST-F201 combined loading and burst",
+    }
+    return Diagnostic(
+        "no-yield-strength",
+        "no section of the riser has a yield_strength, so the "
+        + ", ".join(affected[c] for c in codes)
+        + " checks are NOT EVALUATED",
+        "This warning appears because `criteria:` asks for stress checks whose capacity is a "
+        "fraction of the yield strength; give riser.sections[].yield_strength (e.g. "
+        "`yield_strength: 552 MPa` for X80).",
+        source=NAME,
+    )
 
 
 def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
@@ -221,8 +277,11 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
             source=NAME,
         )
         for check in checks
-        if not check.passed
+        if check.passed is False
     )
+    no_yield = yield_strength_warning(case)
+    if no_yield is not None:
+        warnings += (no_yield,)
     output = AnalysisOutput(
         name=NAME,
         title=TITLE,

@@ -42,9 +42,11 @@ from riser_cli.checks.fatigue import (
 )
 from riser_cli.model.case import Case
 from riser_cli.model.checks import (
+    NOT_EVALUATED,
     FatigueAssessment,
     FatigueMethodResult,
     FatigueSeaState,
+    status_of,
 )
 from riser_cli.model.criteria import FatigueSettings, SeaState
 from riser_cli.model.diagnostics import Diagnostic
@@ -686,19 +688,38 @@ def present_fatigue_section(case: Case, outputs) -> tuple[dict, AnalysisOutput |
         return {}, None
     assessments = [a for output in outputs for a in output.fatigue]
     if not assessments:
-        summary = {"max_utilisation": None, "pass": True, "evaluated": False}
+        # nothing was computed: not a pass (pass null, status "not evaluated")
+        ran = {o.name for o in outputs}
+        if ran & {"frequency_domain", "time_domain"}:
+            reason = (
+                "the frequency_domain or time_domain analysis of this case gives no stress "
+                "ranges for fatigue (see its warnings)"
+            )
+        else:
+            reason = (
+                "no analysis of this case gives stress ranges for fatigue: add "
+                "frequency_domain or time_domain"
+            )
+        summary = {
+            "max_utilisation": None,
+            "pass": None,
+            "status": NOT_EVALUATED,
+            "reason": reason,
+        }
         warning = Diagnostic(
             "fatigue-not-assessed",
-            "the case has a fatigue: block but no analysis of this run assesses fatigue",
+            f"the case has a fatigue: block but fatigue is not evaluated: {reason}",
             "This warning appears because fatigue needs the stress spectra of "
-            "analyses.frequency_domain in a random sea (or with a scatter diagram); add it.",
+            "analyses.frequency_domain in a random sea (or with a scatter diagram) or the "
+            "stress histories of analyses.time_domain; lumped_mass, static and the other "
+            "analyses give none.",
             source=NAME,
         )
         return summary, AnalysisOutput(
             name=NAME,
             title=TITLE,
             summary=summary,
-            report=(Paragraph("No analysis of this run assesses fatigue."),),
+            report=(Paragraph(f"Fatigue is **NOT EVALUATED**: {reason}."),),
             warnings=(warning,),
         )
 
@@ -710,11 +731,13 @@ def present_fatigue_section(case: Case, outputs) -> tuple[dict, AnalysisOutput |
     head = governing.governing
     i = head.governing_index
     required_years = governing.design_fatigue_factor * governing.design_life_years
+    passed = bool(all(float(np.max(a.governing.utilisation)) <= 1.0 for a in assessments))
     summary = {
         "max_utilisation": float(head.utilisation[i]),
         "governing_arc_length_m": float(governing.arc_length[i]),
         "governing_analysis": governing.analysis,
-        "pass": bool(all(float(np.max(a.governing.utilisation)) <= 1.0 for a in assessments)),
+        "pass": passed,
+        "status": status_of(passed),
         "method": governing.headline,
         "min_fatigue_life_yr": _life_years(float(head.life[i])),
         "min_fatigue_life_arc_length_m": float(governing.arc_length[i]),

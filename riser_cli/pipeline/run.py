@@ -40,6 +40,17 @@ def selected_analyses(loaded: LoadedCase, only: Sequence[str] | None) -> list[tu
     case = loaded.case
     names = list(case.analyses.names())
     if only:
+        batch = [n for n in only if n in BATCH_ANALYSES]
+        if batch:
+            # analyses of the schema that run many cases: `riser batch` runs them
+            raise CaseError(
+                Problem(
+                    f"{name} is a batch analysis: run it with `riser batch {loaded.source}`",
+                    hint="`riser run --only` takes the per-case analyses: " + ", ".join(ANALYSES),
+                    file=loaded.source,
+                )
+                for name in batch
+            )
         unknown = [n for n in only if n not in ANALYSES]
         if unknown:
             raise CaseError(
