@@ -106,10 +106,17 @@ class Outcome:
     results: CaseResults | None = field(default=None, repr=False)
 
 
+#: Keys of ``checks.<code>`` every variant keeps, whatever the patterns: the design-check
+#: verdict of each load case (the batch report names the governing variant per code).
+CHECK_KEYS = ("max_utilisation", "pass", "status")
+
+
 def flatten_summary(results: CaseResults, patterns: Sequence[str] = ()) -> dict:
     """Summary values as ``{"analyses.<analysis>.<key>": value}``; lists get ``[i]``.
 
     Keeps numbers, booleans, text and nulls; ``patterns`` (globs) select keys, empty = all.
+    The design checks come as ``checks.<code>.<key>``: ``max_utilisation``, ``pass`` and
+    ``status`` of every code (and fatigue) always, the other keys as the patterns say.
     """
     flat: dict = {}
 
@@ -128,8 +135,14 @@ def flatten_summary(results: CaseResults, patterns: Sequence[str] = ()) -> dict:
 
     for output in results.outputs:
         walk(output.summary, f"analyses.{output.name}")
+    walk(results.checks, "checks")
     if patterns:
-        flat = {k: v for k, v in flat.items() if any(fnmatch.fnmatchcase(k, p) for p in patterns)}
+        flat = {
+            k: v
+            for k, v in flat.items()
+            if any(fnmatch.fnmatchcase(k, p) for p in patterns)
+            or (k.startswith("checks.") and k.rsplit(".", 1)[-1] in CHECK_KEYS)
+        }
     return flat
 
 
@@ -157,9 +170,7 @@ def run_variant(context: WorkerContext, task: Task) -> Outcome:
         )
         outcome.case_hash = loaded.case_hash
         # only the summary is stored unless the full results are kept
-        results = run_loaded(
-            loaded, list(context.analyses), summary_only=not context.keep_results
-        )
+        results = run_loaded(loaded, list(context.analyses), summary_only=not context.keep_results)
         outcome.outputs = flatten_summary(results, context.outputs)
         outcome.status = "ok"
         if context.keep_results:

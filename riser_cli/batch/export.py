@@ -69,3 +69,67 @@ def store_table(rows, input_keys: list[str] | None = None, name: str = "batch") 
         "timings.",
         columns=tuple(columns),
     )
+
+
+def governing_variants(rows) -> dict[str, dict]:
+    """Per design code (and fatigue): the variant with the largest utilisation.
+
+    From the kept ``checks.<code>.max_utilisation``, ``.pass`` and ``.status`` of the completed
+    variants. Each entry: ``governing_variant``, its ``label``, ``inputs`` (varied keys),
+    ``max_utilisation`` and ``status``, and how many variants passed, failed and were not evaluated. A variant
+    without a ``pass`` counts as not evaluated, never as a pass.
+    """
+    codes: list[str] = []
+    for row in rows:
+        for key in row.outputs:
+            parts = key.split(".")
+            if len(parts) == 3 and parts[0] == "checks" and parts[2] == "status":
+                if parts[1] not in codes:
+                    codes.append(parts[1])
+    out: dict[str, dict] = {}
+    for code in codes:
+        best = None
+        counts = {"pass": 0, "fail": 0, "not evaluated": 0}
+        for row in rows:
+            if row.status != "ok":
+                continue
+            verdict = row.outputs.get(f"checks.{code}.pass")
+            counts["not evaluated" if verdict is None else ("pass" if verdict else "fail")] += 1
+            u = row.outputs.get(f"checks.{code}.max_utilisation")
+            if isinstance(u, int | float) and math.isfinite(u) and (best is None or u > best[0]):
+                best = (float(u), row)
+        entry: dict = {
+            "governing_variant": None if best is None else best[1].variant,
+            "label": None if best is None else best[1].label,
+            "inputs": {} if best is None else dict(best[1].inputs),
+            "max_utilisation": None if best is None else best[0],
+            "status": "not evaluated"
+            if best is None
+            else best[1].outputs.get(f"checks.{code}.status", "not evaluated"),
+            "variants_passed": counts["pass"],
+            "variants_failed": counts["fail"],
+            "variants_not_evaluated": counts["not evaluated"],
+        }
+        out[code] = entry
+    return out
+
+
+def governing_markdown(governing: dict[str, dict]) -> str:
+    """Markdown table of :func:`governing_variants`: one row per code."""
+    lines = [
+        "| check | governing variant | its inputs | max utilisation | its result | "
+        "variants passed / failed / not evaluated |",
+        "|---|---|---|---|---|---|",
+    ]
+    for code, e in governing.items():
+        u = e["max_utilisation"]
+        inputs = ", ".join(f"{k} = {v}" for k, v in e["inputs"].items())
+        what = " ".join(x for x in (e["label"] or "", inputs) if x) or "–"
+        status = e["status"]
+        shown = {"pass": "PASS", "fail": "**FAIL**"}.get(status, "NOT EVALUATED")
+        lines.append(
+            f"| `{code}` | {'–' if e['governing_variant'] is None else e['governing_variant']} | "
+            f"{what} | {'–' if u is None else f'{u:.3f}'} | {shown} | "
+            f"{e['variants_passed']} / {e['variants_failed']} / {e['variants_not_evaluated']} |"
+        )
+    return "\n".join(lines)

@@ -40,6 +40,24 @@ def criteria_limit(loaded, key: str, filename: str = "") -> float:
         value = provider(loaded, key)
         if value is not None:
             return float(value)
+    case = getattr(loaded, "case", None)
+    if (
+        case is not None
+        and case.criteria.codes()
+        and not any(s.yield_strength is not None for s in case.riser.sections)
+    ):
+        # the limit exists in principle but cannot be computed: never a sample that passes
+        raise CaseError(
+            [
+                Problem(
+                    f"the design-code limit of {key} (limit: criteria) needs a yield_strength, "
+                    "and no section has one",
+                    path=("analyses", "monte_carlo", "responses"),
+                    file=filename,
+                    hint="give riser.sections[].yield_strength, or the limit as a number",
+                )
+            ]
+        )
     raise CaseError(
         [
             Problem(

@@ -28,7 +28,7 @@ from riser_cli.batch.executors import (
     run_chunk,
     run_variant,
 )
-from riser_cli.batch.export import store_table
+from riser_cli.batch.export import governing_markdown, governing_variants, store_table
 from riser_cli.batch.spec import BatchPlan, definition_changes, plan_batch
 from riser_cli.batch.store import STORE_NAME, BatchStore, StoreMismatch
 from riser_cli.case import CaseError, Problem
@@ -357,7 +357,9 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         "analyses": list(plan.analyses),
         "definition_sha256": plan.definition_hash,
         "store": STORE_NAME,
-        "workbook": "batch.xlsx" if len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx else None,
+        "workbook": "batch.xlsx"
+        if len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx
+        else None,
         "sessions": report.session,
         "executor": report.executor,
         "workers": report.workers,
@@ -377,6 +379,16 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
             )
         ),
     ]
+    governing = governing_variants(rows)
+    if governing:
+        summary["checks"] = governing
+        blocks.append(
+            Paragraph(
+                "Design checks: the governing variant of each code is the one with the largest "
+                "utilisation (`checks.<code>.max_utilisation` in `batch.csv`).\n\n"
+                + governing_markdown(governing)
+            )
+        )
     failures = [r for r in rows if r.status == "failed"]
     if failures:
         blocks.append(

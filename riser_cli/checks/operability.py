@@ -117,6 +117,9 @@ class OperabilityCheck:
     iso_angles : tuple of IsoAngle
     limits : dict of str -> float
         The limits of the criteria [rad] or [-].
+    not_evaluated : tuple of str
+        Offset-dependent criteria with no value at any grid point (von Mises without a
+        ``yield_strength``): left out of ``criteria`` and of the governing utilisation.
     """
 
     criteria: tuple[str, ...]
@@ -129,6 +132,7 @@ class OperabilityCheck:
     watch_circle: tuple[WatchCircle, ...]
     iso_angles: tuple[IsoAngle, ...]
     limits: dict
+    not_evaluated: tuple[str, ...] = ()
 
 
 def check_grid(
@@ -199,7 +203,14 @@ def check_grid(
                     positive[i] = False
                 elif c.name == "minimum_top_tension":
                     top_tension_u = float(c.max_utilisation)
-    names = tuple(c for c in OFFSET_CRITERIA if c in found)
+    # a criterion with no value anywhere (von Mises without a yield_strength) was not
+    # evaluated: it must not join the governing utilisation as if it passed
+    not_evaluated = tuple(
+        c for c in OFFSET_CRITERIA if c in found and not np.isfinite(found[c]).any()
+    )
+    names = tuple(c for c in OFFSET_CRITERIA if c in found and c not in not_evaluated)
+    if not names:
+        names = tuple(c for c in OFFSET_CRITERIA if c in found)
     stack = np.stack([found[c] for c in names])  # (criteria, n_V, n_d)
     governing = np.nanmax(stack, axis=0)
     which = np.nanargmax(np.where(np.isfinite(stack), stack, -np.inf), axis=0)
@@ -258,4 +269,5 @@ def check_grid(
         watch_circle=tuple(circles),
         iso_angles=tuple(iso),
         limits=limits,
+        not_evaluated=not_evaluated,
     )

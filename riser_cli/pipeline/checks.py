@@ -127,7 +127,9 @@ def present_overview(
             if code == "fatigue":
                 life = entry.get("min_fatigue_life_yr")
                 method = entry.get("method", "")
-                title = f"Fatigue, DNV-RP-C203 ({method.replace('_', ' ')})" if method else "Fatigue"
+                title = (
+                    f"Fatigue, DNV-RP-C203 ({method.replace('_', ' ')})" if method else "Fatigue"
+                )
                 if entry.get("pass") is None:
                     title += ", not assessed"
                 elif entry.get("max_utilisation") is not None:
@@ -148,12 +150,18 @@ def present_overview(
         if missing is not None:
             blocks.append(Paragraph(f"**Warning:** {missing.message}."))
     else:
-        blocks.append(Paragraph("The case has no `criteria:` or `fatigue:` block: nothing is checked."))
+        blocks.append(
+            Paragraph("The case has no `criteria:` or `fatigue:` block: nothing is checked.")
+        )
     ran = ", ".join(f"`{o.name}` ({o.wall_time_s:.2f} s)" for o in outputs)
     blocks.append(
         Paragraph(
             f"Analyses run: {ran}. "
-            + (f"{warnings} warning{'s' if warnings != 1 else ''}, listed below." if warnings else "No warnings.")
+            + (
+                f"{warnings} warning{'s' if warnings != 1 else ''}, listed below."
+                if warnings
+                else "No warnings."
+            )
         )
     )
     return AnalysisOutput(name="overview", title="Summary", summary={}, report=tuple(blocks))

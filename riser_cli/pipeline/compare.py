@@ -3,7 +3,8 @@
 Every number in ``analyses`` and ``checks`` of the ``summary.json`` files becomes a row with
 one column per case; the governing case of a row is the one with the largest value, or the
 smallest for minima (a key with a ``min`` word), and for PASS/FAIL flags the first failing
-case; positions (``*_arc_length_m``) and factors have none. Wall times are left out.
+case (else the first whose check was not evaluated: its ``pass`` is null and shows as ``not
+evaluated``); positions (``*_arc_length_m``) and factors have none. Wall times are left out.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import json
 import os
 from pathlib import Path
 
+from riser_cli.model.checks import NOT_EVALUATED
 from riser_cli.model.comparison import Comparison, ComparisonRow
 from riser_cli.pipeline.export import check_results_directory
 from riser_cli.pipeline.regression import flatten
@@ -28,7 +30,10 @@ def _governing(values: tuple, rule: str) -> int | None:
     if rule == "none":
         return None
     if rule == "fail":
+        # the first failing case; else the first whose check was not evaluated (not a pass)
         failing = [i for i, v in enumerate(values) if v is False]
+        if not failing:
+            failing = [i for i, v in enumerate(values) if v == NOT_EVALUATED]
         return failing[0] if failing else None
     numbers = [(v, i) for i, v in enumerate(values) if isinstance(v, int | float)]
     if not numbers:
@@ -57,6 +62,14 @@ def compare_directories(directories: list[str | os.PathLike]) -> Comparison:
     rows = []
     for key in keys:
         values = tuple(leaf.get(key) for leaf in leaves)
+        if key.startswith("checks.") and key.endswith(".pass"):
+            # a null verdict is a check that was not evaluated: say so, never a blank or a pass
+            values = tuple(
+                NOT_EVALUATED if key in leaf and leaf[key] is None else v
+                for v, leaf in zip(values, leaves, strict=True)
+            )
+            rows.append(ComparisonRow(key, values, _governing(values, "fail"), "fail"))
+            continue
         if all(v is None or isinstance(v, str | list) for v in values):
             continue
         rule = "fail" if any(isinstance(v, bool) for v in values) else _rule(key)

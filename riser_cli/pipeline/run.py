@@ -83,8 +83,8 @@ def run_loaded(
     ``step_progress`` goes to the analyses that step in time (their module sets
     ``REPORTS_PROGRESS``); input problems they find are reported against the case file.
     ``summary_only`` (batches that keep only summary values): an adapter with a
-    ``run_summary(case, settings)`` lays out its summary alone (no tables, figures or report),
-    and the design checks are skipped.
+    ``run_summary(case, settings)`` lays out its summary alone (no tables, figures or report);
+    the design checks still run on the envelopes it gives.
     """
     outputs: list[AnalysisOutput] = []
     chosen = selected_analyses(loaded, only)
@@ -102,11 +102,15 @@ def run_loaded(
             else:
                 output = module.run(loaded.case, settings)
         except CaseError as exc:
-            raise CaseError(replace(p, file=p.file or loaded.source) for p in exc.problems) from None
+            raise CaseError(
+                replace(p, file=p.file or loaded.source) for p in exc.problems
+            ) from None
         elapsed = time.perf_counter() - start
         outputs.append(_with_time(output, elapsed))
     start = time.perf_counter()
-    checks, check_output = ({}, None) if summary_only else present_checks(loaded.case, outputs)
+    # batches keep the design-check verdicts of every variant, so they are computed in
+    # summary-only runs too (cheap: the envelopes are already there)
+    checks, check_output = present_checks(loaded.case, outputs)
     if check_output is not None:
         check_output = _with_time(check_output, time.perf_counter() - start)
     fatigue, fatigue_output = present_fatigue_section(loaded.case, outputs)

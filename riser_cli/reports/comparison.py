@@ -8,7 +8,12 @@ import json
 
 from riser_cli.model.comparison import Comparison
 
-_RULES = {"max": "largest", "min": "smallest", "fail": "first FAIL", "none": "–"}
+_RULES = {
+    "max": "largest",
+    "min": "smallest",
+    "fail": "first FAIL (else first not evaluated)",
+    "none": "–",
+}
 
 
 def _cell(value) -> str:
@@ -20,6 +25,8 @@ def _cell(value) -> str:
         return f"{value:.6g}"
     if isinstance(value, list):
         return json.dumps(value)
+    if value == "not evaluated":
+        return "NOT EVALUATED"
     return str(value)
 
 

@@ -245,9 +245,9 @@ def test_closed_form_dirlik_matches_integration_of_its_density():
 
 def test_fatigue_needs_a_random_sea_and_names_the_bad_sea_state():
     """A regular wave and no scatter diagram: no spectral fatigue, a fatigue-needs-random-sea
-    warning, and checks.fatigue 'not evaluated' (a physics limit, not an input error). A
-    scatter diagram with a harmonic vessel motion (one frequency) cannot be solved: an input
-    error naming fatigue.scatter_diagram[0]."""
+    warning, and checks.fatigue 'not evaluated' (pass null, never a pass; a physics limit, not
+    an input error). A scatter diagram with a harmonic vessel motion (one frequency) cannot be
+    solved: an input error naming fatigue.scatter_diagram[0]."""
     from riser_cli.case import CaseError
     from riser_cli.pipeline import run_loaded
 
@@ -268,7 +268,13 @@ def test_fatigue_needs_a_random_sea_and_names_the_bad_sea_state():
     assert results.output("frequency_domain").fatigue == ()
     codes = [w.code for w in results.all_warnings()]
     assert "fatigue-needs-random-sea" in codes and "fatigue-not-assessed" in codes
-    assert results.checks["fatigue"] == {"max_utilisation": None, "pass": True, "evaluated": False}
+    entry = results.checks["fatigue"]
+    assert (entry["max_utilisation"], entry["pass"], entry["status"]) == (
+        None,
+        None,
+        "not evaluated",
+    )
+    assert "frequency_domain" in entry["reason"]
     doc["environment"].pop("waves")
     doc["vessel"] = {"motion": {"type": "harmonic", "period": 8.0, "surge": {"amplitude": 1.0}}}
     doc["fatigue"]["scatter_diagram"] = [[2.0, 8.0, 1.0]]

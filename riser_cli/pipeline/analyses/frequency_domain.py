@@ -64,8 +64,19 @@ def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
 def run_summary(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
     """Run the analysis and give its summary only (batches: no tables, figures or report)."""
     result = _solve(case, settings)
+    # the envelope and the fatigue go with the summary: the batch keeps the design-check
+    # verdicts of every variant
+    envelopes = (envelope_of(case, settings, result, result.methods[0]),) if result.methods else ()
+    fatigue, fatigue_warnings = None, ()
+    if case.fatigue is not None:
+        fatigue, fatigue_warnings = frequency_domain_fatigue(case, settings, result)
     return AnalysisOutput(
-        name=NAME, title=TITLE, summary=summary_of(case, settings, result), warnings=result.warnings
+        name=NAME,
+        title=TITLE,
+        summary=summary_of(case, settings, result),
+        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
+        envelopes=envelopes,
+        fatigue=() if fatigue is None else (fatigue,),
     )
 
 

@@ -63,6 +63,19 @@ def run(case: Case, settings: OperabilitySettings) -> AnalysisOutput:
         settings.iso_angles,
         analysis=NAME,
     )
+    if checked.not_evaluated:
+        warnings += (
+            Diagnostic(
+                "operability-criteria-not-evaluated",
+                "the operability envelope leaves out "
+                + ", ".join(checked.not_evaluated)
+                + " (not evaluated: no section has a yield_strength)",
+                "This warning appears because the API RP 16Q von Mises limit is a fraction of "
+                "the yield strength; the watch circle holds for the angle limits only. Give "
+                "riser.sections[].yield_strength to check the stress too.",
+                source=NAME,
+            ),
+        )
     return present(case, settings, grid, checked, warnings)
 
 
@@ -122,6 +135,7 @@ def summary_of(grid: OperabilityGrid, settings: OperabilitySettings, checked: Op
         "max_offset_pct": 100.0 * settings.max_offset,
         "current_speeds_m_s": [float(v) for v in grid.current_speeds],
         "criteria": list(checked.criteria),
+        "criteria_not_evaluated": list(checked.not_evaluated),
         "watch_circle": circle,
         "smallest_allowable_offset_pct": (100.0 * min(widths) / depth) if widths else None,
         "positive_tension": bool(np.all(checked.positive_tension)),

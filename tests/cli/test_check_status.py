@@ -1,0 +1,240 @@
+"""Verdicts of checks that were not evaluated: never a PASS (issue 13).
+
+A check the run could not evaluate (fatigue without an analysis that gives stress ranges, a
+stress check without a yield strength) has ``pass: null`` and ``status: "not evaluated"`` with
+the reason; ``riser run`` prints NOT EVALUATED, and ``--fail-on-check`` exits 1 on it unless
+the case sets ``criteria: {not_evaluated: ignore}``. A batch keeps every variant's verdicts and
+names the governing variant of each code.
+
+The property tested is logical, not numerical: a verdict must follow from something computed.
+The cases are tiny (10 elements, a 1 s lumped-mass run) so that the tests stay cheap.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import re
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from riser_cli.cli.app import app
+from riser_cli.model.checks import CheckResult, CodeCheck, CriterionResult
+from riser_cli.model.results import CaseResults
+from tests.batch_cases import BASE, matrix_case
+
+runner = CliRunner()
+
+#: A 100 m chain-like line hanging from a pinned top: lumped mass only (it gives no stress
+#: ranges for fatigue), 10 segments, 1 s.
+HANGING = {
+    "name": "hanging",
+    "environment": {"water_depth": 200.0, "water_density": 1025.0},
+    "riser": {
+        "top": {"elevation": -10.0, "connection": "pinned"},
+        "bottom": {"connection": "free"},
+        "sections": [
+            {
+                "length": 100.0,
+                "outer_diameter": 0.1,
+                "inner_diameter": 0.0,
+                "mass_per_length": 50.0,
+                "axial_stiffness": 1.0e8,
+                "bending_stiffness": 0.0,
+            }
+        ],
+    },
+    "analyses": {
+        "properties": {"elements": 10},
+        "lumped_mass": {"segments": 10, "duration": 1.0, "time_step": 0.1, "ramp_duration": 0.5},
+    },
+    "fatigue": {"sn_curve": "F1"},
+}
+
+
+def _write(tmp_path, case, name="case.yaml"):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(case, sort_keys=False))
+    return path
+
+
+def _run(path, out, *flags):
+    return runner.invoke(app, ["run", str(path), "--out", str(out), "--no-plots", *flags])
+
+
+def test_fatigue_without_stress_ranges_is_not_evaluated_and_fails_the_check_flag(tmp_path):
+    """Lumped mass alone computes no stress ranges: fatigue is NOT EVALUATED (pass null, the
+    reason names the analyses that would give them); --fail-on-check exits 1, and exits 0
+    when the case says criteria: {not_evaluated: ignore}; without the flag the run exits 0."""
+    path = _write(tmp_path, HANGING)
+    result = _run(path, tmp_path / "a", "--fail-on-check")
+    assert result.exit_code == 1, result.output
+    assert re.search(
+        r"^check NOT EVALUATED fatigue case\.yaml: .*frequency_domain", result.stdout, re.M
+    )
+    assert "check PASS" not in result.stdout
+    entry = json.loads((tmp_path / "a" / "summary.json").read_text())["checks"]["fatigue"]
+    assert entry["pass"] is None and entry["status"] == "not evaluated"
+    assert "frequency_domain or time_domain" in entry["reason"]
+    report = (tmp_path / "a" / "report.md").read_text()
+    summary_section = report.split("## Summary", 1)[1].split("\n## ", 1)[0]
+    assert "NOT EVALUATED: no analysis of this case gives stress ranges" in summary_section
+
+    assert _run(path, tmp_path / "b").exit_code == 0
+
+    ignoring = copy.deepcopy(HANGING)
+    ignoring["criteria"] = {"not_evaluated": "ignore"}
+    path = _write(tmp_path, ignoring, "ignoring.yaml")
+    result = _run(path, tmp_path / "c", "--fail-on-check")
+    assert result.exit_code == 0, result.output
+    assert "check NOT EVALUATED fatigue ignoring.yaml" in result.stdout
+    entry = json.loads((tmp_path / "c" / "summary.json").read_text())["checks"]["fatigue"]
+    assert entry["pass"] is None  # ignoring changes the exit code, not the verdict
+
+
+def _static_case(yield_strength=None, **criteria):
+    case = copy.deepcopy(BASE)
+    case["analyses"]["static"] = {"elements": 10}
+    case["vessel"] = {"offset": 5.0}
+    case["criteria"] = criteria
+    if yield_strength is not None:
+        for section in case["riser"]["sections"]:
+            section["yield_strength"] = yield_strength
+    return case
+
+
+def test_missing_yield_strength_warns_at_the_top_and_the_stress_checks_are_not_evaluated(
+    tmp_path,
+):
+    """API RP 2RD and DNV-ST-F201 without any yield_strength: a warning on stderr and in the
+    report's Summary, both codes NOT EVALUATED with that reason, --fail-on-check exits 1. The
+    same case with a yield strength is evaluated and passes (so the datum is the cause)."""
+    path = _write(tmp_path, _static_case(api_rp_2rd=None, dnv_st_f201=None))
+    result = _run(path, tmp_path / "a", "--fail-on-check")
+    assert result.exit_code == 1, result.output
+    assert re.search(
+        r"^warning: case\.yaml: .*no section of the riser has a yield_strength", result.stderr, re.M
+    )
+    checks = json.loads((tmp_path / "a" / "summary.json").read_text())["checks"]
+    for code in ("api_rp_2rd", "dnv_st_f201"):
+        assert checks[code]["pass"] is None and checks[code]["status"] == "not evaluated"
+        assert "yield_strength" in checks[code]["reason"]
+        assert f"check NOT EVALUATED {code} case.yaml: no section has a yield_strength" in (
+            result.stdout
+        )
+    assert set(checks["dnv_st_f201"]["not_evaluated"]) == {"combined_loading", "burst"}
+    report = (tmp_path / "a" / "report.md").read_text()
+    summary_section = report.split("## Summary", 1)[1].split("\n## ", 1)[0]
+    assert "**Warning:** no section of the riser has a yield_strength" in summary_section
+    assert summary_section.count("NOT EVALUATED") >= 2
+    checks_section = report.split("## Design checks", 1)[1].split("\n## ", 1)[0]
+    assert "| von_mises | static |" in checks_section
+    assert "NOT EVALUATED: no section has a yield_strength" in checks_section
+
+    path = _write(tmp_path, _static_case(552e6, api_rp_2rd=None, dnv_st_f201=None), "steel.yaml")
+    result = _run(path, tmp_path / "b", "--fail-on-check")
+    assert result.exit_code == 0, result.output
+    assert "yield_strength" not in result.stderr
+    checks = json.loads((tmp_path / "b" / "summary.json").read_text())["checks"]
+    for code in ("api_rp_2rd", "dnv_st_f201"):
+        assert checks[code]["pass"] is True and checks[code]["status"] == "pass"
+        assert checks[code]["max_utilisation"] < 1.0
+
+
+def _criterion(name, passed, u=None, note=""):
+    return CriterionResult(name, name, u, passed, note=note)
+
+
+def test_a_code_partly_evaluated_passes_with_its_missing_criteria_listed():
+    """A code whose evaluated criteria pass and whose other criterion no analysis evaluated:
+    status pass, the missing one listed with its reason; --fail-on-check counts it unless the
+    case ignores not-evaluated checks. A criterion that one analysis evaluates is not
+    missing. Nothing evaluated at all: pass null."""
+    arc = np.array([0.0, 1.0])
+    a = CheckResult(
+        "c",
+        "C",
+        "properties",
+        arc,
+        (_criterion("stress", True, 0.5), _criterion("angle", None, note="no angle")),
+    )
+    b = CheckResult(
+        "c",
+        "C",
+        "static",
+        arc,
+        (_criterion("stress", True, 0.6), _criterion("angle", None, note="no angle")),
+    )
+    entry = CodeCheck("c", "C", (a, b)).summary()
+    assert (entry["pass"], entry["status"], entry["max_utilisation"]) == (True, "pass", 0.6)
+    assert entry["not_evaluated"] == ["angle"]
+    assert entry["not_evaluated_reasons"] == {"angle": "no angle"}
+    results = CaseResults("n", "s", "h", {}, (), "v", "t", checks={"c": entry})
+    assert results.failed_checks("fail") == ["c"] and results.failed_checks("ignore") == []
+
+    c = CheckResult(
+        "c", "C", "dynamic", arc, (_criterion("stress", True, 0.4), _criterion("angle", True, 0.2))
+    )
+    entry = CodeCheck("c", "C", (a, c)).summary()
+    assert entry["status"] == "pass" and "not_evaluated" not in entry
+
+    none = CheckResult("c", "C", "properties", arc, (_criterion("stress", None, note="no yield"),))
+    entry = CodeCheck("c", "C", (none,)).summary()
+    assert entry["pass"] is None and entry["status"] == "not evaluated"
+    assert entry["reason"] == "no yield"
+    failing = CheckResult("c", "C", "static", arc, (_criterion("stress", False, 1.2),))
+    assert CodeCheck("c", "C", (none, failing)).summary()["status"] == "fail"
+    # an entry without "pass" (older or foreign summaries) is not a pass either
+    assert CaseResults("n", "s", "h", {}, (), "v", "t", checks={"x": {}}).failed_checks() == ["x"]
+
+
+@pytest.mark.parametrize("only", ["monte_carlo", "static,monte_carlo"])
+def test_only_a_batch_analysis_points_to_riser_batch(tmp_path, only):
+    path = _write(tmp_path, BASE)
+    result = _run(path, tmp_path / "o", "--only", only)
+    assert result.exit_code == 2, result.output
+    assert "monte_carlo is a batch analysis: run it with `riser batch" in result.output
+    assert "unknown analysis" not in result.output
+    assert "Traceback" not in result.output
+
+
+def test_batch_keeps_the_check_verdicts_and_names_the_governing_variant(tmp_path):
+    """Near / far offsets of a static API RP 2RD case: batch.csv has every variant's
+    checks.api_rp_2rd.max_utilisation, pass and status, equal to those of `riser run` on the
+    same variant (the full pipeline, not the batch's summary-only path); the governing variant
+    is the one with the largest utilisation, the farthest offset (its static bending is the
+    largest: the bending moment grows with the offset)."""
+    case = matrix_case(matrix={"vessel.offset": [0, 5, 10]})
+    for section in case["riser"]["sections"]:
+        section["yield_strength"] = 50e6  # low, so that the bending shows in the utilisation
+    case["analyses"]["static"] = {"elements": 10}
+    case["criteria"] = {"api_rp_2rd": None}
+    path = _write(tmp_path, case)
+    out = tmp_path / "batch"
+    result = runner.invoke(app, ["batch", str(path), "--out", str(out), "-j", "1"])
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(out / "batch.csv", comment="#")
+    u = table["checks.api_rp_2rd.max_utilisation"].to_numpy()
+    assert list(table["checks.api_rp_2rd.status"]) == ["pass"] * 3
+    assert list(table["checks.api_rp_2rd.pass"]) == [True] * 3
+    assert np.all(np.diff(u) > 0.0)  # grows with the offset
+    for offset, value in zip([0, 5, 10], u, strict=True):
+        single = copy.deepcopy(case)
+        single.pop("batch")
+        single["vessel"] = {"offset": offset}
+        p = _write(tmp_path, single, f"single{offset}.yaml")
+        assert _run(p, tmp_path / f"s{offset}").exit_code == 0
+        entry = json.loads((tmp_path / f"s{offset}" / "summary.json").read_text())["checks"]
+        # CSV round trip to 10 significant digits
+        assert value == pytest.approx(entry["api_rp_2rd"]["max_utilisation"], rel=1e-9)
+    governing = json.loads((out / "summary.json").read_text())["analyses"]["batch"]["checks"]
+    entry = governing["api_rp_2rd"]
+    assert entry["governing_variant"] == 2 and entry["inputs"] == {"vessel.offset": 10}
+    assert entry["max_utilisation"] == pytest.approx(u.max(), rel=1e-9)
+    assert (entry["variants_passed"], entry["variants_failed"]) == (3, 0)
+    report = (out / "report.md").read_text()
+    assert re.search(r"\| `api_rp_2rd` \| 2 \| vessel\.offset = 10 \| " + f"{u.max():.3f}", report)
