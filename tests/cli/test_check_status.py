@@ -215,7 +215,7 @@ def test_batch_keeps_the_check_verdicts_and_names_the_governing_variant(tmp_path
     case["criteria"] = {"api_rp_2rd": None}
     path = _write(tmp_path, case)
     out = tmp_path / "batch"
-    result = runner.invoke(app, ["batch", str(path), "--out", str(out), "-j", "1"])
+    result = runner.invoke(app, ["batch", str(path), "--out", str(out), "-j", "1", "--no-plots"])
     assert result.exit_code == 0, result.output
     table = pd.read_csv(out / "batch.csv", comment="#")
     u = table["checks.api_rp_2rd.max_utilisation"].to_numpy()
@@ -238,3 +238,104 @@ def test_batch_keeps_the_check_verdicts_and_names_the_governing_variant(tmp_path
     assert (entry["variants_passed"], entry["variants_failed"]) == (3, 0)
     report = (out / "report.md").read_text()
     assert re.search(r"\| `api_rp_2rd` \| 2 \| vessel\.offset = 10 \| " + f"{u.max():.3f}", report)
+
+
+def test_load_case_comparison_shows_a_check_that_was_not_evaluated(tmp_path):
+    """`riser report` of a case that passes API RP 2RD and the same case without a yield
+    strength: the pass row says PASS and NOT EVALUATED (not a blank), and the case that was
+    not evaluated governs the row (nothing shows that it passes)."""
+    steel = _write(tmp_path, _static_case(552e6, api_rp_2rd=None), "steel.yaml")
+    bare = _write(tmp_path, _static_case(api_rp_2rd=None), "bare.yaml")
+    assert _run(steel, tmp_path / "steel").exit_code == 0
+    assert _run(bare, tmp_path / "bare").exit_code == 0
+    out = tmp_path / "cmp"
+    result = runner.invoke(
+        app, ["report", str(tmp_path / "steel"), str(tmp_path / "bare"), "--out", str(out)]
+    )
+    assert result.exit_code == 0, result.output
+    text = (out / "comparison.md").read_text()
+    row = next(line for line in text.splitlines() if "`checks.api_rp_2rd.pass`" in line)
+    assert row.split("|")[2:5] == [" PASS ", " **NOT EVALUATED** ", " bare "]
+
+
+def test_operability_leaves_out_a_criterion_with_no_value_and_says_so():
+    """The API RP 16Q grid without a yield strength: von Mises has no value anywhere, so it is
+    listed as not evaluated and is not part of `criteria`; the governing utilisation is that
+    of the angles, by hand max(angle / limit) = max(1/2, 3/4) = 0.75 (drilling limits 2 deg
+    mean, 4 deg maximum). With a yield strength, von Mises is a criterion again."""
+    from riser_cli.case import resolve
+    from riser_cli.checks.operability import check_grid
+    from riser_cli.model.analyses import MeshSettings
+    from riser_cli.physics.mesh import build_mesh
+    from riser_cli.physics.properties import discretise
+
+    for yield_strength in (None, 552e6):
+        doc = _static_case(yield_strength, api_rp_16q={"tensioners": 6})
+        case = resolve(doc).case
+        line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(10)))
+        n = line.mesh.nodes.size
+        shape = (1, 3)
+        deg = np.pi / 180.0
+        checked = check_grid(
+            np.array([0.0, 1.0, 2.0]),
+            np.array([0.0]),
+            np.full(shape, 1.0 * deg),
+            np.full(shape, 3.0 * deg),
+            np.full(shape, 1.0 * deg),
+            np.full(shape, 3.0 * deg),
+            np.zeros((1, 3, n)),
+            np.full((1, n), 4.0e5),
+            np.full((1, n), 4.0e5),
+            line,
+            case.riser,
+            case.environment,
+            case.criteria.api_rp_16q,
+        )
+        if yield_strength is None:
+            assert checked.not_evaluated == ("von_mises",)
+            assert "von_mises" not in checked.criteria
+            assert np.allclose(checked.governing, 0.75, rtol=1e-12)
+        else:
+            assert checked.not_evaluated == () and "von_mises" in checked.criteria
+
+
+def test_monte_carlo_criteria_limit_without_yield_strength_is_an_input_error():
+    """limit: criteria needs the allowable stress; without a yield strength there is none,
+    and the message says so (instead of 'no limit is known', or samples that pass)."""
+    from riser_cli.batch.limits import criteria_limit
+    from riser_cli.case import CaseError, resolve
+
+    loaded = resolve(_static_case(api_rp_2rd=None))
+    with pytest.raises(CaseError, match="needs a yield_strength, and no section has one"):
+        criteria_limit(loaded, "analyses.static.max_von_mises_stress_MPa")
+    steel = resolve(_static_case(552e6, api_rp_2rd=None))
+    # C_f C_a sigma_y = 1 x 2/3 x 552 MPa
+    assert criteria_limit(steel, "analyses.static.max_von_mises_stress_MPa") == pytest.approx(368.0)
+
+
+def test_frequency_domain_batch_variants_are_checked_like_a_full_run(tmp_path):
+    """The frequency domain runs summary-only in a batch; its variants still get the design
+    check, equal to that of the full pipeline (`run_loaded`) on the same variant: the
+    summary-only path gives the same envelope, so the verdict does not depend on the path."""
+    from riser_cli.case import resolve
+    from riser_cli.pipeline import run_loaded
+
+    case = matrix_case(matrix={"environment.waves.height": [4.0]})
+    case["environment"]["waves"] = {"type": "regular", "height": 1.0, "period": 8.0}
+    for section in case["riser"]["sections"]:
+        section["yield_strength"] = 50e6
+    case["analyses"]["frequency_domain"] = {"elements": 10}
+    case["criteria"] = {"api_rp_2rd": None}
+    path = _write(tmp_path, case)
+    result = runner.invoke(
+        app, ["batch", str(path), "--out", str(tmp_path / "b"), "-j", "1", "--no-plots"]
+    )
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(tmp_path / "b" / "batch.csv", comment="#")
+    assert list(table["checks.api_rp_2rd.governing_analysis"]) == ["frequency_domain"]
+    for height, value in zip([4.0], table["checks.api_rp_2rd.max_utilisation"], strict=True):
+        single = copy.deepcopy(case)
+        single.pop("batch")
+        single["environment"]["waves"]["height"] = height
+        full = run_loaded(resolve(single)).checks["api_rp_2rd"]
+        assert value == pytest.approx(full["max_utilisation"], rel=1e-9)  # CSV: 10 digits
