@@ -252,6 +252,11 @@ class CodeCheck:
     analysis fails; otherwise ``pass`` when at least one criterion was evaluated, with the
     criteria that no analysis evaluated listed in :meth:`not_evaluated`; ``not evaluated``
     when no analysis evaluated any criterion (or no analysis gave an envelope).
+
+    In :meth:`summary`: ``pass`` is True/False for an evaluated code and None (null) for one
+    that was not, ``status`` one of ``pass``, ``fail``, ``not evaluated``; ``reason`` says why
+    a code was not evaluated; ``not_evaluated`` lists the criteria no analysis evaluated (with
+    their reasons in ``not_evaluated_reasons``).
     """
 
     code: str
@@ -303,13 +308,7 @@ class CodeCheck:
         return "; ".join(reasons) if reasons else "no criterion could be evaluated"
 
     def summary(self) -> dict:
-        """``checks.<code>`` of summary.json (shared/spec/results.md), output units.
-
-        ``pass`` is True/False for an evaluated code and None (null) for one that was not,
-        ``status`` one of ``pass``, ``fail``, ``not evaluated``; ``reason`` says why a code
-        was not evaluated; ``not_evaluated`` lists the criteria no analysis evaluated (with
-        their reasons in ``not_evaluated_reasons``).
-        """
+        """``checks.<code>`` of summary.json (shared/spec/results.md), output units."""
         g = self.governing()
         if g is None or self.passed is None:
             out = {
