@@ -53,6 +53,10 @@ class StationEnvelope:
     bending_stress_max : ndarray or None
         Largest bending stress at the outer fibre [Pa] (for the envelope plots; None = from
         the bending moment and the station's section).
+    elevation : ndarray or None
+        True z of each station in the static (mean) position [m], for analyses that solve the
+        line's shape (catenaries, lazy waves); None = a near-vertical riser, whose station at
+        arc length s sits at ``top.elevation - s`` (see :meth:`station_elevation`).
     """
 
     analysis: str
@@ -76,11 +80,36 @@ class StationEnvelope:
     bottom_angle_max: float | None = None
     youngs_modulus: np.ndarray | None = None
     bending_stress_max: np.ndarray | None = None
+    elevation: np.ndarray | None = None
 
     @property
     def n_stations(self) -> int:
         """Number of stations."""
         return int(np.asarray(self.arc_length).size)
+
+    def station_elevation(self, top_elevation: float) -> np.ndarray:
+        """z of every station [m]: the solved static shape, or ``top_elevation - s``.
+
+        Parameters
+        ----------
+        top_elevation : float
+            z of the top of the riser [m] (used only without a solved shape).
+        """
+        if self.elevation is not None:
+            return np.asarray(self.elevation, dtype=float)
+        return top_elevation - np.asarray(self.arc_length, dtype=float)
+
+    def is_near_vertical(self, top_elevation: float, tolerance: float = 0.01) -> bool:
+        """True when z departs from ``top_elevation - s`` by at most ``tolerance`` of the
+        length at every station, i.e. arc length and depth below the top are interchangeable
+        (to within the line's stretch and sag) in plots and tables.
+        """
+        if self.elevation is None:
+            return True
+        s = np.asarray(self.arc_length, dtype=float)
+        length = float(s.max() - s.min()) if s.size else 0.0
+        gap = np.abs(self.station_elevation(top_elevation) - (top_elevation - s))
+        return bool(np.all(gap <= tolerance * max(length, 1e-9)))
 
 
 @dataclass(frozen=True)

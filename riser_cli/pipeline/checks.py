@@ -21,7 +21,7 @@ import numpy as np
 
 from riser_cli.checks.runner import TITLES, run_checks
 from riser_cli.model.case import Case
-from riser_cli.model.checks import CodeCheck, CriterionResult
+from riser_cli.model.checks import CodeCheck, CriterionResult, StationEnvelope
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
@@ -137,6 +137,64 @@ def present_overview(
     return AnalysisOutput(name="overview", title="Summary", summary={}, report=tuple(blocks))
 
 
+def _result_elevation(case: Case, env: StationEnvelope, arc_length: np.ndarray) -> np.ndarray:
+    """True z at the check stations [m]: the envelope's (solved shape or top z - s), carried
+    over by arc length should the check's stations differ from the envelope's."""
+    z = env.station_elevation(case.riser.top.elevation)
+    s = np.asarray(env.arc_length, dtype=float)
+    arc_length = np.asarray(arc_length, dtype=float)
+    if arc_length.shape == s.shape and np.array_equal(arc_length, s):
+        return z
+    return np.interp(arc_length, s, z)
+
+
+def single_value_figure(checks: Sequence[CodeCheck]) -> Figure | None:
+    """Bars of the criteria that give one utilisation per analysis (flex-joint angles,
+    minimum top tension...), one bar per analysis, against the limit 1; None without any.
+
+    These criteria have no station, so they cannot share the utilisation-along-the-riser
+    plot; a case checked only by them (a drilling riser without yield strengths) would
+    otherwise show an empty frame.
+    """
+    categories: list[tuple[str, str]] = []
+    for check in checks:
+        for result in check.results:
+            for c in result.criteria:
+                key = (check.code, c.name)
+                if not c.per_station and c.utilisation is not None and key not in categories:
+                    categories.append(key)
+    if not categories:
+        return None
+    analyses = list(dict.fromkeys(r.analysis for check in checks for r in check.results))
+    series = []
+    for analysis in analyses:
+        u = np.full(len(categories), np.nan)
+        for check in checks:
+            for result in check.results:
+                if result.analysis != analysis:
+                    continue
+                for c in result.criteria:
+                    key = (check.code, c.name)
+                    if key in categories and not c.per_station and c.utilisation is not None:
+                        u[categories.index(key)] = float(c.utilisation)
+        series.append(Series(analysis, np.arange(len(categories), dtype=float), u, kind="bar"))
+    several_codes = len({code for code, _ in categories}) > 1
+    labels = tuple(
+        (f"{code}: " if several_codes else "") + name.replace("_", " ") for code, name in categories
+    )
+    return Figure(
+        name="checks_criteria_utilisation",
+        title="Utilisation of the single-valued design criteria",
+        x_quantity="value",
+        y_quantity="utilisation",
+        x_label="Criterion",
+        y_label="Utilisation",
+        series=tuple(series),
+        horizontal_lines=((1.0, "limit"),),
+        x_tick_labels=labels,
+    )
+
+
 def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
     """(summary ``checks`` dict, check section) for the case; ({}, None) without criteria."""
     if not case.criteria.codes():
@@ -149,18 +207,21 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
     rows_analysis: list[str] = []
     rows_arc: list[np.ndarray] = []
     rows_u: list[np.ndarray] = []
+    rows_z: list[np.ndarray] = []
     series = []
     for check in checks:
-        for result in check.results:
+        # run_checks gives one result per envelope, in order: the envelope knows the true z
+        for env, result in zip(envelopes, check.results, strict=True):
             n = result.arc_length.size
             rows_code += [check.code] * n
             rows_analysis += [result.analysis] * n
             rows_arc.append(result.arc_length)
             rows_u.append(result.utilisation)
-            elevation = case.riser.top.elevation - result.arc_length
+            elevation = _result_elevation(case, env, result.arc_length)
+            rows_z.append(elevation)
             series.append(Series(f"{check.code}_{result.analysis}", result.utilisation, elevation))
     tables = ()
-    figures = ()
+    figures: tuple[Figure, ...] = ()
     report: list = [
         Paragraph(
             "Each code is checked against every analysis that gives an envelope of its "
@@ -176,13 +237,13 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
         table = Table(
             name="checks",
             title="Utilisation of the design checks along the riser",
-            description="One row per code, analysis and station (elevation of the near-vertical "
-            "riser).",
+            description="One row per code, analysis and station (elevation: the station's z in "
+            "the static position).",
             columns=(
                 Column("code", tuple(rows_code)),
                 Column("analysis", tuple(rows_analysis)),
                 Column("arc_length", arc),
-                Column("elevation", case.riser.top.elevation - arc),
+                Column("elevation", np.concatenate(rows_z)),
                 Column("utilisation", np.concatenate(rows_u)),
             ),
         )
@@ -198,6 +259,10 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
         )
         figures = (figure,)
         report.append(FigureRef(figure.name))
+    bars = single_value_figure(checks)
+    if bars is not None:
+        figures += (bars,)
+        report.append(FigureRef(bars.name))
     notes = sorted(
         {n for check in checks for r in check.results for n in r.notes}
         | {

@@ -37,7 +37,56 @@ ANGLE_CATEGORIES = ("upper mean", "upper max", "lower mean", "lower max")
 
 
 def _elevation(case: Case, env: StationEnvelope) -> np.ndarray:
-    return case.riser.top.elevation - np.asarray(env.arc_length, dtype=float)
+    """True z of the stations: the solved static shape of a catenary, or top z - s."""
+    return env.station_elevation(case.riser.top.elevation)
+
+
+def along_arc_length(case: Case, envelopes) -> bool:
+    """True when some envelope's line is far from vertical (a catenary, a lazy wave): its
+    curves against z double back or bunch up, so they are drawn against arc length too."""
+    return any(not env.is_near_vertical(case.riser.top.elevation) for env in envelopes)
+
+
+def _curve_figures(
+    case: Case,
+    name: str,
+    title: str,
+    quantity: str,
+    label: str,
+    curves: list[tuple[str, np.ndarray, StationEnvelope, str]],
+    limits: tuple[tuple[float, str], ...] = (),
+    by_arc_length: bool = False,
+) -> list[Figure]:
+    """The envelope figure of ``curves`` (label, values, envelope, style) against the true
+    elevation of the stations, and with ``by_arc_length`` the same curves against arc length
+    from the top (the quantity on the y axis, as in a line's tension plot)."""
+    figures = [
+        Figure(
+            name=name,
+            title=title,
+            x_quantity=quantity,
+            y_quantity="elevation",
+            x_label=label,
+            series=tuple(Series(t, v, _elevation(case, e), st) for t, v, e, st in curves),
+            vertical_lines=limits,
+        )
+    ]
+    if by_arc_length:
+        figures.append(
+            Figure(
+                name=f"{name}_arc_length",
+                title=f"{title}, along the line",
+                x_quantity="arc_length",
+                y_quantity=quantity,
+                y_label=label,
+                series=tuple(
+                    Series(t, np.asarray(e.arc_length, dtype=float), v, st)
+                    for t, v, e, st in curves
+                ),
+                horizontal_lines=limits,
+            )
+        )
+    return figures
 
 
 def allowable_series(case: Case, env: StationEnvelope) -> list[tuple[str, np.ndarray]]:
@@ -97,57 +146,50 @@ def present_envelopes(case: Case, outputs) -> AnalysisOutput | None:
     if not any(env.analysis != "properties" for env in envelopes):
         return None
     response = [env for env in envelopes if env.analysis != "properties"]
-    figures = []
-    figures.append(
-        Figure(
-            name=f"{NAME}_bending_stress",
-            title="Bending stress envelope",
-            x_quantity="bending_stress",
-            y_quantity="elevation",
-            x_label="Largest bending stress",
-            series=tuple(
-                Series(env.analysis, bending_stress_of(env), _elevation(case, env), _STYLES[i % 4])
-                for i, env in enumerate(response)
-            ),
-        )
+    # a catenary's z folds its stations onto the water depth: the same curves by s too
+    by_s = along_arc_length(case, envelopes)
+    figures = _curve_figures(
+        case,
+        f"{NAME}_bending_stress",
+        "Bending stress envelope",
+        "bending_stress",
+        "Largest bending stress",
+        [(e.analysis, bending_stress_of(e), e, _STYLES[i % 4]) for i, e in enumerate(response)],
+        by_arc_length=by_s,
     )
     von_mises = [
-        Series(env.analysis, von_mises_envelope(env), _elevation(case, env), _STYLES[i % 4])
-        for i, env in enumerate(envelopes)
+        (e.analysis, von_mises_envelope(e), e, _STYLES[i % 4]) for i, e in enumerate(envelopes)
     ]
     reference = max(envelopes, key=lambda e: e.n_stations)
     for label, allowable in allowable_series(case, reference):
-        von_mises.append(Series(label, allowable, _elevation(case, reference), ":"))
-    figures.append(
-        Figure(
-            name=f"{NAME}_von_mises",
-            title="Von Mises stress envelope and allowable stresses",
-            x_quantity="von_mises_stress",
-            y_quantity="elevation",
-            x_label="Largest von Mises stress",
-            series=tuple(von_mises),
-        )
+        von_mises.append((label, allowable, reference, ":"))
+    figures += _curve_figures(
+        case,
+        f"{NAME}_von_mises",
+        "Von Mises stress envelope and allowable stresses",
+        "von_mises_stress",
+        "Largest von Mises stress",
+        von_mises,
+        by_arc_length=by_s,
     )
     tension = []
     for i, env in enumerate(envelopes):
-        z = _elevation(case, env)
         t_min = np.asarray(env.effective_tension_min, dtype=float)
         t_max = np.asarray(env.effective_tension_max, dtype=float)
         if np.allclose(t_min, t_max):
-            tension.append(Series(env.analysis, t_min, z, _STYLES[i % 4]))
+            tension.append((env.analysis, t_min, env, _STYLES[i % 4]))
         else:
-            tension.append(Series(f"{env.analysis} min", t_min, z, _STYLES[i % 4]))
-            tension.append(Series(f"{env.analysis} max", t_max, z, _STYLES[i % 4]))
-    figures.append(
-        Figure(
-            name=f"{NAME}_tension",
-            title="Effective tension envelope",
-            x_quantity="effective_tension",
-            y_quantity="elevation",
-            x_label="Effective tension",
-            series=tuple(tension),
-            vertical_lines=((0.0, "zero tension"),),
-        )
+            tension.append((f"{env.analysis} min", t_min, env, _STYLES[i % 4]))
+            tension.append((f"{env.analysis} max", t_max, env, _STYLES[i % 4]))
+    figures += _curve_figures(
+        case,
+        f"{NAME}_tension",
+        "Effective tension envelope",
+        "effective_tension",
+        "Effective tension",
+        tension,
+        limits=((0.0, "zero tension"),),
+        by_arc_length=by_s,
     )
     blocks: list = [
         Paragraph(
@@ -156,7 +198,9 @@ def present_envelopes(case: Case, outputs) -> AnalysisOutput | None:
             "i.e. the amplitude in a regular wave or the most probable maximum in a random "
             "sea); the von Mises stress combines the tension extremes with the largest bending "
             "moment. Allowable stresses of the case's criteria are drawn per station (they "
-            "follow the yield strength of each section)."
+            "follow the yield strength of each section). Elevation is the true z of each "
+            "station in the static position; lines far from vertical (catenaries, lazy waves) "
+            "are also drawn against arc length from the top."
         )
     ]
     tables = [_envelope_table(case, envelopes)]

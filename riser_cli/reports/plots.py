@@ -1,8 +1,16 @@
-"""PNG writer: renders the :class:`Figure` specs of every analysis with matplotlib (Agg)."""
+"""PNG writer: renders the :class:`Figure` specs of every analysis with matplotlib (Agg).
+
+Two rules keep the plots honest: a series without a single finite point is left out of its
+figure, and a figure left with no series is not written at all (nor linked from report.md,
+which links only the files written). The layout is matplotlib's constrained layout, with long
+axis labels and titles wrapped, so that no text falls outside the saved canvas.
+"""
 
 from __future__ import annotations
 
 import io
+import textwrap
+from dataclasses import replace
 
 import numpy as np
 
@@ -16,10 +24,42 @@ _LIMIT_COLOURS = ("C3", "C4", "C5", "0.3")
 _LIMIT_DASHES = (":", "--", "-.", ":")
 
 
-def _axis_label(label: str, quantity: str) -> str:
+#: Figure size [in] and resolution [dpi] of every PNG.
+FIGSIZE = (6.4, 4.8)
+DPI = 110
+#: Characters per line of a wrapped x label, y label and title: about the axes' width and
+#: height at the default 10 pt font (DejaVu Sans averages ~0.6 em a character).
+_WRAP = {"x": 72, "y": 58, "title": 58}
+
+
+def _axis_label(label: str, quantity: str, axis: str = "x") -> str:
     text = label or QUANTITIES[quantity].description
     unit = unit_of(quantity).label
-    return f"{text} [{unit}]" if unit and unit != "-" else text
+    text = f"{text} [{unit}]" if unit and unit != "-" else text
+    return textwrap.fill(text, _WRAP[axis], break_on_hyphens=False)
+
+
+def _has_finite(series) -> bool:
+    """True when the series has something to draw: one finite point (both coordinates), a
+    finite sample (histogram) or a finite grid value (contours)."""
+    x = np.asarray(series.x, dtype=float)
+    if series.kind == "histogram":
+        return bool(np.isfinite(x).any())
+    if series.kind in ("contour", "contourf"):
+        return series.z is not None and bool(np.isfinite(np.asarray(series.z, float)).any())
+    y = np.asarray(series.y, dtype=float)
+    if x.shape != y.shape:
+        return bool(np.isfinite(y).any())
+    return bool((np.isfinite(x) & np.isfinite(y)).any())
+
+
+def drawable(figure: Figure) -> Figure | None:
+    """``figure`` without its series that have no finite value; None when none is left
+    (the figure would be an empty frame: it is not written)."""
+    kept = tuple(s for s in figure.series if _has_finite(s))
+    if not kept:
+        return None
+    return figure if len(kept) == len(figure.series) else replace(figure, series=kept)
 
 
 def _draw(ax, series, figure: Figure) -> None:
@@ -70,14 +110,16 @@ def _draw_contour(ax, series, x, y) -> None:
     ax.plot([], [], color=colour, linestyle=dashes, label=series.label)
 
 
-def render_png(figure: Figure, provenance: str) -> bytes:
-    """PNG bytes of one figure."""
+def build_figure(figure: Figure, provenance: str):
+    """The matplotlib figure of one :class:`Figure` spec, laid out (the caller closes it)."""
     import matplotlib
 
     matplotlib.use("Agg")
     from matplotlib import pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=110)
+    fig, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI, layout="constrained")
+    # leave a strip at the bottom for the provenance line, which the layout does not place
+    fig.get_layout_engine().set(rect=(0.0, 0.025, 1.0, 0.975))
     try:
         for series in figure.series:
             _draw(ax, series, figure)
@@ -99,14 +141,25 @@ def render_png(figure: Figure, provenance: str) -> bytes:
                 )
         if figure.x_log:
             ax.set_xscale("log")
-        ax.set_xlabel(_axis_label(figure.x_label, figure.x_quantity))
-        ax.set_ylabel(_axis_label(figure.y_label, figure.y_quantity))
-        ax.set_title(figure.title)
+        ax.set_xlabel(_axis_label(figure.x_label, figure.x_quantity, "x"))
+        ax.set_ylabel(_axis_label(figure.y_label, figure.y_quantity, "y"))
+        ax.set_title(textwrap.fill(figure.title, _WRAP["title"]))
         ax.grid(True, alpha=0.3)
         if len(figure.series) > 1 or figure.vertical_lines or figure.horizontal_lines:
             ax.legend(fontsize="small")
         fig.text(0.01, 0.005, provenance[:110], fontsize=5, color="0.5")
-        fig.tight_layout(rect=(0, 0.02, 1, 1))
+    except BaseException:
+        plt.close(fig)
+        raise
+    return fig
+
+
+def render_png(figure: Figure, provenance: str) -> bytes:
+    """PNG bytes of one figure (the canvas of :data:`FIGSIZE` at :data:`DPI`)."""
+    from matplotlib import pyplot as plt
+
+    fig = build_figure(figure, provenance)
+    try:
         buffer = io.BytesIO()
         fig.savefig(
             buffer,
@@ -119,10 +172,12 @@ def render_png(figure: Figure, provenance: str) -> bytes:
 
 
 def write(results: CaseResults, out: OutputDirectory, plots: bool = True, **_options) -> None:
-    """Write one PNG per figure (nothing when ``plots`` is False)."""
+    """Write one PNG per figure that has something to draw (nothing when ``plots`` is False)."""
     if not plots:
         return
     provenance = provenance_line(results)
     for output in results.all_outputs():
         for figure in output.figures:
-            out.write_bytes(f"{figure.name}.png", render_png(figure, provenance))
+            shown = drawable(figure)
+            if shown is not None:
+                out.write_bytes(f"{figure.name}.png", render_png(shown, provenance))

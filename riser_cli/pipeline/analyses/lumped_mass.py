@@ -168,7 +168,8 @@ def check_envelope(case: Case, result: LumpedMassResult) -> StationEnvelope:
     (the statics for ``duration: 0``); wall tension shifted from the effective tension by the
     pressure terms at the static node elevations (the line need not be vertical, so the
     pressures come from the solved shape, not from the arc length); the end angles are the end
-    segments' inclinations from the vertical, static (mean) and largest.
+    segments' inclinations from the vertical, static (mean) and largest; the stations' elevations
+    are the static node z (a catenary's arc length is not its depth).
     """
     line, st = result.line, result.static
     mesh = Mesh(nodes=line.arc_length, element_section=line.segment_section)
@@ -207,6 +208,8 @@ def check_envelope(case: Case, result: LumpedMassResult) -> StationEnvelope:
         internal_pressure=p_in,
         external_pressure=p_out,
         functional_effective_tension=st.effective_tension,
+        # plots and tables put the stations at their true static z, not top z - s
+        elevation=z,
     )
 
 
@@ -322,6 +325,7 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
                 title="Top tension in time",
                 x_quantity="time",
                 y_quantity="top_tension",
+                y_label="Top tension (magnitude of the pull on the top node)",
                 series=(Series("top tension", hist.time, hist.top_tension),),
                 vertical_lines=((result.dynamic.window_start, "end of ramp"),),
             )

@@ -53,6 +53,11 @@ def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
     names = tuple(s.name for s in case.riser.sections)
     # a node takes the properties of the element below it; the bottom node those above it
     node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
+    # a line laid out between two points (catenary, lazy wave) is not at z = top z - s: its
+    # z comes from the lumped-mass analysis, so this table has no elevation and the tension
+    # is drawn against arc length
+    laid_out = case.riser.top.position is not None and case.riser.bottom.position is not None
+    elevation = () if laid_out else (Column("elevation", line.elevation),)
     stations = Table(
         name="properties",
         title="Properties and tension along the riser",
@@ -61,7 +66,7 @@ def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
         columns=(
             Column("station", tuple(str(i) for i in range(mesh.nodes.size))),
             Column("arc_length", mesh.nodes),
-            Column("elevation", line.elevation),
+            *elevation,
             Column("section", tuple(names[i] for i in mesh.element_section[node_elem])),
             Column("outer_diameter", line.outer_diameter[node_elem]),
             Column("inner_diameter", line.inner_diameter[node_elem]),
@@ -134,18 +139,32 @@ def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
         summary_key("riser", "length"): float(case.riser.length),
         "tension_ratio": float(result.tension_ratio),
     }
-    figure = Figure(
-        name="properties_tension",
-        title="Static tension along the riser",
-        x_quantity="effective_tension",
-        y_quantity="elevation",
-        x_label="Tension",
-        series=(
-            Series("effective tension", tension, line.elevation),
-            Series("wall tension", line.wall_tension, line.elevation, "--"),
-        ),
-        vertical_lines=((0.0, "zero tension"),),
-    )
+    if laid_out:
+        figure = Figure(
+            name="properties_tension",
+            title="Tension profile of the line hanging vertically",
+            x_quantity="arc_length",
+            y_quantity="effective_tension",
+            y_label="Tension",
+            series=(
+                Series("effective tension", mesh.nodes, tension),
+                Series("wall tension", mesh.nodes, line.wall_tension, "--"),
+            ),
+            horizontal_lines=((0.0, "zero tension"),),
+        )
+    else:
+        figure = Figure(
+            name="properties_tension",
+            title="Static tension along the riser",
+            x_quantity="effective_tension",
+            y_quantity="elevation",
+            x_label="Tension",
+            series=(
+                Series("effective tension", tension, line.elevation),
+                Series("wall tension", line.wall_tension, line.elevation, "--"),
+            ),
+            vertical_lines=((0.0, "zero tension"),),
+        )
     report = (
         Paragraph(
             "Derived properties follow the case-format formulas: dynamic mass "
