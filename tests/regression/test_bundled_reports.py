@@ -12,20 +12,29 @@ from __future__ import annotations
 import json
 import re
 
+import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
 from riser_cli.pipeline import run_case, write_results
+from riser_cli.reports.plots import drawable
 from tests.conftest import BUNDLED
+from tests.unit.test_report_plots import assert_on_canvas
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
-def written(request, tmp_path_factory):
-    path = request.param
+def results(request):
+    return request.param, run_case(request.param)
+
+
+@pytest.fixture(scope="module")
+def written(results, tmp_path_factory):
+    path, case_results = results
     out = tmp_path_factory.mktemp(path.stem)
-    write_results(run_case(path), out, plots=True)
+    write_results(case_results, out, plots=True)
     raw = yaml.safe_load(path.read_text())
     return path, raw, out, (out / "report.md").read_text(encoding="utf-8")
 
@@ -76,7 +85,13 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
             assert re.search(
                 rf"\| [^|]*\| {entry['max_utilisation']:.3f} \|[^\n]*{re.escape(verdict)}", report
             )
-        assert (out / "checks_utilisation.png").exists()
+        # the utilisation along the riser where a per-station criterion was evaluated
+        # (an empty frame otherwise is not written), the single-valued criteria as bars
+        table = pd.read_csv(out / "checks.csv", comment="#")
+        along = bool(np.isfinite(table["utilisation"].to_numpy(float)).any())
+        assert (out / "checks_utilisation.png").exists() == along
+        if not along:
+            assert (out / "checks_criteria_utilisation.png").exists()
     if analyses & {"static", "frequency_domain"}:
         assert "## Response envelopes and limits" in report
         for name in ("bending_stress", "von_mises", "tension"):
@@ -100,8 +115,10 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
         if len(fatigue_analyses) == 2:  # each analysis's own tables, the shorter life governs
             assert (out / "fatigue_time_domain.csv").exists()
             # each analysis's headline method: the case's, or Dirlik standing for rainflow
-            headline = {a: entry["method"] if entry["method"] in entry[a] else "dirlik"
-                        for a in fatigue_analyses}
+            headline = {
+                a: entry["method"] if entry["method"] in entry[a] else "dirlik"
+                for a in fatigue_analyses
+            }
             lives = {a: entry[a][headline[a]]["min_fatigue_life_yr"] for a in fatigue_analyses}
             assert entry["governing_analysis"] == min(lives, key=lives.get)
         assert f"{entry['min_fatigue_life_yr']:.4g} years" in report
@@ -113,3 +130,22 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
         rows = (out / "flex_joint_angles.csv").read_text().splitlines()
         assert rows[1].startswith("analysis,angle_upper_mean_deg,angle_upper_max_deg")
         assert "API RP 16Q" in report and "Flex-joint (end) angles per analysis" in report
+
+
+def test_every_written_png_has_data_and_every_figure_with_data_is_written(results, written):
+    _, case_results = results
+    _, _, out, _ = written
+    for output in case_results.all_outputs():
+        for figure in output.figures:
+            assert (out / f"{figure.name}.png").exists() == (drawable(figure) is not None), (
+                figure.name
+            )
+
+
+@pytest.mark.slow
+def test_no_text_of_any_bundled_figure_leaves_the_canvas(results):
+    _, case_results = results
+    for output in case_results.all_outputs():
+        for figure in output.figures:
+            if drawable(figure) is not None:
+                assert_on_canvas(figure)
