@@ -117,9 +117,12 @@ def build_figure(figure: Figure, provenance: str):
     matplotlib.use("Agg")
     from matplotlib import pyplot as plt
 
-    fig, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI, layout="constrained")
-    # leave a strip at the bottom for the provenance line, which the layout does not place
-    fig.get_layout_engine().set(rect=(0.0, 0.025, 1.0, 0.975))
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    fig, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI)
+    # constrained layout sizes the axes to their labels; the rect leaves a strip at the
+    # bottom for the provenance line, which the layout does not place
+    fig.set_layout_engine(ConstrainedLayoutEngine(rect=(0.0, 0.025, 1.0, 0.975)))
     try:
         for series in figure.series:
             _draw(ax, series, figure)
