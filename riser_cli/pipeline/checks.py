@@ -259,6 +259,23 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
         )
         figures = (figure,)
         report.append(FigureRef(figure.name))
+        top = case.riser.top.elevation
+        if any(not env.is_near_vertical(top) for env in envelopes):
+            # a catenary or lazy wave: z folds the stations together, arc length does not
+            by_s = Figure(
+                name="checks_utilisation_arc_length",
+                title="Design-check utilisation along the line",
+                x_quantity="arc_length",
+                y_quantity="utilisation",
+                y_label="Utilisation",
+                series=tuple(
+                    Series(x.label, np.asarray(r.arc_length, float), x.x)
+                    for x, r in zip(series, (r for c in checks for r in c.results), strict=True)
+                ),
+                horizontal_lines=((1.0, "limit"),),
+            )
+            figures += (by_s,)
+            report.append(FigureRef(by_s.name))
     bars = single_value_figure(checks)
     if bars is not None:
         figures += (bars,)

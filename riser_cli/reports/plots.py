@@ -76,8 +76,9 @@ def _draw(ax, series, figure: Figure) -> None:
         _draw_contour(ax, series, x, y)
         return
     if series.kind == "scatter":
-        ax.plot(x, y, series.style if series.style != "-" else ".", ms=2, alpha=0.5,
-                label=series.label)
+        ax.plot(
+            x, y, series.style if series.style != "-" else ".", ms=2, alpha=0.5, label=series.label
+        )
     elif series.kind == "bar":
         bars = [s for s in figure.series if s.kind == "bar"]
         rank = next(i for i, s in enumerate(bars) if s is series)

@@ -105,6 +105,12 @@ def test_a_line_far_from_vertical_is_also_drawn_against_arc_length(catenary):
         for series in by_s.series:
             s = np.asarray(series.x, dtype=float)
             assert s[0] == 0.0 and s[-1] == pytest.approx(length)
+    by_s = figures["checks_utilisation_arc_length"]
+    utilisation = figures["checks_utilisation"]
+    assert [x.label for x in by_s.series] == [x.label for x in utilisation.series]
+    for along, against_z in zip(by_s.series, utilisation.series, strict=True):
+        np.testing.assert_array_equal(along.y, against_z.x)
+        assert along.x[0] == 0.0 and along.x[-1] == pytest.approx(length)
     # the properties analysis knows no shape of a two-point line: no elevation column, and
     # its (vertical-hang) tension profile is drawn against arc length
     properties = _tables(results)["properties"]
