@@ -28,8 +28,18 @@ mean-square-error form for a vanishing motion in quadrature, ``<2 sin^2(theta + 
 with ``J = |u| I + u u^T / |u|`` the Jacobian of ``|u| u``.
 
 Expectations over the Gaussian use Gauss-Legendre quadrature on [-8, 8] standard deviations
-along the principal axes of Sigma, split where the relative velocity can vanish (the kink of
-``|u|``), which keeps them accurate to 1e-6 in one dimension and about 1e-4 in two.
+along the principal axes of Sigma, in two panels split where the relative velocity can vanish
+(the kink of ``|u|``, at ``-mu/s`` standard deviations). The split is clipped to [-3, 3]: a
+kink further out sits where the density is below 4e-3 of its peak and costs the rule less
+than 5e-7, while a split at the truncation (a strong current, ``|U|`` beyond 8 standard
+deviations) would leave one 16-point panel 16 standard deviations wide, whose weights sum to
+1 - 6.6e-4. The weights are normalised to sum to one (the mass beyond 8 standard deviations is
+1e-15), so that E[1] is exact and the rule tends to the point value as the motion vanishes.
+The expectations are then accurate to about 5e-7 of the speed in one dimension, and G is a
+continuous function of the mean and covariance: the drag iteration converges to tolerances
+far below 1e-4. (The earlier split at the truncation made G of a current-dominated station
+1.3e-3 too small and let it jump by 6.6e-4 whenever the rule of the minor axis changed, which
+kept the residual of the drag iteration above 1e-4 on strongly current-dominated seas.)
 """
 
 from __future__ import annotations
@@ -52,6 +62,8 @@ _PHASES = 256
 _GAUSS_POINTS = 16
 #: Truncation of the Gaussian [standard deviations].
 _TAIL = 8.0
+#: Largest distance of the panel split from the mean [standard deviations] (module docstring).
+_SPLIT = 3.0
 #: Gauss-Legendre nodes and weights on [-1, 1] (computed once).
 _LEGENDRE = np.polynomial.legendre.leggauss(_GAUSS_POINTS)
 
@@ -130,11 +142,14 @@ def harmonic_linearisation(mean, amplitude, method: str = "equivalent") -> np.nd
 
 
 def _gauss_nodes(mu: np.ndarray, s: np.ndarray):
-    """Standard-normal nodes and weights per station, split at the kink -mu/s. Shapes (n, 2m)."""
+    """Standard-normal nodes and weights per station, split at the kink -mu/s. Shapes (n, 2m).
+
+    The split is clipped to [-_SPLIT, _SPLIT] and the weights sum to one (module docstring).
+    """
     x, w = _LEGENDRE
     with np.errstate(divide="ignore", invalid="ignore"):
         kink = np.where(s > 0.0, -mu / np.where(s > 0.0, s, 1.0), 0.0)
-    kink = np.clip(kink, -_TAIL, _TAIL)
+    kink = np.clip(kink, -_SPLIT, _SPLIT)
     lo_mid, lo_half = 0.5 * (kink - _TAIL), 0.5 * (kink + _TAIL)
     hi_mid, hi_half = 0.5 * (kink + _TAIL), 0.5 * (_TAIL - kink)
     nodes = np.concatenate(
@@ -145,8 +160,8 @@ def _gauss_nodes(mu: np.ndarray, s: np.ndarray):
         axis=1,
     )
     weights = np.concatenate([lo_half[:, None] * w[None, :], hi_half[:, None] * w[None, :]], axis=1)
-    weights = weights * np.exp(-0.5 * nodes**2) / math.sqrt(2.0 * math.pi)
-    return nodes, weights
+    weights = weights * np.exp(-0.5 * nodes**2)
+    return nodes, weights / weights.sum(axis=1, keepdims=True)
 
 
 def gaussian_linearisation(mean, covariance, method: str = "equivalent") -> np.ndarray:
