@@ -97,3 +97,40 @@ def test_two_dimensional_gaussian_against_monte_carlo():
         axis=0
     )
     assert np.abs(g - jac).max() < 5e-3 * scale
+
+
+def test_gaussian_with_a_strong_current_is_twice_the_mean_speed():
+    """As above for a current that dominates the motion, U/s from 3 to 1e4 (deep stations of a
+    riser in current, short waves): 2 E|u| in closed form within 1e-6. Before the split of the
+    quadrature was clipped to 3 sd and its weights normalised, U/s beyond 8 was 6.6e-4 low (a
+    16-point panel 16 sd wide) and U/s = 7 1.3e-4 off."""
+    for ratio in (3.0, 4.5, 6.0, 7.0, 8.0, 10.0, 30.0, 1e4):
+        g = gaussian_linearisation(np.array([[ratio, 0.0]]), np.array([[[1.0, 0], [0, 0]]]))[0]
+        assert g[0, 0] == pytest.approx(2 * gaussian_mean_speed_1d(ratio, 1.0), rel=1e-6), ratio
+        # across the motion: E|u| itself
+        assert g[1, 1] == pytest.approx(gaussian_mean_speed_1d(ratio, 1.0), rel=1e-6), ratio
+
+
+def test_vanishing_motion_tends_to_the_tangent_whatever_the_other_stations():
+    """A station whose motion vanishes against the current has the tangent of |u| u at the
+    current, ``J = |U| I + U U^T/|U|`` (the limit of E[d(|u|u)/du]), to 1e-9 for a motion 1e-6
+    of the current and exactly without motion; and each station's G depends on its own mean
+    and covariance only: the same station computed next to an in-line (one-dimensional) or a
+    two-dimensional motion gives the same G. Before the fix it was 1.3e-3 below J, and the
+    rule of every station changed with the dimension of the others' motions (6.6e-4 jumps)."""
+    current = np.array([0.98852083, -0.50524424])
+    speed = np.linalg.norm(current)
+    tangent = speed * np.eye(2) + np.outer(current, current) / speed
+    tiny = np.array([[1.0, 0.3], [0.3, 0.2]]) * 1e-12 * speed**2
+    for cov in (np.zeros((2, 2)), tiny, np.diag([1e-20, 1e-28])):
+        g = gaussian_linearisation(current[None], cov[None])[0]
+        assert np.abs(g - tangent).max() <= 1e-9 * speed, cov
+    neighbours = {
+        "in line": np.array([[0.5, 0.0], [0.0, 0.0]]),
+        "two-dimensional": np.array([[0.5, 0.1], [0.1, 0.2]]),
+    }
+    station = np.diag([1e-20, 1e-28])
+    alone = gaussian_linearisation(current[None], station[None])[0]
+    for name, other in neighbours.items():
+        both = gaussian_linearisation(np.stack([current, [0.3, 0.0]]), np.stack([station, other]))
+        assert np.abs(both[0] - alone).max() <= 1e-12 * speed, name

@@ -10,6 +10,17 @@ with the response it limits) and speeds up a current-dominated drag. The residua
 ``max_n ||G_new - G|| / max_n ||G_new||`` (Frobenius norms at the nodes); the iteration stops
 when it falls below the tolerance and raises :class:`FrequencyDomainError` when it does not
 within the iteration limit.
+
+The map ``G -> G_new`` must be continuous for the iteration to get below a small tolerance: a
+map that jumps by d near its fixed point leaves the residual cycling at about d, whatever the
+relaxation (Aitken's, or an Anderson acceleration, extrapolates a smooth map). This is what
+kept two samples of the mining riser's Monte Carlo design (Hs 2.0 m, Tp 4 s, current 1.41 m/s;
+Hs 3.35 m, Tp 5.1 s, current 1.83 m/s) at a residual of 3e-4 to 5e-4 for 100 iterations
+against a tolerance of 1e-4: short waves barely move the riser below the wave zone, the
+current dominates the relative velocity there by 10^10, and the Gaussian quadrature of the
+linearisation jumped by 6.6e-4 whenever the rule of the minor axis of the motion switched
+(its split sat at the truncation, see :mod:`riser_cli.numerics.drag_linearisation`). With the
+quadrature continuous those samples converge in 3 and 4 iterations, as typical seas do.
 """
 
 from __future__ import annotations
