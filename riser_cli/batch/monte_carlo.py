@@ -3,7 +3,9 @@
 From the batch store (one row per sample) and the sample design, per response:
 
 - the failure probability with its Clopper-Pearson interval and the reliability index
-  beta = -Phi^-1(Pf) (:mod:`riser_cli.numerics.reliability`);
+  beta = -Phi^-1(Pf) (:mod:`riser_cli.numerics.reliability`), over the samples that gave an
+  answer; the samples that did not (failed runs) are counted, and Pf with them counted as all
+  safe and as all failing bounds the Pf of the complete sample (with a warning);
 - mean, standard deviation, extremes and percentiles;
 - lognormal, Weibull and Gumbel fits with KS and Anderson-Darling goodness of fit, and the
   failure probability of each fitted tail;
@@ -28,6 +30,7 @@ import numpy as np
 from riser_cli.batch.limits import criteria_limit
 from riser_cli.batch.variants import SampleDesign
 from riser_cli.model.batch import MonteCarloSettings, Response
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.results import (
     AnalysisOutput,
     Column,
@@ -71,6 +74,11 @@ class ResponseStatistics:
     spearman: dict
     sobol: dict | None = None
     sobol_base_points: int = 0
+    #: Samples of the statistics without a value of this response (failed or missing runs).
+    unanswered: int = 0
+    #: Pf with the unanswered samples counted as all safe / as all failing (bounds).
+    pf_safe: reliability.FailureProbability | None = None
+    pf_failing: reliability.FailureProbability | None = None
 
 
 @dataclass(frozen=True)
@@ -153,10 +161,12 @@ def analyse(
         finite = np.isfinite(y)
         data = y[finite]
         n = int(data.size)
+        unanswered = int(y.size - n)
         failures = None
-        pf = None
+        pf = pf_safe = pf_failing = None
         beta = beta_low = beta_high = math.nan
-        if (limit is not None or response.lower_limit is not None) and n:
+        limited = limit is not None or response.lower_limit is not None
+        if limited and n:
             exceed = np.zeros(n, dtype=bool)
             if limit is not None:
                 exceed |= data > limit
@@ -166,6 +176,10 @@ def analyse(
             pf = reliability.failure_probability(failures, n, mc.confidence)
             beta = reliability.reliability_index(pf.estimate)
             beta_low, beta_high = _beta_interval(pf)
+        if limited and n + unanswered:
+            pf_safe, pf_failing = reliability.failure_probability_bounds(
+                failures or 0, n, unanswered, mc.confidence
+            )
         fits = {}
         fitted_pf = {}
         for name in mc.fits:
@@ -221,6 +235,9 @@ def analyse(
                 spearman=spearman,
                 sobol=sobol,
                 sobol_base_points=0 if sobol is None else indices.base_points,
+                unanswered=unanswered,
+                pf_safe=pf_safe,
+                pf_failing=pf_failing,
             )
         )
     return MonteCarloStatistics(
@@ -260,6 +277,13 @@ def _summary(stats: MonteCarloStatistics) -> dict:
             "failures": r.failures,
             "failure_probability": r.pf.estimate if r.pf else None,
             "failure_probability_ci": [r.pf.low, r.pf.high] if r.pf else None,
+            "failed_samples": r.unanswered,
+            "failure_probability_bounds": (
+                [r.pf_safe.estimate, r.pf_failing.estimate] if r.pf_safe and r.pf_failing else None
+            ),
+            "failure_probability_bounds_ci": (
+                [r.pf_safe.low, r.pf_failing.high] if r.pf_safe and r.pf_failing else None
+            ),
             "reliability_index": r.beta if r.pf else None,
             "reliability_index_ci": [r.beta_low, r.beta_high] if r.pf else None,
             "mean": r.mean,
@@ -337,6 +361,23 @@ def statistics_table(stats: MonteCarloStatistics) -> Table:
         _num("failure_probability", [r.pf.estimate if r.pf else math.nan for r in rs]),
         _num("failure_probability_ci_low", [r.pf.low if r.pf else math.nan for r in rs]),
         _num("failure_probability_ci_high", [r.pf.high if r.pf else math.nan for r in rs]),
+        _num("failed_samples", [r.unanswered for r in rs]),
+        _num(
+            "failure_probability_failed_safe",
+            [r.pf_safe.estimate if r.pf_safe else math.nan for r in rs],
+        ),
+        _num(
+            "failure_probability_failed_failing",
+            [r.pf_failing.estimate if r.pf_failing else math.nan for r in rs],
+        ),
+        _num(
+            "failure_probability_bounds_ci_low",
+            [r.pf_safe.low if r.pf_safe else math.nan for r in rs],
+        ),
+        _num(
+            "failure_probability_bounds_ci_high",
+            [r.pf_failing.high if r.pf_failing else math.nan for r in rs],
+        ),
         _num("reliability_index", [r.beta for r in rs]),
         _num("reliability_index_ci_low", [r.beta_low for r in rs]),
         _num("reliability_index_ci_high", [r.beta_high for r in rs]),
@@ -375,7 +416,10 @@ def statistics_table(stats: MonteCarloStatistics) -> Table:
         name="monte_carlo",
         title="Monte Carlo statistics per response",
         description=f"One row per response; failure-probability intervals are "
-        f"{stats.settings.confidence:.0%} Clopper-Pearson intervals.",
+        f"{stats.settings.confidence:.0%} Clopper-Pearson intervals. failed_samples have no "
+        "value (their run failed); failure_probability_failed_safe and _failed_failing count "
+        "them as all safe and as all failing (bounds on the Pf of the complete sample), and "
+        "the bounds_ci columns widen those bounds by the sampling interval.",
         columns=tuple(columns),
     )
 
@@ -536,10 +580,47 @@ _REPORT_COLUMNS = (
 )
 
 
-def _narrow(table: Table) -> Table:
-    """The report's view of the statistics table (every column is in the CSV)."""
-    keep = tuple(c for c in table.columns if c.header in _REPORT_COLUMNS)
+#: Added to the report's columns when some samples gave no answer.
+_REPORT_FAILED_COLUMNS = (
+    "failed_samples",
+    "failure_probability_failed_safe",
+    "failure_probability_failed_failing",
+)
+
+
+def _narrow(table: Table, failed: bool = False) -> Table:
+    """The report's view of the statistics table (every column is in the CSV); the columns of
+    the failed samples when some failed."""
+    shown = _REPORT_COLUMNS + (_REPORT_FAILED_COLUMNS if failed else ())
+    keep = tuple(c for c in table.columns if c.header in shown)
     return Table(table.name, table.title, keep, table.description)
+
+
+def failed_samples_warning(stats: MonteCarloStatistics) -> Diagnostic | None:
+    """The warning of samples without an answer, with their effect on every Pf; None if all
+    samples answered."""
+    unanswered = max((r.unanswered for r in stats.responses), default=0)
+    if not unanswered:
+        return None
+    bounds = "; ".join(
+        f"{r.response.name} Pf {r.pf.estimate:.4g} without them, "
+        f"{r.pf_safe.estimate:.4g} to {r.pf_failing.estimate:.4g} with them"
+        if r.pf is not None
+        else f"{r.response.name} Pf {r.pf_safe.estimate:.4g} to {r.pf_failing.estimate:.4g}"
+        for r in stats.responses
+        if r.pf_safe is not None and r.pf_failing is not None
+    )
+    total = stats.responses[0].values.size
+    return Diagnostic(
+        "monte-carlo-failed-samples",
+        f"{unanswered} of {total} Monte Carlo samples gave no answer (their runs failed; the "
+        "errors are in batch.csv)" + (f": {bounds}" if bounds else ""),
+        "This warning appears because the failure probabilities count only the samples that "
+        "gave an answer; a failed sample could have been safe or failing, so the Pf of the "
+        "complete sample lies between the two bounds (failed samples all safe, all failing). "
+        "Fix or rerun the failed samples (riser batch --retry-failed) to close the bounds.",
+        source=NAME,
+    )
 
 
 def monte_carlo_output(stats: MonteCarloStatistics, design: SampleDesign, rows) -> AnalysisOutput:
@@ -567,10 +648,12 @@ def monte_carlo_output(stats: MonteCarloStatistics, design: SampleDesign, rows) 
             "(Wang, Zhou & Hu 2025, section 3.5)."
         ),
         *[Paragraph(f"Note: {note}.") for note in stats.notes],
-        TableBlock(_narrow(stats_table)),
+        *_failed_paragraphs(stats),
+        TableBlock(_narrow(stats_table, failed=any(r.unanswered for r in stats.responses))),
         TableBlock(sens_table, max_rows=40),
         *[FigureRef(f.name) for f in figs],
     ]
+    warning = failed_samples_warning(stats)
     return AnalysisOutput(
         name=NAME,
         title=TITLE,
@@ -578,4 +661,20 @@ def monte_carlo_output(stats: MonteCarloStatistics, design: SampleDesign, rows) 
         tables=(samples_table(stats, design, rows), stats_table, sens_table),
         figures=figs,
         report=tuple(report),
+        warnings=() if warning is None else (warning,),
     )
+
+
+def _failed_paragraphs(stats: MonteCarloStatistics) -> list[Paragraph]:
+    unanswered = max((r.unanswered for r in stats.responses), default=0)
+    if not unanswered:
+        return []
+    return [
+        Paragraph(
+            f"{unanswered} samples gave no answer (failed runs; their errors are in the batch "
+            "section and batch.csv). The failure probabilities, statistics and fits use the "
+            "samples that answered; failure_probability_failed_safe and "
+            "failure_probability_failed_failing count the failed samples as all safe and as "
+            "all failing, bounds on the Pf of the complete sample."
+        )
+    ]

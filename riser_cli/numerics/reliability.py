@@ -6,6 +6,9 @@ distribution fits with goodness of fit, rank correlations.
   3.7 / n at 95 %). It assumes independent samples: for a Latin hypercube design it is
   conservative for monotone responses, whose LHS variance is at most the Monte Carlo one
   (McKay, Beckman & Conover 1979, theorem 2).
+- Samples without an answer (a run that failed) cannot be counted either way: Pf with them
+  counted as all safe and as all failing bounds the Pf of the complete sample
+  (:func:`failure_probability_bounds`).
 - Reliability index beta = -Phi^-1(Pf) (Madsen, Krenk & Lind 1986, eq 5.8); Wang, Zhou & Hu
   (2025, Table 10) report the same beta for their Pf.
 - Fits by maximum likelihood: lognormal and two-parameter Weibull with location 0, Gumbel (largest
@@ -69,6 +72,27 @@ def failure_probability(
     low = 0.0 if k == 0 else float(stats.beta.ppf(alpha / 2, k, n - k + 1))
     high = 1.0 if k == n else float(stats.beta.ppf(1 - alpha / 2, k + 1, n - k))
     return FailureProbability(k, n, k / n, low, high, confidence)
+
+
+def failure_probability_bounds(
+    failures: int, samples: int, unanswered: int, confidence: float = 0.95
+) -> tuple[FailureProbability, FailureProbability]:
+    """Pf over all ``samples + unanswered`` samples, those without an answer (a failed run)
+    counted as all safe and as all failing: the lower and upper bounds of the Pf the complete
+    sample would give, whatever the unanswered samples would have shown.
+
+    Returns
+    -------
+    (FailureProbability, FailureProbability)
+        k / (n + m) and (k + m) / (n + m), each with its Clopper-Pearson interval; the low end
+        of the first and the high end of the second bound the Pf with the sampling
+        uncertainty and the unanswered samples together.
+    """
+    total = samples + unanswered
+    return (
+        failure_probability(failures, total, confidence),
+        failure_probability(failures + unanswered, total, confidence),
+    )
 
 
 def reliability_index(pf: float) -> float:

@@ -194,7 +194,10 @@ def test_time_domain_per_sample(tmp_path):
         sampler="lhs",
         variables={
             "vessel.motion.surge.amplitude": {
-                "distribution": "uniform", "low": 0.5, "high": 2.0, "label": "A"
+                "distribution": "uniform",
+                "low": 0.5,
+                "high": 2.0,
+                "label": "A",
             }
         },
         responses=[{"key": "max_bending_stress_MPa", "name": "bending_stress"}],
@@ -215,3 +218,79 @@ def test_time_domain_per_sample(tmp_path):
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     rho = summary["analyses"]["monte_carlo"]["responses"]["bending_stress"]["spearman"]["A"]
     assert rho == pytest.approx(1.0, abs=1e-12)
+
+
+def _failing_batch(tmp_path, monkeypatch, name, fails):
+    """The lognormal top-tension batch (40 LHS samples) with the runs of the samples whose top
+    tension [N] satisfies ``fails`` made to raise (a solver that gives no answer); in process
+    (workers 1), so the patched pipeline is the one that runs."""
+    from riser_cli.batch import executors
+
+    case = monte_carlo_case(
+        samples=40,
+        seed=17,
+        sampler="lhs",
+        variables={
+            "riser.top_tension": {
+                "distribution": "lognormal",
+                "mu": MU,
+                "sigma": SIGMA,
+                "label": "T",
+            }
+        },
+        responses=[{"key": "top_effective_tension_kN", "limit": LIMIT_KN, "name": "top"}],
+    )
+    if fails is not None:
+        real = executors.run_loaded
+
+        def run_loaded(loaded, *args, **kwargs):
+            if fails(loaded.case.riser.top_tension):
+                raise RuntimeError("deliberate failure of this sample")
+            return real(loaded, *args, **kwargs)
+
+        monkeypatch.setattr(executors, "run_loaded", run_loaded)
+    report, mc, out = _run(tmp_path, case, name=name, workers=1)
+    monkeypatch.undo()
+    return report, mc, out
+
+
+def test_failed_samples_are_counted_and_bound_the_failure_probability(tmp_path, monkeypatch):
+    """Samples whose run fails are reported (count, warning, CSV and report columns) and bound
+    each Pf: with them counted as all safe and as all failing, the Pf of the complete sample
+    (the same batch with no failure) lies between the two bounds, and each bound is reached
+    when the failed samples are exactly the failing ones (upper bound = complete Pf, lower
+    bound 0) or exactly safe ones (lower bound = complete Pf). Counts are exact (40 samples)."""
+    limit_n = LIMIT_KN * 1e3
+    _, full, _ = _failing_batch(tmp_path, monkeypatch, "full", None)
+    top = full["responses"]["top"]
+    k, n = top["failures"], top["samples"]
+    assert n == 40 and k > 0 and top["failed_samples"] == 0
+    assert top["failure_probability_bounds"] == [k / n, k / n]
+    # the failing samples fail to run: nothing answered fails, every unanswered one would have
+    report, mc, out = _failing_batch(tmp_path, monkeypatch, "fail", lambda t: t > limit_n)
+    assert report.failed == k and mc["failed"] == k
+    r = mc["responses"]["top"]
+    assert r["failed_samples"] == k and r["samples"] == n - k and r["failures"] == 0
+    low, high = r["failure_probability_bounds"]
+    assert low == 0.0 and high == pytest.approx(k / n, rel=1e-12)
+    ci_low, ci_high = r["failure_probability_bounds_ci"]
+    assert ci_low == 0.0 and high < ci_high < 1.0
+    table = pd.read_csv(out / "monte_carlo.csv", comment="#")
+    assert table["failed_samples"].iloc[0] == k
+    assert table["failure_probability_failed_failing"].iloc[0] == pytest.approx(k / n)
+    summary = json.loads((out / "summary.json").read_text())
+    codes = [w["code"] for w in summary["warnings"]]
+    assert "monte-carlo-failed-samples" in codes
+    text = (out / "report.md").read_text()
+    assert "failure_probability_failed_failing" in text and "monte-carlo-failed-samples" in text
+    # the lowest quarter of the tensions fail instead (all safe): the lower bound is the Pf
+    # (the design does not depend on the failures; T [N] as in the case file)
+    quarter = sorted(pd.read_csv(out / "monte_carlo_samples.csv", comment="#")["T"])
+    _, mc, _ = _failing_batch(
+        tmp_path, monkeypatch, "safe", lambda t: t < 0.5 * (quarter[9] + quarter[10])
+    )
+    r = mc["responses"]["top"]
+    assert r["failed_samples"] == 10 and r["failures"] == k
+    low, high = r["failure_probability_bounds"]
+    assert low == pytest.approx(k / n, rel=1e-12) and high == pytest.approx((k + 10) / n)
+    assert low <= r["failure_probability"] <= high
