@@ -152,3 +152,25 @@ def test_converged_tensors_are_the_statistical_linearisation_of_the_response(tmp
         assert float(np.max(np.abs(expected - coarse))) <= 1e-7 * scale
         error = float(np.max(np.abs(result.tensor[n] - expected)))
         assert error <= 2e-5 * scale, (n, ratio[n], result.tensor[n], expected)
+
+
+def test_results_of_a_sample_that_converged_before_are_unchanged(tmp_path):
+    """Regression: sample 1835 under the risk case's own per-sample settings (graded mesh,
+    tolerance 1e-3) converged before the quadrature was corrected; its maxima are those of
+    that earlier code (values recorded from it) within 1e-5. The correction moves G by up to
+    1.3e-3 only where the current dominates and the dynamic drag barely acts, so the responses
+    moved by less than 1e-6 (150 samples of the design: at most 2.5e-5)."""
+    case = yaml.safe_load(RISK.read_text())
+    settings = case["analyses"]["frequency_domain"]
+    case, settings = _sample_case(tmp_path, 1835, settings)
+    from riser_cli.pipeline.analyses import frequency_domain as adapter
+
+    summary = adapter.run_summary(case, settings).summary
+    before = {
+        "max_effective_tension_kN": 5690.764017614144,
+        "max_bending_moment_kNm": 5.536288745914694,
+        "max_von_mises_stress_MPa": 406.89016300952966,
+        "max_top_angle_deg": 11.810978232963746,
+    }
+    for key, value in before.items():
+        assert summary[key] == pytest.approx(value, rel=1e-5), key
