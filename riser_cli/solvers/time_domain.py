@@ -84,6 +84,12 @@ from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.stress import lame_stresses, von_mises_bending
 from riser_cli.physics.vessel_motion import top_motion as vessel_top_motion
 from riser_cli.solvers.static import solve_static_on
+from riser_cli.solvers.time_domain_window import (
+    DecayEstimate,
+    TransientCheck,
+    decay_estimate,
+    transient_check,
+)
 
 #: Elements when the case gives no mesh.
 DEFAULT_ELEMENTS = 100
@@ -232,6 +238,11 @@ class TimeDomainResult:
         largest angle across the joint, riser slope minus the vessel's [rad]; None otherwise
         (the vessel vertical: the joint angle is the riser's inclination).
     warnings : tuple of Diagnostic
+    decay : DecayEstimate or None
+        The estimated decay of the start-up transient (the default window, or a window
+        warned about); None otherwise.
+    transient : TransientCheck or None
+        The first and last thirds of the statistics window compared.
     """
 
     line: DiscreteRiser
@@ -257,6 +268,8 @@ class TimeDomainResult:
     mean_end_angles: tuple[float, float] = (math.nan, math.nan)
     top_joint_angle: tuple[float, float] | None = None
     warnings: tuple[Diagnostic, ...] = ()
+    decay: DecayEstimate | None = None
+    transient: TransientCheck | None = None
 
     def key_maxima(self) -> dict[str, float]:
         """The summary's maxima in SI: stress [Pa], its arc length [m], angles [rad], tension [N]."""
@@ -330,20 +343,32 @@ def _load_periods(top: TopMotion, inputs: TimeDomainInputs, loads: MorisonLoads,
     return [p for p in periods if p > 0 and math.isfinite(p)]
 
 
+def _default_window(components: WaveComponents | None, longest: float | None) -> float:
+    """Default length of the statistics window [s]: a 3-hour storm in a random sea (as the
+    frequency domain's maxima), else 10 periods of the longest load (100 s without one)."""
+    if components is not None and not components.regular:
+        return RANDOM_SEA_DURATION
+    return 10.0 * longest if longest else 100.0
+
+
 def _timing(settings: TimeDomainSettings, periods: list[float], rk4_step: float | None,
-            components: WaveComponents | None = None) -> _Timing:
+            components: WaveComponents | None = None, decay: float = 0.0) -> _Timing:
+    """Duration, step, ramp and statistics start; ``decay`` [s] is the estimated decay time of
+    the start-up transient, added to the ramp for the default statistics start (used only
+    when neither ``duration`` nor ``statistics_start`` is given)."""
     longest = max(periods) if periods else None
     shortest = min(periods) if periods else None
     ramp = settings.ramp_duration
     if ramp is None:
         ramp = 2.0 * longest if longest else 20.0
+    start = settings.statistics_start
+    if start is None:
+        # the user's duration keeps its window from the end of the ramp (a transient left in
+        # it is warned about); the default window starts once the transient has decayed
+        start = ramp + (decay if settings.duration is None else 0.0)
     duration = settings.duration
     if duration is None:
-        if components is not None and not components.regular:
-            # a random sea: a 3-hour storm after the ramp, as the frequency domain's maxima
-            duration = ramp + RANDOM_SEA_DURATION
-        else:
-            duration = ramp + (10.0 * longest if longest else 100.0)
+        duration = max(start, ramp) + _default_window(components, longest)
     if settings.scheme == "rk4":
         dt = settings.time_step if settings.time_step is not None else RK4_SAFETY * rk4_step
     else:
@@ -352,7 +377,6 @@ def _timing(settings: TimeDomainSettings, periods: list[float], rk4_step: float 
             dt = min(DEFAULT_MAX_STEP, shortest / STEPS_PER_PERIOD) if shortest else DEFAULT_MAX_STEP
     n_steps = max(1, int(math.ceil(duration / dt - 1e-9)))
     duration = n_steps * dt
-    start = settings.statistics_start if settings.statistics_start is not None else ramp
     start = min(max(start, 0.0), duration)
     return _Timing(duration=duration, time_step=dt, ramp=min(ramp, duration), statistics_start=start, n_steps=n_steps)
 
@@ -488,7 +512,14 @@ def solve_time_domain(
         stable, omega_max = rk4_stable_time_step(model, tension, factor_bound, rayleigh)
         if settings.time_step is not None and settings.time_step > stable:
             raise UnstableTimeStepError(settings.time_step, stable, omega_max)
-    timing = _timing(settings, periods, stable, components)
+    # the default window starts once the start-up transient has decayed (time_domain_window)
+    own_loads = inputs.kinematics is None and inputs.top_motion is None
+    decay = None
+    if settings.duration is None and settings.statistics_start is None and initial is None:
+        decay = decay_estimate(case, settings, rayleigh, periods, use_frequency_domain=own_loads)
+        if decay.capped:
+            warnings.append(_decay_cap_warning(decay))
+    timing = _timing(settings, periods, stable, components, decay.capped_time if decay else 0.0)
     dt = timing.time_step
     # the times the integrator asks for the loads at: every step (implicit), every half step
     # (rk4), anywhere (rk45: evaluated directly)
@@ -753,7 +784,46 @@ def solve_time_domain(
                 source="time_domain",
             )
         )
-    return replace(result, warnings=tuple(warnings))
+    random_sea = components is not None and not components.regular
+    check = transient_check(result.history_times, result.histories, line.mesh.nodes[result.history_nodes],
+                            result.statistics_start, result.statistics_end, random_sea)
+    if check is not None and check.transient and initial is None:
+        if decay is None:
+            # a window the user chose: the estimate only to say where the default would start
+            decay = decay_estimate(case, settings, rayleigh, periods, use_frequency_domain=own_loads)
+        warnings.append(_transient_warning(check, result, decay))
+    return replace(result, warnings=tuple(warnings), decay=decay, transient=check)
+
+
+def _decay_cap_warning(decay: DecayEstimate) -> Diagnostic:
+    i = int(np.argmax(decay.decay_times))
+    return Diagnostic(
+        "time-domain-decay-cap",
+        f"the start-up transient is estimated to decay to 1 % in {decay.time:.4g} s (mode of "
+        f"period {decay.natural_periods[i]:.4g} s, damping ratio {decay.damping_ratios[i]:.3g}); "
+        f"the default statistics start waits {decay.cap:.4g} s at most",
+        "This warning appears because the riser is lightly damped at its lowest modes, so the "
+        "default window may still hold the start-up vibration; give duration and "
+        "statistics_start, or structural damping, and see the transient check.",
+        source="time_domain",
+    )
+
+
+def _transient_warning(check: TransientCheck, result: TimeDomainResult, decay: DecayEstimate) -> Diagnostic:
+    first = result.statistics_start
+    return Diagnostic(
+        "time-domain-transient",
+        f"the {check.measure} of {check.quantity.replace('_', ' ')} at s = {check.arc_length:.4g} m "
+        f"differs by {100 * check.difference:.3g} % between the first and the last third of the "
+        f"statistics window ({first:g} s to {result.statistics_end:g} s; tolerance "
+        f"{100 * check.tolerance:.3g} %); the start-up transient is estimated to decay to 1 % "
+        f"in {decay.capped_time:.4g} s after the ramp",
+        "This warning appears because the window still holds the free vibration excited at the "
+        "start, so its maxima measure the start rather than the response; start the statistics "
+        f"later (statistics_start >= {result.ramp_duration + decay.capped_time:.4g} s) with a "
+        "longer duration, or leave both to their defaults.",
+        source="time_domain",
+    )
 
 
 def _rotation_warning(connection: str, reason: str) -> Diagnostic:
