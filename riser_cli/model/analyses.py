@@ -346,8 +346,8 @@ class TimeDomainSettings:
     ----------
     mesh : MeshSettings
     duration : float or None
-        Simulated time [s], ramp included; None = the ramp plus 10 periods of the top motion
-        or regular wave (100 s without one); in a random sea the ramp plus 3 hours.
+        Simulated time [s], ramp included; None = the statistics start plus 10 periods of the
+        top motion or regular wave (100 s without one); in a random sea plus 3 hours.
     time_step : float or None
         Integration step [s] (implicit, rk4) or output interval (rk45); None = chosen
         (implicit: min(0.1 s, shortest load period / 50); rk4: 0.9 x the stable step).
@@ -361,7 +361,11 @@ class TimeDomainSettings:
         Length of the smooth start of the loading [s]; None = 2 periods of the top motion
         (20 s without one).
     statistics_start : float or None
-        Start of the statistics window [s]; None = the end of the ramp.
+        Start of the statistics window [s]; None = the end of the ramp plus the estimated
+        decay time of the start-up transient to 1 % (at most 50 load periods,
+        :func:`riser_cli.solvers.time_domain_window.decay_estimate`) when ``duration`` is None
+        too, else the end of the ramp (a window that still holds the transient is warned
+        about).
     spectral_radius : float
         Generalized-alpha rho_inf (1 = no numerical damping).
     iteration_tolerance : float

@@ -31,7 +31,12 @@ Initial state: the static analysis's equilibrium under current and offset on the
 derivatives vanish at both ends, so the prescribed top acceleration has no jump); statistics
 and envelopes start after it, as OrcaFlex excludes its build-up stage, because a sudden start
 excites the highest modes, whose curvature stays in the bending-moment maxima long after the
-motion looks steady.
+motion looks steady. Even a smooth ramp leaves a free vibration of the lowest modes, damped by
+the drag alone: by default the statistics start only once it has decayed to 1 %
+(:func:`riser_cli.solvers.time_domain_window.decay_estimate`, from the modal damping of the
+frequency domain's drag linearisation), and the first and last thirds of every window are
+compared afterwards (:func:`riser_cli.solvers.time_domain_window.transient_check`, a warning
+when they differ).
 
 :class:`TimeDomainInputs` replaces the case's waves and top motion (fluid kinematics at some
 nodes, :class:`riser_cli.physics.dynamic_model.FluidKinematics`, and a top motion,
@@ -351,8 +356,13 @@ def _default_window(components: WaveComponents | None, longest: float | None) ->
     return 10.0 * longest if longest else 100.0
 
 
-def _timing(settings: TimeDomainSettings, periods: list[float], rk4_step: float | None,
-            components: WaveComponents | None = None, decay: float = 0.0) -> _Timing:
+def _timing(
+    settings: TimeDomainSettings,
+    periods: list[float],
+    rk4_step: float | None,
+    components: WaveComponents | None = None,
+    decay: float = 0.0,
+) -> _Timing:
     """Duration, step, ramp and statistics start; ``decay`` [s] is the estimated decay time of
     the start-up transient, added to the ramp for the default statistics start (used only
     when neither ``duration`` nor ``statistics_start`` is given)."""
@@ -785,12 +795,20 @@ def solve_time_domain(
             )
         )
     random_sea = components is not None and not components.regular
-    check = transient_check(result.history_times, result.histories, line.mesh.nodes[result.history_nodes],
-                            result.statistics_start, result.statistics_end, random_sea)
+    check = transient_check(
+        result.history_times,
+        result.histories,
+        line.mesh.nodes[result.history_nodes],
+        result.statistics_start,
+        result.statistics_end,
+        random_sea,
+    )
     if check is not None and check.transient and initial is None:
         if decay is None:
             # a window the user chose: the estimate only to say where the default would start
-            decay = decay_estimate(case, settings, rayleigh, periods, use_frequency_domain=own_loads)
+            decay = decay_estimate(
+                case, settings, rayleigh, periods, use_frequency_domain=own_loads
+            )
         warnings.append(_transient_warning(check, result, decay))
     return replace(result, warnings=tuple(warnings), decay=decay, transient=check)
 
@@ -809,11 +827,14 @@ def _decay_cap_warning(decay: DecayEstimate) -> Diagnostic:
     )
 
 
-def _transient_warning(check: TransientCheck, result: TimeDomainResult, decay: DecayEstimate) -> Diagnostic:
+def _transient_warning(
+    check: TransientCheck, result: TimeDomainResult, decay: DecayEstimate
+) -> Diagnostic:
     first = result.statistics_start
     return Diagnostic(
         "time-domain-transient",
-        f"the {check.measure} of {check.quantity.replace('_', ' ')} at s = {check.arc_length:.4g} m "
+        f"the {check.measure} of {check.quantity.replace('_', ' ')} at s = "
+        f"{check.arc_length:.4g} m "
         f"differs by {100 * check.difference:.3g} % between the first and the last third of the "
         f"statistics window ({first:g} s to {result.statistics_end:g} s; tolerance "
         f"{100 * check.tolerance:.3g} %); the start-up transient is estimated to decay to 1 % "

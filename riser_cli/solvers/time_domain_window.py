@@ -13,7 +13,10 @@ the Rayleigh structural damping plus the drag linearised about the steady respon
 frequency-domain ``fe`` solver's converged equivalent linearisation (Lorentz for a regular
 load, Borgman for a random sea, the current as the mean flow; its in-line component ``e^T G e``
 as Kirk, Etok & Cooper 1979 eq 45 take the in-line damping of each mode). A free vibration of
-mode n decays as ``exp(-zeta_n w_n t)``, to 1 % after ``t_n = ln(100) / (zeta_n w_n)``.
+mode n decays as ``exp(-zeta_n w_n t)``, to 1 % after ``t_n = ln(100) / (zeta_n w_n)``
+(overdamped, ``zeta_n > 1``: at the slower rate ``w_n (zeta_n - sqrt(zeta_n^2 - 1))``). The
+modes counted are those whose frequency lies within a factor 2 of the load frequencies (and
+the nearest to each): those the ramped loads excite.
 
 For a small free vibration on top of a harmonic response the tangent of the drag,
 ``<d(|u| u)/du> = (4 / pi) |U~|`` in one dimension, damps more than Lorentz's secant
@@ -50,6 +53,9 @@ BAND = 2.0
 CAP_PERIODS = 50.0
 #: ... or at this time without a load period [s].
 CAP_WITHOUT_PERIOD = 500.0
+#: Shift of the Lanczos iteration [rad^2/s^2]: slightly below zero, so that a riser without
+#: stiffness against a rigid motion (K singular) still factorises.
+SHIFT = -1.0e-6
 #: Relative difference of the first and last thirds of the window that flags a transient [-].
 TRANSIENT_TOLERANCE = 0.03
 #: Quantities of the histories compared in the transient check.
@@ -98,7 +104,9 @@ def _drag_tangent_nodes(case: Case, nodes: np.ndarray, use_frequency_domain: boo
         try:
             fd = solve_frequency_domain(
                 case,
-                FrequencyDomainSettings(mesh=MeshSettings(elements=ESTIMATE_ELEMENTS), methods=("fe",)),
+                FrequencyDomainSettings(
+                    mesh=MeshSettings(elements=ESTIMATE_ELEMENTS), methods=("fe",)
+                ),
             )
         except Exception:  # noqa: BLE001 - any case the frequency domain refuses: the fallback
             fd = None
@@ -135,8 +143,9 @@ def decay_estimate(
     Returns
     -------
     DecayEstimate
-        ``t_n = ln(1 / DECAY_FRACTION) / (zeta_n w_n)`` (Clough & Penzien: the free vibration
-        of a damped mode decays as ``exp(-zeta w t)``), the longest over the modes counted.
+        ``t_n = ln(1 / DECAY_FRACTION) / (zeta_n w_n)`` (Clough & Penzien 1993: the free
+        vibration of a damped mode decays as ``exp(-zeta w t)``), the longest over the modes
+        counted.
     """
     riser, env = case.riser, case.environment
     line = discretise(riser, env, build_mesh(riser, MeshSettings(elements=ESTIMATE_ELEMENTS)))
@@ -176,7 +185,9 @@ def decay_estimate(
         chosen[: min(2, omega.size)] = True
         cap = CAP_WITHOUT_PERIOD
     zeta, omega = zeta[chosen], omega[chosen]
-    rate = zeta * omega
+    # the slower root of s^2 + 2 zeta w s + w^2: zeta w underdamped, w (zeta - sqrt(zeta^2 - 1))
+    # overdamped (a heavily damped mode creeps back rather than ringing)
+    rate = omega * np.where(zeta <= 1.0, zeta, zeta - np.sqrt(np.maximum(zeta**2 - 1.0, 0.0)))
     with np.errstate(divide="ignore"):
         times = np.where(rate > 0.0, math.log(1.0 / DECAY_FRACTION) / rate, math.inf)
     longest = float(times.max()) if times.size else 0.0
@@ -197,7 +208,7 @@ def _lowest_modes(k_ff, m_ff, highest: float, first: int = 12):
     n = k_ff.shape[0]
     count = min(first, n - 2)
     while True:
-        omega2, phi = scipy.sparse.linalg.eigsh(k_ff, k=count, M=m_ff, sigma=0.0, which="LM")
+        omega2, phi = scipy.sparse.linalg.eigsh(k_ff, k=count, M=m_ff, sigma=SHIFT, which="LM")
         order = np.argsort(omega2)
         omega2, phi = omega2[order], phi[:, order]
         if omega2[-1] > highest**2 or count >= n - 2:
@@ -244,6 +255,21 @@ def _zero_crossing_period(values: np.ndarray, dt: float) -> float:
     return values.size * dt / ups if ups else math.inf
 
 
+def _measures(h: np.ndarray, first: slice, last: slice, random: bool, block: int = 256):
+    """Per column of ``h``: the measure over ``first`` and over ``last`` (standard deviation or
+    range), and the largest magnitude; by blocks of columns (small temporaries)."""
+    n = h.shape[1]
+    a, b = np.empty(n), np.empty(n)
+    peak = 0.0
+    for c in range(0, n, block):
+        cols = slice(c, min(c + block, n))
+        for part, out in ((first, a), (last, b)):
+            x = h[part, cols]
+            out[cols] = x.std(axis=0) if random else x.max(axis=0) - x.min(axis=0)
+            peak = max(peak, float(np.max(np.abs(x))))
+    return a, b, peak
+
+
 def transient_check(
     times: np.ndarray,
     histories: dict[str, np.ndarray],
@@ -263,38 +289,32 @@ def transient_check(
     difference is relative to the largest measure of the quantity over the stations (a
     station that barely moves does not count). None when the window is too short to split.
     """
-    window = (times >= start - 1e-9) & (times <= end + 1e-9)
-    t = times[window]
-    if t.size < 12:
+    # slices, not masks: the histories of every node over a storm are large (no copies)
+    i0 = int(np.searchsorted(times, start - 1e-9, side="left"))
+    i1 = int(np.searchsorted(times, end + 1e-9, side="right"))
+    if i1 - i0 < 12:
         return None
-    third = (t[-1] - t[0]) / 3.0
-    first = t <= t[0] + third
-    last = t >= t[-1] - third
-    dt = float(np.median(np.diff(t)))
+    t0, t1 = float(times[i0]), float(times[i1 - 1])
+    third = (t1 - t0) / 3.0
+    first = slice(i0, int(np.searchsorted(times, t0 + third, side="right")))
+    last = slice(int(np.searchsorted(times, t1 - third, side="left")), i1)
+    dt = float(np.median(np.diff(times[i0:i1])))
     worst: tuple[float, float, str, float] | None = None
     measure = "standard deviation" if random else "range"
     for q in CHECKED_QUANTITIES:
         h = histories.get(q)
         if h is None or h.size == 0:
             continue
-        h = h[window]
-        if random:
-            a, b = h[first].std(axis=0), h[last].std(axis=0)
-        else:
-            a = h[first].max(axis=0) - h[first].min(axis=0)
-            b = h[last].max(axis=0) - h[last].min(axis=0)
+        a, b, peak = _measures(h, first, last, random)
         scale = float(max(a.max(), b.max()))
-        if scale <= 0.0:
-            continue
-        # a quantity that does not move at all in the last third compared with the first is
-        # a transient too; one that barely moves anywhere is round-off, skipped
-        if scale < 1e-9 * float(np.max(np.abs(h))):
+        # a quantity that barely moves anywhere (round-off about its mean) does not count
+        if scale <= 1e-9 * peak:
             continue
         diff = np.abs(a - b) / scale
         i = int(np.argmax(diff))
         tol = TRANSIENT_TOLERANCE
         if random:
-            tz = _zero_crossing_period(h[last][:, i], dt)
+            tz = _zero_crossing_period(h[last, i], dt)
             cycles = third / tz if math.isfinite(tz) else 0.0
             tol = max(tol, 3.0 / math.sqrt(cycles)) if cycles > 0 else math.inf
         if worst is None or diff[i] - tol > worst[0] - worst[1]:
