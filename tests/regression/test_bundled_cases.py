@@ -412,8 +412,10 @@ def test_api2j_time_domain_hand_calculation():
     # a 9 s period: the sampled peak is low by at most 2 ft (1 - cos(pi 0.1 / 9)) = 0.4 mm)
     assert td["max_displacement_m"] == pytest.approx(17 * FT, abs=4e-4)
     assert td["ramp_duration_s"] == pytest.approx(2 * 9.0)
-    assert td["duration_s"] == pytest.approx(2 * 9.0 + 10 * 9.0)
-    assert td["statistics_start_s"] == td["ramp_duration_s"]
+    # the default window starts after the ramp and the estimated decay of the start-up
+    # vibration (at most 50 periods) and lasts 10 periods (to the step)
+    assert td["ramp_duration_s"] < td["statistics_start_s"] <= td["ramp_duration_s"] + 50 * 9.0
+    assert td["duration_s"] == pytest.approx(td["statistics_start_s"] + 10 * 9.0, abs=0.1)
     assert td["statistics_end_s"] == td["duration_s"]
     assert td["time_step_s"] == pytest.approx(min(0.1, 9.0 / 50))
     assert td["steps"] == round(td["duration_s"] / td["time_step_s"])

@@ -442,6 +442,21 @@ def present(
         "neglected), and its geometric stiffness changes in time (parametric excitation)."
     )
     text += " " + _loading_text(case)
+    decay = result.decay
+    if decay is not None and decay.natural_periods.size:
+        i = int(np.argmax(decay.decay_times))
+        source = (
+            "the frequency domain's drag linearisation"
+            if decay.drag == "frequency_domain"
+            else "the drag linearised about the current"
+        )
+        text += (
+            f" The start-up vibration is estimated to decay to 1 % in {decay.time:.4g} s after the "
+            f"ramp (mode of period {decay.natural_periods[i]:.4g} s, damping ratio "
+            f"{decay.damping_ratios[i]:.3g} from {source} and the structural damping)"
+            + (f", capped at {decay.cap:.4g} s" if decay.capped else "")
+            + "."
+        )
     if result.stable_time_step is not None:
         text += (
             f" The rk4 stable step of this mesh is {result.stable_time_step:.4g} s (highest natural "
