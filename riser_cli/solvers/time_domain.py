@@ -524,8 +524,17 @@ def solve_time_domain(
             raise UnstableTimeStepError(settings.time_step, stable, omega_max)
     # the default window starts once the start-up transient has decayed (time_domain_window)
     own_loads = inputs.kinematics is None and inputs.top_motion is None
+    from_rest_start = settings.initial_state == "rest"
     decay = None
-    if settings.duration is None and settings.statistics_start is None and initial is None:
+    # nothing to decay without dynamic loads from the static state (a start from rest has
+    # the ramped current and offset to settle)
+    excited = bool(periods) or from_rest_start
+    if (
+        settings.duration is None
+        and settings.statistics_start is None
+        and initial is None
+        and excited
+    ):
         decay = decay_estimate(case, settings, rayleigh, periods, use_frequency_domain=own_loads)
         if decay.capped:
             warnings.append(_decay_cap_warning(decay))

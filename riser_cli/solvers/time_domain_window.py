@@ -58,8 +58,15 @@ CAP_WITHOUT_PERIOD = 500.0
 SHIFT = -1.0e-6
 #: Relative difference of the first and last thirds of the window that flags a transient [-].
 TRANSIENT_TOLERANCE = 0.03
-#: Quantities of the histories compared in the transient check.
-CHECKED_QUANTITIES = ("displacement_x", "displacement_y", "angle", "bending_stress")
+#: Quantities of the histories compared in the transient check, with the range below which
+#: a quantity counts as still (a riser at rest in its static state moves by round-off only):
+#: 0.1 mm, 1e-5 rad, 1 kPa.
+CHECKED_QUANTITIES = {
+    "displacement_x": 1.0e-4,
+    "displacement_y": 1.0e-4,
+    "angle": 1.0e-5,
+    "bending_stress": 1.0e3,
+}
 
 
 @dataclass(frozen=True)
@@ -257,17 +264,15 @@ def _zero_crossing_period(values: np.ndarray, dt: float) -> float:
 
 def _measures(h: np.ndarray, first: slice, last: slice, random: bool, block: int = 256):
     """Per column of ``h``: the measure over ``first`` and over ``last`` (standard deviation or
-    range), and the largest magnitude; by blocks of columns (small temporaries)."""
+    range), by blocks of columns (small temporaries)."""
     n = h.shape[1]
     a, b = np.empty(n), np.empty(n)
-    peak = 0.0
     for c in range(0, n, block):
         cols = slice(c, min(c + block, n))
         for part, out in ((first, a), (last, b)):
             x = h[part, cols]
             out[cols] = x.std(axis=0) if random else x.max(axis=0) - x.min(axis=0)
-            peak = max(peak, float(np.max(np.abs(x))))
-    return a, b, peak
+    return a, b
 
 
 def transient_check(
@@ -287,7 +292,9 @@ def transient_check(
     third (for N = third / T_z response cycles, the relative standard error of a standard
     deviation is about ``1 / sqrt(2 N)``, of the difference of two ``1 / sqrt(N)``). The
     difference is relative to the largest measure of the quantity over the stations (a
-    station that barely moves does not count). None when the window is too short to split.
+    station that barely moves does not count, nor a quantity whose range stays below the
+    round-off floor of :data:`CHECKED_QUANTITIES`; a quarter of it for a standard deviation).
+    None when the window is too short to split or nothing moves.
     """
     # slices, not masks: the histories of every node over a storm are large (no copies)
     i0 = int(np.searchsorted(times, start - 1e-9, side="left"))
@@ -301,14 +308,14 @@ def transient_check(
     dt = float(np.median(np.diff(times[i0:i1])))
     worst: tuple[float, float, str, float] | None = None
     measure = "standard deviation" if random else "range"
-    for q in CHECKED_QUANTITIES:
+    for q, still in CHECKED_QUANTITIES.items():
         h = histories.get(q)
         if h is None or h.size == 0:
             continue
-        a, b, peak = _measures(h, first, last, random)
+        a, b = _measures(h, first, last, random)
         scale = float(max(a.max(), b.max()))
         # a quantity that barely moves anywhere (round-off about its mean) does not count
-        if scale <= 1e-9 * peak:
+        if scale <= (0.25 * still if random else still):
             continue
         diff = np.abs(a - b) / scale
         i = int(np.argmax(diff))
