@@ -847,7 +847,11 @@ def _transient_warning(
         f"differs by {100 * check.difference:.3g} % between the first and the last third of the "
         f"statistics window ({first:g} s to {result.statistics_end:g} s; tolerance "
         f"{100 * check.tolerance:.3g} %); the start-up transient is estimated to decay to 1 % "
-        f"in {decay.capped_time:.4g} s after the ramp",
+        + (
+            f"in more than {decay.cap:.4g} s (the cap)"
+            if decay.capped
+            else f"in {decay.time:.4g} s after the ramp"
+        ),
         "This warning appears because the window still holds the free vibration excited at the "
         "start, so its maxima measure the start rather than the response; start the statistics "
         f"later (statistics_start >= {result.ramp_duration + decay.capped_time:.4g} s) with a "

@@ -115,7 +115,9 @@ def _drag_tangent_nodes(case: Case, nodes: np.ndarray, use_frequency_domain: boo
                     mesh=MeshSettings(elements=ESTIMATE_ELEMENTS), methods=("fe",)
                 ),
             )
-        except Exception:  # noqa: BLE001 - any case the frequency domain refuses: the fallback
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError):
+            # a case the frequency domain refuses (FrequencyDomainError is a ValueError) or
+            # whose drag iteration does not converge: the fallback
             fd = None
         if fd is not None:
             m = fd.methods[0]
