@@ -40,6 +40,7 @@ from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics import beam, modal, power_series, sine_series
 from riser_cli.physics.beam_model import BeamSystem, build_beam_system, stress_resultants
 from riser_cli.physics.mesh import build_mesh
+from riser_cli.physics.mesh_rules import mesh_warnings, resolve_mesh_settings
 from riser_cli.physics.properties import DiscreteRiser, discretise, total_effective_weight
 
 SOURCE = "natural_frequency"
@@ -274,8 +275,14 @@ def _context(case: Case, settings: NaturalFrequencySettings) -> tuple[_Context, 
                     SOURCE,
                 )
             )
+    # the automatic mesh: uniform at the default count, graded at stiff ends and stiffness
+    # changes (the mode shapes' moments there); no wave zone, the modes are free vibrations
+    mesh_settings = resolve_mesh_settings(
+        case, settings.mesh, default_elements(settings.modes), waves=False, dynamics=False
+    )
+    mesh = build_mesh(riser, mesh_settings)
+    warnings += mesh_warnings(case, mesh, SOURCE, waves=False)
     riser = replace(riser, top=top, bottom=bottom)
-    mesh = build_mesh(riser, settings.mesh, default_elements=default_elements(settings.modes))
     line = discretise(riser, case.environment, mesh)
     uniform = not (
         _spread(line.bending_stiffness) > UNIFORM_RTOL

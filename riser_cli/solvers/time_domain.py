@@ -79,6 +79,11 @@ from riser_cli.physics.dynamic_model import (
     tension_variation,
 )
 from riser_cli.physics.mesh import build_mesh
+from riser_cli.physics.mesh_rules import (
+    halved_mesh_settings,
+    mesh_warnings,
+    resolve_mesh_settings,
+)
 from riser_cli.physics.properties import DiscreteRiser, discretise
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.stress import lame_stresses, von_mises_bending
@@ -405,9 +410,15 @@ def _ramped_heave_bounds(heave: np.ndarray, ramp: float) -> tuple[float, float]:
     return z, 10.0 / math.sqrt(3.0) / ramp**2 * z + 2.0 * 15.0 / 8.0 / ramp * dz + ddz
 
 
+def mesh_settings(case: Case, mesh: MeshSettings) -> MeshSettings:
+    """The mesh of the analysis: the case's, or the automatic graded mesh when it gives none
+    (:func:`riser_cli.physics.mesh_rules.auto_mesh_settings`, at most DEFAULT_ELEMENTS long)."""
+    return resolve_mesh_settings(case, mesh, DEFAULT_ELEMENTS)
+
+
 def _mesh_line(case: Case, mesh: MeshSettings) -> DiscreteRiser:
     riser, env = case.riser, case.environment
-    return discretise(riser, env, build_mesh(riser, mesh, default_elements=DEFAULT_ELEMENTS))
+    return discretise(riser, env, build_mesh(riser, mesh_settings(case, mesh)))
 
 
 def _top_offset(case: Case) -> np.ndarray:
@@ -471,6 +482,7 @@ def solve_time_domain(
     riser, env, vessel = case.riser, case.environment, case.vessel
     warnings: list[Diagnostic] = []
     line = _mesh_line(case, settings.mesh)
+    warnings += mesh_warnings(case, line.mesh, "time_domain")
     model = build_spatial_model(riser, env, line, settings.spatial)
     components = wave_components(env.waves, env) if env.waves is not None else None
     top = inputs.top_motion or _case_top_motion(case, components, None)
@@ -1119,14 +1131,9 @@ class ConvergenceStudy:
 
 
 def refined_mesh(case: Case, mesh: MeshSettings) -> MeshSettings:
-    """The mesh with every element halved (a graded mesh: its base and refined lengths)."""
-    refinements = tuple(
-        replace(r, element_length=r.element_length / 2.0) for r in mesh.refinements
-    )
-    if mesh.element_length is not None:
-        return replace(mesh, element_length=mesh.element_length / 2.0, refinements=refinements)
-    elements = mesh.elements if mesh.elements is not None else DEFAULT_ELEMENTS
-    return replace(mesh, elements=2 * elements, refinements=refinements)
+    """The mesh with every element halved (a graded mesh: its base and refined lengths; the
+    automatic mesh is resolved first, so its refinements halve too)."""
+    return halved_mesh_settings(mesh_settings(case, mesh), DEFAULT_ELEMENTS)
 
 
 def convergence_study(

@@ -23,6 +23,7 @@ from riser_cli.numerics.waves import airy_kinematics
 from riser_cli.physics.beam_model import BeamSystem, build_beam_system
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import Mesh, build_mesh
+from riser_cli.physics.mesh_rules import mesh_warnings, resolve_mesh_settings
 from riser_cli.physics.properties import (
     DiscreteRiser,
     bottom_mass_dynamic,
@@ -196,15 +197,17 @@ def discretised_riser(
     bypasses the cache.
     """
     riser = case.riser
+    # the automatic mesh depends on the waves (wave zone), so the key holds the resolved one
+    mesh_settings = resolve_mesh_settings(case, settings.mesh, DEFAULT_ELEMENTS)
     env = replace(case.environment, waves=None, current=None)
     if node_tension is None:
-        key = (riser, env, settings.mesh)
+        key = (riser, env, mesh_settings)
         with _LOCK:
             hit = _DISCRETISED.get(key)
             if hit is not None:
                 _DISCRETISED.move_to_end(key)
                 return hit
-    mesh = build_mesh(riser, settings.mesh, default_elements=DEFAULT_ELEMENTS)
+    mesh = build_mesh(riser, mesh_settings)
     line = discretise(riser, case.environment, mesh)
     system = build_beam_system(riser, case.environment, line, node_tension=node_tension)
     if node_tension is None:
@@ -235,6 +238,7 @@ def build_problem(
     riser, env = case.riser, case.environment
     warnings: list[Diagnostic] = []
     mesh, line, system = discretised_riser(case, settings, node_tension)
+    warnings += mesh_warnings(case, mesh, "frequency_domain")
     omega, components = _frequencies(case)
     motion = top_motion(case.vessel, components, omega)
     z = line.elevation

@@ -34,6 +34,12 @@ from riser_cli.model.analyses import MeshSettings, StaticSettings
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.physics.mesh import build_mesh
+from riser_cli.physics.mesh_rules import (
+    auto_mesh_settings,
+    halved_mesh_settings,
+    is_automatic,
+    mesh_warnings,
+)
 from riser_cli.physics.properties import DiscreteRiser, discretise
 from riser_cli.solvers.static.fe import MomentAngleLaw, solve_fe
 from riser_cli.solvers.static.kirk import applicability_problem, galerkin_system, solve_kirk
@@ -74,12 +80,15 @@ COMPARISON_TERMS = (4, 20, 40)
 
 
 def default_mesh_settings(case: Case) -> MeshSettings:
-    """Default mesh: at least 200 elements, none longer than half the bending length.
+    """Default mesh: at least 200 elements, none longer than half the bending length, graded
+    finer at stiff ends and stiffness changes.
 
     The bending length ``sqrt(EI / T)`` is the length over which the moment of a tensioned
     beam changes near a constrained end or a change of section; at the top tension (where it
     is shortest) half of it keeps the maximum bending stress within 0.5 % of its value on a
-    mesh twice as fine (tested on the bundled cases).
+    mesh twice as fine (tested on the bundled cases). That uniform count is the base of
+    :func:`riser_cli.physics.mesh_rules.auto_mesh_settings`, which refines to a quarter of the
+    local bending length at fixed ends, stiff flex joints and changes of bending stiffness.
     """
     riser = case.riser
     coarse = discretise(
@@ -91,12 +100,12 @@ def default_mesh_settings(case: Case) -> MeshSettings:
     if positive.any():
         shortest = float(np.min(np.sqrt(coarse.bending_stiffness[positive] / tension[positive])))
         count = max(count, math.ceil(riser.length / (BENDING_LENGTH_FRACTION * shortest)))
-    return MeshSettings(elements=count)
+    return auto_mesh_settings(case, count, waves=False, dynamics=False)
 
 
 def _mesh_settings(case: Case, settings: StaticSettings) -> MeshSettings:
     mesh = settings.mesh
-    if mesh.elements is None and mesh.element_length is None:
+    if is_automatic(mesh):
         return default_mesh_settings(case)
     return mesh
 
@@ -246,16 +255,19 @@ def run_static(case: Case, settings: StaticSettings) -> StaticAnalysis:
         m: solve_static_on(case, line, settings, m) for m in settings.methods if m not in skipped
     }
     fe = results["fe"] if "fe" in results else solve_fe(case, line, settings)
-    fine_line = discretise(
-        case.riser,
-        case.environment,
-        build_mesh(case.riser, MeshSettings(elements=2 * line.mesh.n_elements)),
+    mesh = _mesh_settings(case, settings)
+    fine_mesh = (
+        halved_mesh_settings(mesh, DEFAULT_ELEMENTS)
+        if mesh.refinements
+        else MeshSettings(elements=2 * line.mesh.n_elements)
     )
+    fine_line = discretise(case.riser, case.environment, build_mesh(case.riser, fine_mesh))
     fine = solve_fe(case, fine_line, settings)
     mesh_check = (MethodComparison.of(fe), MethodComparison.of(fine))
     reference = fine.max_bending_stress
     change = abs(fe.max_bending_stress - reference) / reference if reference > 0 else 0.0
     warnings: list[Diagnostic] = [w for r in results.values() for w in r.warnings]
+    warnings += mesh_warnings(case, line.mesh, "static", waves=False)
     for method, reason in skipped.items():
         others = [m for m in results]
         warnings.append(
