@@ -32,6 +32,10 @@ class MeshRefinement:
 class MeshSettings:
     """Discretisation along the riser: an element count or a target element length.
 
+    With neither and no refinements the analysis builds the automatic graded mesh
+    (:func:`riser_cli.physics.mesh_rules.auto_mesh_settings`: a quarter of the boundary-layer
+    length at stiff ends, stiffness changes and the wave zone; docs/meshing.md).
+
     Attributes
     ----------
     elements : int or None

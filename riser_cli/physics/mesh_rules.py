@@ -370,3 +370,66 @@ def halved_mesh_settings(settings: MeshSettings, default_elements: int) -> MeshS
         )
     elements = settings.elements if settings.elements is not None else default_elements
     return MeshSettings(elements=2 * elements, refinements=refinements, growth=settings.growth)
+
+
+#: Longest lumped-mass segment at the touch-down point, over its boundary-layer length [-].
+TOUCHDOWN_WARN_FRACTION = 1.0
+
+
+def touchdown_warnings(
+    case: Case,
+    arc_length: np.ndarray,
+    segment_section: np.ndarray,
+    positions: np.ndarray,
+    tension: np.ndarray,
+    source: str,
+) -> list[Diagnostic]:
+    """``mesh-too-coarse`` when the lumped-mass segments at the touch-down point are longer
+    than its boundary-layer length.
+
+    At touch-down the curvature of a line with bending stiffness peaks over
+    l_b = sqrt(EI / T_e) with the static effective tension there (Pesce et al. 1998, the
+    boundary layer of the catenary's touch-down); segments longer than l_b miss the peak.
+
+    Parameters
+    ----------
+    arc_length : ndarray (n,)
+        Unstretched arc length of the nodes [m].
+    segment_section : ndarray of int (n - 1,)
+        Section index of each segment.
+    positions : ndarray (n, 3)
+        Static node positions [m].
+    tension : ndarray (n - 1,)
+        Static effective tension of each segment [N].
+    """
+    env = case.environment
+    tolerance = 1e-3 * max(env.water_depth, 1.0)
+    on_bed = positions[:, 2] <= -env.water_depth + tolerance
+    # touch-down: the first node on the sea bed after one off it, with line on the bed after
+    found = np.nonzero(on_bed[1:-1] & ~on_bed[:-2])[0]
+    if found.size == 0:
+        return []
+    j = int(found[0]) + 1
+    riser = case.riser
+    section = riser.sections[int(segment_section[j - 1])]
+    ei = section_properties(section, riser.contents_density, env).bending_stiffness
+    l_b = bending_length(ei, float(tension[j - 1]))
+    if l_b is None:
+        return []
+    near = np.abs(0.5 * (arc_length[1:] + arc_length[:-1]) - arc_length[j]) <= LAYER_DEPTH * l_b
+    lengths = np.diff(arc_length)
+    longest = float(lengths[near].max()) if near.any() else float(lengths[j - 1])
+    if longest <= TOUCHDOWN_WARN_FRACTION * l_b * (1.0 + 1e-9):
+        return []
+    s = float(arc_length[j])
+    return [
+        Diagnostic(
+            "mesh-too-coarse",
+            f"the segments at the touch-down point (s = {s:.4g} m) are up to {longest:.3g} m "
+            f"long, more than its boundary-layer length sqrt(EI / T) = {l_b:.3g} m",
+            "This warning appears because the curvature and bending moment peak at touch-down "
+            "over that length and longer segments miss the peak; set element_length (or "
+            f"segments) for segments of at most {0.5 * l_b:.3g} m there.",
+            source,
+        )
+    ]

@@ -60,6 +60,7 @@ from riser_cli.physics.lumped_line import (
     vessel_top,
     wave_kinematics,
 )
+from riser_cli.physics.mesh_rules import touchdown_warnings
 from riser_cli.physics.stress import pipe_stresses
 
 #: Called now and then while stepping: (fraction done 0..1, message).
@@ -659,6 +660,9 @@ def solve_lumped_mass(
     iterations += it1
     top_f, bot_f = _line_forces(ev_static)
     static = stress.state(x_static, ev_static, top_f, bot_f)
+    warnings += touchdown_warnings(
+        case, line.arc_length, line.segment_section, x_static, ev_static.tension, SOURCE
+    )
     if np.any(ev_static.tension < 0.0) and np.any(~arrays.no_compression):
         low = np.nonzero(ev_static.tension < 0.0)[0]
         warnings.append(

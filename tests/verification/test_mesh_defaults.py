@@ -171,3 +171,60 @@ def test_time_domain_top_stress_and_api_rp_2rd_utilisation_converge():
     assert stress == pytest.approx(ref_stress, rel=0.01)
     assert utilisation == pytest.approx(ref_utilisation, rel=0.01)
     assert old_stress < 0.95 * ref_stress and old_utilisation < 0.95 * ref_utilisation
+
+
+@pytest.mark.slow
+def test_lumped_mass_warns_on_segments_longer_than_the_touchdown_boundary_layer():
+    """Lazy-wave cable (statics only): the case's 1 m segments resolve the touch-down boundary
+    layer sqrt(EI / T) (about 3.9 m at s = 131-137 m, where the case header puts the
+    touch-down); 5 m segments do not and raise ``mesh-too-coarse``."""
+    from riser_cli.solvers.lumped_mass import solve_lumped_mass
+
+    case = load_case(CASES / "lazy-wave-flexible.yaml").case
+    settings = dataclasses.replace(case.analyses.get("lumped_mass"), duration=0.0)
+
+    def codes(mesh):
+        result = solve_lumped_mass(case, dataclasses.replace(settings, mesh=mesh))
+        return [w for w in result.warnings if w.code == "mesh-too-coarse"]
+
+    assert codes(settings.mesh) == []
+    coarse = codes(MeshSettings(element_length=5.0))
+    assert len(coarse) == 1 and "touch-down" in coarse[0].message
+
+
+def _without_mesh(case, name):
+    settings = case.analyses.get(name)
+    return dataclasses.replace(settings, mesh=MeshSettings()) if settings else None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["api2j-500-20-1", "drillship-1500m", "mining-riser-5000m"])
+def test_bundled_cases_converge_on_the_automatic_mesh(name):
+    """Each bundled beam case with its mesh keys removed: the largest static bending moment and
+    the largest frequency-domain bending-moment amplitude change by less than 1 % when the
+    automatic mesh is halved (convergence as the reference; the issue's design tolerance)."""
+    from riser_cli.model.analyses import StaticSettings
+    from riser_cli.physics.properties import discretise
+    from riser_cli.solvers.static import _mesh_settings as static_mesh
+    from riser_cli.solvers.static import solve_static_on
+
+    case = load_case(CASES / f"{name}.yaml").case
+    static = _without_mesh(case, "static") or StaticSettings()
+    auto = static_mesh(case, static)
+
+    def static_moment(mesh):
+        line = discretise(case.riser, case.environment, build_mesh(case.riser, mesh))
+        result = solve_static_on(case, line, static)
+        return float(np.linalg.norm(result.bending_moment, axis=1).max())
+
+    fine = halved_mesh_settings(auto, 200)
+    assert static_moment(auto) == pytest.approx(static_moment(fine), rel=0.01)
+    fd = _without_mesh(case, "frequency_domain") or FrequencyDomainSettings()
+    fd_auto = resolve_mesh_settings(case, MeshSettings(), FD_ELEMENTS)
+
+    def fd_moment(mesh):
+        result = solve_frequency_domain(case, dataclasses.replace(fd, mesh=mesh, methods=("fe",)))
+        return float(result.method("fe").envelope.dynamic["bending_moment"].max())
+
+    fd_fine = halved_mesh_settings(fd_auto, FD_ELEMENTS)
+    assert fd_moment(fd_auto) == pytest.approx(fd_moment(fd_fine), rel=0.01)
