@@ -189,13 +189,15 @@ def _wave_number(case: Case) -> float | None:
 
 def _wave_zone_layer(riser: Riser, case: Case) -> Layer | None:
     k = _wave_number(case)
-    s_mwl = riser.top.elevation  # a vertical riser crosses z = 0 at s = top elevation
-    if k is None or not 0.0 <= s_mwl < riser.length:
+    # a vertical riser crosses z = 0 at s = top elevation (negative: the top is submerged)
+    s_mwl = riser.top.elevation
+    if k is None or s_mwl >= riser.length or s_mwl + math.pi / k <= 0.0:
         return None
-    index = int(np.searchsorted(riser.section_ends, s_mwl, side="right") - 1)
+    s_top = max(s_mwl, 0.0)
+    index = int(np.searchsorted(riser.section_ends, s_top, side="right") - 1)
     section = riser.sections[min(index, len(riser.sections) - 1)]
     ei = section_properties(section, riser.contents_density, case.environment).bending_stiffness
-    l_b = bending_length(ei, effective_tension_at(riser, case.environment, s_mwl))
+    l_b = bending_length(ei, effective_tension_at(riser, case.environment, s_top))
     decay = 1.0 / k
     # the load jump at MWL needs l_b resolved; the kinematics down to half a wavelength
     # (exp(-pi) = 4 %) need the decay length resolved

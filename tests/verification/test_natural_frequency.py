@@ -294,7 +294,9 @@ def test_fe_mesh_convergence_default_mesh(path):
     """Periods change by less than 0.1 % when the element count doubles from the default.
 
     Measured (10 modes): API 2J 3e-7, drill ship 5e-8, mining riser 7e-8 (Hermite elements
-    converge as h^4); the default is 200 elements or 10 per mode.
+    converge as h^4); the default is 200 elements or 10 per mode, graded finer at stiff ends
+    and changes of bending stiffness (docs/meshing.md), so it is at least as close to the
+    doubled mesh as the uniform 200.
     """
     from riser_cli.case import load_case
     from tests.conftest import CASES
@@ -304,6 +306,6 @@ def test_fe_mesh_convergence_default_mesh(path):
     coarse = solve(case, mesh=MeshSettings(elements=n)).result("fe").periods
     fine = solve(case, mesh=MeshSettings(elements=2 * n)).result("fe").periods
     default = solve(case, mesh=MeshSettings()).result("fe").periods
-    assert default == pytest.approx(coarse, rel=1e-12)
+    assert np.max(np.abs(default / fine - 1)) <= np.max(np.abs(coarse / fine - 1)) + 1e-9
     assert np.max(np.abs(coarse / fine - 1)) < 1e-3
     assert np.max(np.abs(coarse / fine - 1)) < 1e-5  # what it actually is
