@@ -26,7 +26,7 @@ stays the longest element (and, for dynamics, at most a tenth of the half-wavele
 tensioned beam vibrating at the wave or vessel-motion frequency). On the 1015 m
 top-tensioned riser of ``tests/cases/ttr-1015m-flex-joint.yaml`` the moment at the flex joint
 converges about linearly in the element length at the joint, so l_b / 4 keeps it within 1 %
-of a mesh four times finer while l_b / 2 is within 2-3 % (docs/meshing.md).
+of the converged answer while l_b / 2 is 1-2 % off and l_b about 5 % (docs/meshing.md).
 
 :func:`mesh_warnings` checks any mesh, automatic or the user's, against the same places: an
 element longer than ``WARN_FRACTION`` l_b at a stiff end or in the wave zone, or longer than
@@ -347,10 +347,10 @@ def mesh_warnings(case: Case, mesh: Mesh, source: str, waves: bool = True) -> li
                 f"the elements {layer.label} (s = {start:.4g}-{end:.4g} m) are up to "
                 f"{longest:.3g} m long, more than {layer.limit:.3g} m ({layer.scale})",
                 "This warning appears because the bending moment changes over that length "
-                "there and longer elements underestimate its peak (a 1015 m top-tensioned "
-                "riser's flex-joint moment was 8 % low on elements twice the boundary-layer "
-                "length; docs/meshing.md); leave out elements and element_length for the "
-                "automatic mesh, or add to the analysis "
+                "there and longer elements miss its peak (on a 1015 m top-tensioned riser "
+                "the time domain's old 100-element mesh put the flex-joint stress 19 % and the "
+                "API RP 2RD utilisation 9 % low; docs/meshing.md); leave out elements and "
+                "element_length for the automatic mesh, or add to the analysis "
                 f"refine: [{{from: {start:.4g}, to: {end:.4g}, element_length: {fix:.3g}}}].",
                 source,
             )
