@@ -117,7 +117,6 @@ def build_figure(figure: Figure, provenance: str):
 
     matplotlib.use("Agg")
     from matplotlib import pyplot as plt
-
     from matplotlib.layout_engine import ConstrainedLayoutEngine
 
     fig, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI)
