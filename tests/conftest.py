@@ -3,10 +3,17 @@
 from __future__ import annotations
 
 import copy
+import os
 from pathlib import Path
 
 import pytest
 import yaml
+from threadpoolctl import threadpool_limits
+
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    # pytest-xdist runs one worker per core: one BLAS thread each, or the workers' threads
+    # compete for the same cores and the run gets slower, not faster.
+    _BLAS_LIMIT = threadpool_limits(limits=1)
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
@@ -42,3 +49,16 @@ def write_case(tmp_path):
         return path
 
     return _write
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Keep each test module on one pytest-xdist worker (``--dist loadgroup``).
+
+    Module fixtures then run once per module, as in a serial run; modules that share an
+    expensive fixture (the bundled-case runs) name one ``xdist_group`` and share a worker.
+    Runs before pytest-xdist reads the groups (``tryfirst``).
+    """
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))

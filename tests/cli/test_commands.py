@@ -62,7 +62,22 @@ def test_run_writes_the_full_result_set(tmp_path):
         assert __version__ in text and summary["case_hash"][:16] in text, name
 
 
-def test_several_cases_get_their_own_directories(tmp_path):
+def test_several_cases_get_their_own_directories(tmp_path, minimal, write_case):
+    """Three small cases (the property is about the directories, not the physics)."""
+    paths = []
+    for name in ("near", "far", "transverse"):
+        case = dict(minimal, name=name, analyses={"static": {}})
+        paths.append(write_case(case, name=f"{name}.yaml"))
+    out = tmp_path / "out"
+    result = runner.invoke(app, ["run", *map(str, paths), "--out", str(out), "--no-plots"])
+    assert result.exit_code == 0, result.output
+    assert {p.name for p in out.iterdir()} == {"near", "far", "transverse"}
+    for name in ("near", "far", "transverse"):
+        assert json.loads((out / name / "summary.json").read_text())["case"] == name
+
+
+@pytest.mark.slow
+def test_bundled_cases_get_their_own_directories(tmp_path):
     result = runner.invoke(app, ["run", *map(str, BUNDLED), "--out", str(tmp_path), "--no-plots"])
     assert result.exit_code == 0, result.output
     assert {p.name for p in tmp_path.iterdir()} == {p.stem for p in BUNDLED}

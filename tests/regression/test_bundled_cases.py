@@ -10,7 +10,6 @@ import math
 
 import pytest
 
-from riser_cli.pipeline import run_case
 from riser_cli.pipeline.regression import (
     FROZEN,
     baseline_path,
@@ -20,15 +19,19 @@ from riser_cli.pipeline.regression import (
 )
 from riser_cli.reports.summary_json import summary_dict
 from tests.conftest import BUNDLED, CASES
+from tests.regression.bundled import bundled_run
 
 G = 9.80665
 FT, INCH, LB, LBF = 0.3048, 0.0254, 0.45359237, 4.4482216152605
 
 
+#: Shares the bundled runs with the other regression module on one worker.
+pytestmark = pytest.mark.xdist_group("bundled")
+
 @pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
 def case_run(request):
     path = request.param
-    return path, summary_dict(run_case(path))
+    return path, summary_dict(bundled_run(path))
 
 
 def test_matches_baseline(case_run):

@@ -17,17 +17,21 @@ import pandas as pd
 import pytest
 import yaml
 
-from riser_cli.pipeline import run_case, write_results
+from riser_cli.pipeline import write_results
 from riser_cli.reports.plots import drawable
 from tests.conftest import BUNDLED
+from tests.regression.bundled import bundled_run
 from tests.unit.test_report_plots import assert_on_canvas
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
+#: Shares the bundled runs with the other regression module on one worker.
+pytestmark = pytest.mark.xdist_group("bundled")
+
 @pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
 def results(request):
-    return request.param, run_case(request.param)
+    return request.param, bundled_run(request.param)
 
 
 @pytest.fixture(scope="module")
