@@ -143,7 +143,9 @@ def text_outside_canvas(fig) -> list[tuple[str, tuple[float, ...]]]:
         for axis in (ax.xaxis, ax.yaxis):
             texts += [axis.label, axis.get_offset_text()]
             lo, hi = sorted(axis.get_view_interval())
-            slack = 1e-9 * max(abs(lo), abs(hi), 1.0)
+            # relative to the axis (spectra of 1e-9 m^2 s would take an absolute slack of
+            # 1e-9 as a whole tick step)
+            slack = 1e-9 * max(abs(lo), abs(hi))
             # tick labels exist for locations outside the view too; only those inside are drawn
             for locs, labels in (
                 (axis.get_majorticklocs(), axis.get_majorticklabels()),
