@@ -83,3 +83,20 @@ def test_too_many_history_values_are_refused():
                                   duration=10800.0, history_every_station=True)
     with pytest.raises(HistoryTooLargeError, match="15.6 GB"):
         solve_time_domain(case, settings)
+
+
+def test_spectrum_figure_keeps_the_response_band_and_drops_the_dead_tail():
+    """The plotted band holds at least 99.9 % of every station's variance, stops well short of
+    the Nyquist frequency for a narrow-band response, and keeps everything of a flat one."""
+    from riser_cli.pipeline.analyses.time_domain import _plotted_band
+
+    f = np.linspace(0.0, 5.0, 2001)
+    narrow = np.exp(-0.5 * ((f - 0.1) / 0.01) ** 2)
+    wider = np.exp(-0.5 * ((f - 0.3) / 0.05) ** 2)
+    density = np.column_stack([narrow, wider, np.zeros_like(f)])
+    keep = _plotted_band(f, density)
+    assert f[keep - 1] < 1.0
+    for column in density.T[:2]:
+        assert column[:keep].sum() >= 0.999 * column.sum()
+    assert _plotted_band(f, np.ones((f.size, 1))) == f.size
+    assert _plotted_band(f, np.full((f.size, 1), np.nan)) == f.size

@@ -355,7 +355,12 @@ def _figures(result: TimeDomainResult) -> tuple[Figure, ...]:
             ),
         ]
     if result.spectrum_frequencies.size:
-        f = result.spectrum_frequencies
+        density = result.spectra["displacement_x"]
+        # the figure stops where the spectra have died out (the CSV keeps every frequency):
+        # up to the Nyquist frequency the response band is a spike at the left edge
+        keep = _plotted_band(result.spectrum_frequencies, density)
+        f = result.spectrum_frequencies[:keep]
+        density = density[:keep]
         s = result.line.mesh.nodes[result.history_nodes]
         figs.append(
             Figure(
@@ -367,7 +372,7 @@ def _figures(result: TimeDomainResult) -> tuple[Figure, ...]:
                     Series(
                         f"s = {s[i]:.1f} m",
                         2.0 * np.pi * f,
-                        result.spectra["displacement_x"][:, i] / (2.0 * np.pi),
+                        density[:, i] / (2.0 * np.pi),
                     )
                     for i in range(s.size)
                 ),
@@ -522,3 +527,21 @@ def design_envelope(case: Case, result: TimeDomainResult):
         bottom_angle_mean=result.mean_end_angles[1],
         bottom_angle_max=float(angle.maximum[-1]),
     )
+
+
+def _plotted_band(frequencies: np.ndarray, density: np.ndarray, fraction: float = 0.999) -> int:
+    """Number of leading frequencies a spectrum figure shows.
+
+    Enough to hold ``fraction`` of every station's variance (the sum of its one-sided density
+    over equally spaced frequencies), with half as much again for the tail, and at least 20
+    points; all of them when nothing is finite or non-zero.
+    """
+    n = frequencies.size
+    finite = np.where(np.isfinite(density), np.abs(density), 0.0)
+    total = finite.sum(axis=0)
+    if n < 20 or not np.any(total > 0.0):
+        return n
+    cumulative = np.cumsum(finite[:, total > 0.0], axis=0) / total[total > 0.0]
+    edge = int(max(np.searchsorted(col, fraction) for col in cumulative.T))
+    top = 1.5 * frequencies[min(edge, n - 1)]
+    return int(min(n, max(20, np.searchsorted(frequencies, top, side="right"))))
