@@ -7,8 +7,8 @@ from pathlib import Path
 import typer
 
 from riser_cli.cli.common import EXIT_OK, guarded, out
-from riser_cli.pipeline.compare import compare_directories
-from riser_cli.reports.atomic import OutputDirectory
+from riser_cli.pipeline import check_output_directory
+from riser_cli.pipeline.compare import COMPARISON_FILES, compare_directories, write_comparison
 from riser_cli.reports.comparison import comparison_csv, comparison_markdown
 
 
@@ -26,11 +26,11 @@ def command(
     """Compare load cases: the governing case per quantity, as Markdown and CSV."""
 
     def action() -> int:
+        inputs = [Path(d) / "summary.json" for d in results_dirs]
+        check_output_directory(out_dir, inputs, markers=COMPARISON_FILES)
         comparison = compare_directories(results_dirs)
-        target = OutputDirectory(out_dir)
         markdown = comparison_markdown(comparison)
-        target.write_text("comparison.md", markdown)
-        target.write_text("comparison.csv", comparison_csv(comparison))
+        write_comparison(out_dir, markdown, comparison_csv(comparison))
         print(markdown, end="")
         out.print(f"wrote {out_dir}/comparison.md and comparison.csv", markup=False)
         return EXIT_OK

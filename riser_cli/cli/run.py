@@ -10,7 +10,14 @@ import typer
 from riser_cli.case import CaseError, load_case
 from riser_cli.case.errors import Problem
 from riser_cli.cli.common import EXIT_FAILED, EXIT_OK, err, guarded, is_terminal, out
-from riser_cli.pipeline import output_directory, run_loaded, write_results
+from riser_cli.pipeline import (
+    case_inputs,
+    check_output_directory,
+    output_directory,
+    run_loaded,
+    write_results,
+)
+from riser_cli.reports.provenance import one_line
 
 
 def split_names(values: list[str] | None) -> list[str] | None:
@@ -42,6 +49,16 @@ def load_all(paths: list[Path]):
             for stem in duplicates
         )
     return loaded
+
+
+def output_directories(paths: list[Path], loaded, out_dir: Path | None) -> list[Path]:
+    """The results directory of each case, each checked before anything is solved (a path that
+    cannot be written, or that holds an input, is refused now rather than after the run)."""
+    many = len(paths) > 1
+    inputs = [f for item in loaded for f in case_inputs(item)]
+    return [
+        check_output_directory(output_directory(path, out_dir, many), inputs) for path in paths
+    ]
 
 
 def print_warnings(results) -> None:
@@ -91,10 +108,9 @@ def command(
     def action() -> int:
         names = split_names(only)
         loaded = load_all(cases)
-        many = len(cases) > 1
+        directories = output_directories(cases, loaded, out_dir)
         failed = False
-        for path, item in zip(cases, loaded, strict=True):
-            directory = output_directory(path, out_dir, many)
+        for path, item, directory in zip(cases, loaded, directories, strict=True):
             progress = _progress_printer() if not is_terminal() else None
             with _step_progress(item.case.name) as step_progress:
                 results = run_loaded(item, names, progress=progress, step_progress=step_progress)
@@ -116,7 +132,9 @@ def command(
 
 def _progress_printer():
     def hook(case_name: str, analysis: str, index: int, count: int) -> None:
-        err.print(f"running {analysis} ({index + 1}/{count}) for {case_name}", markup=False)
+        err.print(
+            f"running {analysis} ({index + 1}/{count}) for {one_line(case_name)}", markup=False
+        )
 
     return hook
 
@@ -137,6 +155,7 @@ def _step_progress(case_name: str):
 
         yield plain
         return
+    from rich.markup import escape
     from rich.progress import (
         BarColumn,
         Progress,
@@ -157,7 +176,9 @@ def _step_progress(case_name: str):
 
         def draw(analysis: str, done: float, total: float) -> None:
             if analysis not in tasks:
-                tasks[analysis] = bar.add_task(f"{case_name}: {analysis}", total=total)
+                # the name is text, not rich markup, and stays on one line
+                label = escape(f"{one_line(case_name)}: {analysis}")
+                tasks[analysis] = bar.add_task(label, total=total)
             bar.update(tasks[analysis], completed=done, total=total)
 
         yield draw

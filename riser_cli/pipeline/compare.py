@@ -8,13 +8,17 @@ case; positions (``*_arc_length_m``) and factors have none. Wall times are left 
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
+from riser_cli.case.errors import CaseError, Problem
 from riser_cli.model.comparison import Comparison, ComparisonRow
-from riser_cli.pipeline.export import check_results_directory
+from riser_cli.pipeline.export import check_results_directory, read_summary
 from riser_cli.pipeline.regression import flatten
+from riser_cli.reports.atomic import StagedDirectory, UnsafeOutput
+
+#: The files of a comparison directory (they mark it as one ``riser report`` may replace).
+COMPARISON_FILES = ("comparison.md", "comparison.csv")
 
 
 def _rule(key: str) -> str:
@@ -43,8 +47,7 @@ def compare_directories(directories: list[str | os.PathLike]) -> Comparison:
     summaries = []
     for directory in directories:
         path = check_results_directory(directory)
-        with open(path / "summary.json", encoding="utf-8") as handle:
-            summaries.append(json.load(handle))
+        summaries.append(read_summary(path))
     leaves = []
     for summary in summaries:
         tree = {k: summary[k] for k in ("analyses", "checks") if k in summary}
@@ -64,3 +67,16 @@ def compare_directories(directories: list[str | os.PathLike]) -> Comparison:
     labels = tuple(Path(d).name or str(d) for d in directories)
     titles = tuple(str(s.get("case", "")) for s in summaries)
     return Comparison(labels=labels, titles=titles, rows=tuple(rows))
+
+
+def write_comparison(directory: str | os.PathLike, markdown: str, table: str) -> list[Path]:
+    """Write ``comparison.md`` and ``comparison.csv`` into ``directory``, as a whole."""
+    try:
+        with StagedDirectory(Path(directory), markers=COMPARISON_FILES) as out:
+            out.write_text(COMPARISON_FILES[0], markdown)
+            out.write_text(COMPARISON_FILES[1], table)
+    except (UnsafeOutput, OSError) as exc:
+        why = str(exc) if isinstance(exc, UnsafeOutput) else exc.strerror or str(exc)
+        problem = Problem(f"cannot write the comparison: {why}", file=str(directory))
+        raise CaseError([problem]) from None
+    return list(out.written)

@@ -20,7 +20,9 @@ from riser_cli.pipeline.case_data import present_case_data
 from riser_cli.pipeline.checks import present_checks, present_overview
 from riser_cli.pipeline.envelopes import present_envelopes
 from riser_cli.pipeline.fatigue import present_fatigue_section
+from riser_cli.pipeline.outputs import RESULT_MARKERS
 from riser_cli.reports import write_all
+from riser_cli.reports.atomic import UnsafeOutput
 
 #: Analyses that run the case many times (``riser batch``), skipped by :func:`run_loaded`.
 BATCH_ANALYSES = frozenset({"monte_carlo"})
@@ -136,22 +138,37 @@ def run_case(path: str | os.PathLike, only: Sequence[str] | None = None) -> Case
     return run_loaded(load_case(path), only)
 
 
-def output_directory(
-    case_path: str | os.PathLike, out: str | os.PathLike | None, many: bool
-) -> Path:
-    """Where a case's results go: ``results/<stem>/``, ``OUT/`` or ``OUT/<stem>/`` for several."""
-    stem = Path(case_path).stem
-    if out is None:
-        return Path("results") / stem
-    return Path(out) / stem if many else Path(out)
-
-
 def write_results(
-    results: CaseResults, directory: str | os.PathLike, plots: bool = True
+    results: CaseResults,
+    directory: str | os.PathLike,
+    plots: bool = True,
+    extra: dict[str, bytes] | None = None,
+    keep: tuple[str, ...] = (),
+    markers: tuple[str, ...] = RESULT_MARKERS,
 ) -> list[Path]:
-    """Write every result file of ``results`` into ``directory`` (atomically, file by file).
+    """Write every result file of ``results`` into ``directory``, as a whole.
 
-    Plots are written when ``plots`` is True and the case's ``outputs: {plots:}`` allows it.
+    The run is written into a hidden sibling directory that then replaces ``directory`` (see
+    :class:`riser_cli.reports.atomic.StagedDirectory`): a reader, or a run killed half-way,
+    sees the complete old results or the complete new ones, and no file of an earlier run is
+    left (but the ``keep`` entries, e.g. a batch store). Plots are written when ``plots`` is
+    True and the case's ``outputs: {plots:}`` allows it.
+
+    Raises
+    ------
+    CaseError
+        ``directory`` holds files riser did not write, or it cannot be written.
     """
     plots = plots and results.output_options.plots
-    return write_all(results, Path(directory), plots=plots)
+    try:
+        return write_all(
+            results, Path(directory), plots=plots, extra=extra, keep=keep, markers=markers
+        )
+    except UnsafeOutput as exc:
+        raise CaseError(
+            [Problem(str(exc), file=str(directory), hint="give a new or empty directory")]
+        ) from None
+    except OSError as exc:
+        raise CaseError(
+            [Problem(f"cannot write the results: {exc.strerror or exc}", file=str(directory))]
+        ) from None

@@ -20,7 +20,7 @@ from riser_cli.reports import (
     summary_json,
     xlsx,
 )
-from riser_cli.reports.atomic import OutputDirectory
+from riser_cli.reports.atomic import StagedDirectory
 
 WRITERS: dict[str, ModuleType] = {
     module.NAME: module
@@ -28,9 +28,22 @@ WRITERS: dict[str, ModuleType] = {
 }
 
 
-def write_all(results: CaseResults, directory: Path, plots: bool = True, **options) -> list[Path]:
-    """Run every writer into ``directory``; returns the files written."""
-    out = OutputDirectory(directory)
-    for writer in WRITERS.values():
-        writer.write(results, out, plots=plots, **options)
+def write_all(
+    results: CaseResults,
+    directory: Path,
+    plots: bool = True,
+    extra: dict[str, bytes] | None = None,
+    keep: tuple[str, ...] = (),
+    markers: tuple[str, ...] = ("summary.json",),
+    **options,
+) -> list[Path]:
+    """Run every writer into ``directory`` as a whole (see :class:`StagedDirectory`): the
+    directory then holds this run's files and nothing of an earlier run but the ``keep``
+    entries. ``extra`` files (name -> bytes) are written first. Returns the files written.
+    """
+    with StagedDirectory(directory, markers=markers, keep=keep) as out:
+        for name, data in (extra or {}).items():
+            out.write_bytes(name, data)
+        for writer in WRITERS.values():
+            writer.write(results, out, plots=plots, **options)
     return list(out.written)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,12 +25,15 @@ from riser_cli.model.quantities import to_output
 from riser_cli.model.results import CaseResults, Table
 from riser_cli.reports.atomic import OutputDirectory
 from riser_cli.reports.csv_tables import _cell as csv_cell
+from riser_cli.reports.provenance import one_line
 from riser_cli.reports.summary_json import summary_dict
 
 NAME = "xlsx"
 FILE_NAME = "results.xlsx"
 SUMMARY_SHEET = "summary"
 _BAD_SHEET_CHARACTERS = set("[]:*?/\\")
+#: Characters the xlsx format cannot hold (openpyxl's ``ILLEGAL_CHARACTERS_RE``).
+_ILLEGAL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
 
 
 @dataclass(frozen=True)
@@ -77,14 +81,15 @@ def sheets_from_results(results: CaseResults) -> list[Sheet]:
 
 def read_csv_sheet(path: Path) -> Sheet:
     """A results CSV file (``#`` provenance line, header, rows) as a sheet."""
-    text = Path(path).read_text(encoding="utf-8")
-    lines = text.splitlines()
+    with open(path, encoding="utf-8", newline="") as handle:
+        text = handle.read()
     title = ""
-    if lines and lines[0].startswith("#"):
-        title = lines[0].lstrip("# ").rsplit(" | ", 1)[-1]
-        lines = lines[1:]
-    reader = csv.reader(io.StringIO("\n".join(lines)))
-    rows = list(reader)
+    if text.startswith("#"):
+        # only the first line is the comment; the rest is CSV, whose quoted cells may hold
+        # line breaks (str.splitlines would also split at \x1c, \x85, \u2028 and others)
+        first, _, text = text.partition("\n")
+        title = first.rstrip("\r").lstrip("# ").rsplit(" | ", 1)[-1]
+    rows = list(csv.reader(io.StringIO(text, newline="")))
     if not rows:
         return Sheet(Path(path).stem, title, (), ())
     headers = tuple(rows[0])
@@ -92,9 +97,14 @@ def read_csv_sheet(path: Path) -> Sheet:
     return Sheet(Path(path).stem, title, headers, body)
 
 
-def sheets_from_directory(directory: Path) -> list[Sheet]:
-    """One sheet per ``*.csv`` of a results directory, in name order."""
-    return [read_csv_sheet(p) for p in sorted(Path(directory).glob("*.csv"))]
+def sheets_from_directory(directory: Path, names: list[str] | None = None) -> list[Sheet]:
+    """One sheet per CSV file of a results directory, in name order: the ``names`` given (the
+    files its ``summary.json`` lists), else every ``*.csv``."""
+    if names is None:
+        paths = sorted(Path(directory).glob("*.csv"))
+    else:
+        paths = [Path(directory) / name for name in sorted(names)]
+    return [read_csv_sheet(p) for p in paths]
 
 
 def summary_rows(summary: dict, prefix: str = "") -> list[tuple[str, object]]:
@@ -126,6 +136,14 @@ def _sheet_name(name: str, taken: set[str]) -> str:
     return candidate
 
 
+def _cell_value(value):
+    """A value a worksheet can hold: control characters other than tab and line breaks,
+    which the xlsx format does not allow, written escaped (``\\x1b``)."""
+    if isinstance(value, str) and _ILLEGAL.search(value):
+        return _ILLEGAL.sub(lambda m: one_line(m.group()), value)
+    return value
+
+
 def workbook_bytes(summary: dict, sheets: list[Sheet]) -> bytes:
     """The workbook: ``summary`` sheet (key, value) first, then one sheet per table."""
     from openpyxl import Workbook
@@ -137,7 +155,7 @@ def workbook_bytes(summary: dict, sheets: list[Sheet]) -> bytes:
     first.title = SUMMARY_SHEET
     first.append(["key", "value"])
     for key, value in summary_rows(summary):
-        first.append([key, value])
+        first.append([_cell_value(key), _cell_value(value)])
     first.freeze_panes = "A2"
     first.column_dimensions["A"].width = 60
     first.column_dimensions["B"].width = 24
@@ -146,9 +164,9 @@ def workbook_bytes(summary: dict, sheets: list[Sheet]) -> bytes:
     taken = {SUMMARY_SHEET}
     for sheet in sheets:
         ws = book.create_sheet(_sheet_name(sheet.name, taken))
-        ws.append(list(sheet.headers))
+        ws.append([_cell_value(h) for h in sheet.headers])
         for row in sheet.rows:
-            ws.append(list(row))
+            ws.append([_cell_value(v) for v in row])
         ws.freeze_panes = "A2"
         for cell in ws[1]:
             cell.font = bold
@@ -160,11 +178,17 @@ def workbook_bytes(summary: dict, sheets: list[Sheet]) -> bytes:
     return buffer.getvalue()
 
 
-def directory_workbook(directory: Path) -> bytes:
-    """Workbook of a results directory (its ``summary.json`` and ``*.csv`` files)."""
-    summary_path = Path(directory) / "summary.json"
-    summary = json.loads(summary_path.read_text(encoding="utf-8")) if summary_path.exists() else {}
-    return workbook_bytes(summary, sheets_from_directory(directory))
+def directory_workbook(
+    directory: Path, summary: dict | None = None, names: list[str] | None = None
+) -> bytes:
+    """Workbook of a results directory: its ``summary.json`` (read here unless given) and its
+    CSV files (``names``, else every ``*.csv``)."""
+    if summary is None:
+        summary_path = Path(directory) / "summary.json"
+        summary = (
+            json.loads(summary_path.read_text(encoding="utf-8")) if summary_path.exists() else {}
+        )
+    return workbook_bytes(summary, sheets_from_directory(directory, names))
 
 
 def write(results: CaseResults, out: OutputDirectory, **_options) -> None:
