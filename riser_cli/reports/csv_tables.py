@@ -15,7 +15,7 @@ import numpy as np
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import CaseResults, Table
 from riser_cli.reports.atomic import OutputDirectory
-from riser_cli.reports.provenance import provenance_line
+from riser_cli.reports.provenance import one_line, provenance_line
 
 NAME = "csv"
 
@@ -23,7 +23,7 @@ NAME = "csv"
 def table_text(table: Table, provenance: str) -> str:
     """CSV text of ``table`` in output units."""
     buffer = io.StringIO()
-    buffer.write(f"# {provenance} | {table.title}\n")
+    buffer.write(f"# {provenance} | {one_line(table.title)}\n")
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow([c.header for c in table.columns])
     converted = [
@@ -39,7 +39,8 @@ def table_text(table: Table, provenance: str) -> str:
 
 def _cell(value) -> str:
     if isinstance(value, str):
-        return value
+        # one row per line: a name with a line break would otherwise span lines
+        return one_line(value)
     value = float(value)
     if math.isnan(value):
         return ""

@@ -17,6 +17,7 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.reports.atomic import OutputDirectory
+from riser_cli.reports.provenance import one_line
 
 NAME = "markdown"
 
@@ -56,11 +57,16 @@ def table_markdown(
         for c in columns
     ]
     for r in range(rows):
-        cells = [str(v[r]) if isinstance(v, tuple) else fmt(v[r]) for v in converted]
+        cells = [_text_cell(v[r]) if isinstance(v, tuple) else fmt(v[r]) for v in converted]
         lines.append("| " + " | ".join(cells) + " |")
     if rows < table.n_rows:
         lines.append(f"\n({rows} of {table.n_rows} rows; all in `{table.name}.csv`)")
     return "\n".join(lines)
+
+
+def _text_cell(value) -> str:
+    """A text cell on one line, its ``|`` escaped (a name must not split a table row)."""
+    return one_line(str(value)).replace("|", "\\|")
 
 
 def key_figures_markdown(block: KeyFigures) -> str:
@@ -103,14 +109,16 @@ def report_text(results: CaseResults, written: set[str] | None = None) -> str:
     envelopes, design checks and fatigue, provenance."""
     written = written or set()
     lines = [
-        f"# {results.case_name}",
+        f"# {one_line(results.case_name)}",
         "",
-        f"riser_cli {results.version} · case `{results.case_file_name()}` · "
+        f"riser_cli {results.version} · case `{one_line(results.case_file_name())}` · "
         f"resolved-case SHA-256 `{results.case_hash[:16]}` · {results.created}",
         "",
     ]
     if results.description:
-        lines += [results.description.strip(), ""]
+        # a description may span lines; other control characters are escaped
+        text = "\n".join(one_line(line) for line in results.description.strip().split("\n"))
+        lines += [text, ""]
     if results.overview is not None:
         lines.append(section_markdown(results.overview, written))
     warnings = results.all_warnings()
@@ -130,7 +138,7 @@ def report_text(results: CaseResults, written: set[str] | None = None) -> str:
         "## Provenance",
         "",
         f"- Tool: riser_cli {results.version}",
-        f"- Case file: `{results.source}`",
+        f"- Case file: `{one_line(results.source)}`",
         f"- Resolved case: `case.resolved.yaml`, SHA-256 `{results.case_hash}`",
         f"- Run: {results.created}",
         f"- Units: columns are `<quantity>_<unit>`; see the quantity table in the docs "
