@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
+import math
 from pathlib import Path
 
 import typer
 from rich.table import Table
 
 from riser_cli._version import __version__
+from riser_cli.case.errors import CaseError, Problem
 from riser_cli.cli.common import EXIT_FAILED, EXIT_OK, err, guarded, out
-from riser_cli.cli.run import load_all, print_warnings
-from riser_cli.pipeline import output_directory, run_loaded, write_results
+from riser_cli.cli.run import load_all, output_directories, print_warnings
+from riser_cli.pipeline import case_inputs, check_output_file, run_loaded, write_results
 from riser_cli.pipeline.regression import (
     baseline_path,
     compare,
@@ -55,17 +57,34 @@ def command(
     """Run cases and compare summary.json with baselines; exit 1 on any difference."""
 
     def action() -> int:
+        wrong = [
+            Problem(f"must be a finite number >= 0, not {value}", path=(name,))
+            for name, value in (("--rtol", rtol), ("--atol", atol))
+            if not math.isfinite(value) or value < 0
+        ]
+        if wrong:
+            raise CaseError(wrong)
         loaded = load_all(cases)
+        directories = output_directories(cases, loaded, out_dir)
+        targets = [baseline_path(baseline or path.parent / "expected", path) for path in cases]
+        if update:
+            inputs = [f for item in loaded for f in case_inputs(item)]
+            for target in targets:
+                check_output_file(target, inputs, option="--baseline")
+        # every baseline is read (and refused when unusable) before anything is solved
+        baselines = {
+            target: load_baseline(target, strict=not update)
+            for target in targets
+            if target.exists()
+        }
         failed = False
-        many = len(cases) > 1
-        for path, item in zip(cases, loaded, strict=True):
+        for path, item, directory, target in zip(cases, loaded, directories, targets, strict=True):
             results = run_loaded(item)
             print_warnings(results)
-            files = write_results(results, output_directory(path, out_dir, many), plots=False)
+            files = write_results(results, directory, plots=False)
             summary = summary_dict(results, [f.name for f in files])
-            target = baseline_path(baseline or path.parent / "expected", path)
             if update:
-                old = load_baseline(target) if target.exists() else None
+                old = baselines.get(target)
                 date = _dt.date.today().isoformat()
                 new, suspicious = updated_baseline(old, summary, __version__, date)
                 write_baseline(target, new)
@@ -77,13 +96,13 @@ def command(
                         markup=False,
                     )
                 continue
-            if not target.exists():
+            if target not in baselines:
                 err.print(
                     f"error: {path}: no baseline {target} (create it with --update)", markup=False
                 )
                 failed = True
                 continue
-            diffs = compare(load_baseline(target), summary, rtol, atol)
+            diffs = compare(baselines[target], summary, rtol, atol)
             bad = [d for d in diffs if d.fails]
             shown = diffs if show_all else [d for d in diffs if d.status != "ok"]
             if shown and out.is_terminal:

@@ -21,6 +21,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from riser_cli.case.errors import CaseError, Problem
 from riser_cli.reports.atomic import write_atomic
 
 COMPARED_SECTIONS = ("analyses", "checks")
@@ -190,10 +191,138 @@ def baseline_path(baseline_dir: Path, case_path: Path) -> Path:
     return Path(baseline_dir) / Path(case_path).stem / "summary.json"
 
 
-def load_baseline(path: Path) -> dict:
-    """Read a baseline file."""
-    with open(path, encoding="utf-8") as handle:
-        return json.load(handle)
+def _line_of(text: str, key: str) -> int | None:
+    """First line of ``text`` where the JSON key ``key`` appears (for messages)."""
+    needle = json.dumps(key) + ":"
+    for number, line in enumerate(text.splitlines(), start=1):
+        if needle in line.replace('" :', '":'):
+            return number
+    return None
+
+
+def _tolerance_problem(value) -> str | None:
+    """What is wrong with one ``_tolerances`` entry, or None."""
+    if value == "ignore":
+        return None
+    if not isinstance(value, dict) or not value:
+        return 'expected "ignore" or {"rtol": .., "atol": ..}'
+    unknown = sorted(set(value) - {"rtol", "atol"})
+    if unknown:
+        return f"unknown key {unknown[0]!r} (rtol and atol are allowed)"
+    for name, number in value.items():
+        if not _is_number(number) or _unusable_numbers(number) or number < 0:
+            return f"{name} must be a finite number >= 0, not {_short(number, 40)}"
+    return None
+
+
+class _LongInteger(str):
+    """The digits of a JSON integer too long to convert (Python refuses beyond 4300 digits)."""
+
+
+def _parse_int(digits: str):
+    return _LongInteger(digits) if len(digits) > 400 else int(digits)
+
+
+def _unusable_numbers(value, path: tuple = ()) -> list[tuple[tuple, object]]:
+    """The numbers of ``value`` no run can be compared with: NaN, infinities (``NaN`` and
+    ``Infinity`` are not JSON, but Python reads them) and integers beyond the float range.
+    A run's ``summary.json`` writes an undefined value as ``null``."""
+    if isinstance(value, dict):
+        return [bad for k, v in value.items() for bad in _unusable_numbers(v, (*path, str(k)))]
+    if isinstance(value, list):
+        return [bad for i, v in enumerate(value) for bad in _unusable_numbers(v, (*path, i))]
+    if isinstance(value, float) and not math.isfinite(value):
+        return [(path, value)]
+    if isinstance(value, _LongInteger):
+        return [(path, f"an integer of {len(value.lstrip('-'))} digits")]
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**1023:
+        return [(path, f"an integer of {len(str(abs(value)))} digits")]
+    return []
+
+
+def _last_key(path: tuple) -> str | None:
+    keys = [part for part in path if isinstance(part, str)]
+    return keys[-1] if keys else None
+
+
+def load_baseline(path: Path, strict: bool = True) -> dict:
+    """Read and check a baseline file.
+
+    ``strict``: a baseline must hold at least one value to compare (one not ignored by its
+    ``_tolerances``); ``riser check --update`` reads the old baseline with ``strict=False``.
+
+    Raises
+    ------
+    CaseError
+        The file cannot be read, is not JSON (with the line), is not laid out as a baseline
+        (a mapping; ``analyses`` and ``checks`` mappings; ``_tolerances`` entries ``"ignore"``
+        or ``{"rtol", "atol"}`` numbers >= 0), or, when ``strict``, holds nothing to compare.
+    """
+    name = str(path)
+    # --update reads the old baseline too (to keep its _tolerances and _provenance), so a
+    # broken one must be mended or removed first
+    hint = "fix the file, or delete it and write it again with riser check --update"
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        why = exc.strerror if isinstance(exc, OSError) else "not a UTF-8 text file"
+        raise CaseError([Problem(f"cannot read the baseline: {why}", file=name)]) from None
+    try:
+        data = json.loads(text, parse_int=_parse_int)
+    except (json.JSONDecodeError, RecursionError) as exc:
+        message = getattr(exc, "msg", "nested too deeply")
+        line = getattr(exc, "lineno", None)
+        raise CaseError(
+            [Problem(f"the baseline is not valid JSON: {message}", line=line, hint=hint, file=name)]
+        ) from None
+    problems: list[Problem] = []
+    if not isinstance(data, dict):
+        raise CaseError(
+            [Problem("a baseline is a JSON object (a summary.json)", line=1, hint=hint, file=name)]
+        )
+    for key in (*COMPARED_SECTIONS, "_tolerances", "_provenance"):
+        if key in data and not isinstance(data[key], dict):
+            problems.append(
+                Problem("expected a mapping", (key,), _line_of(text, key), hint, name)
+            )
+    for section in COMPARED_SECTIONS:
+        if isinstance(data.get(section), dict):
+            for where, value in _unusable_numbers(data[section], (section,)):
+                leaf = _last_key(where)
+                problems.append(
+                    Problem(
+                        f"{value} cannot be compared (a value is a finite number, or null)",
+                        where,
+                        _line_of(text, leaf) if leaf else None,
+                        hint,
+                        name,
+                    )
+                )
+    tolerances = data.get("_tolerances", {})
+    if isinstance(tolerances, dict):
+        for key, value in tolerances.items():
+            why = _tolerance_problem(value)
+            if why:
+                problems.append(
+                    Problem(why, ("_tolerances", key), _line_of(text, key), hint, name)
+                )
+    if problems:
+        raise CaseError(problems)
+    if strict:
+        leaves = compared_leaves(data)
+        compared = [k for k in leaves if _tolerance(k, tolerances, 0.0, 0.0) is not None]
+        if not compared:
+            raise CaseError(
+                [
+                    Problem(
+                        "the baseline holds no values to compare (nothing under analyses or "
+                        "checks, or every value ignored by _tolerances)",
+                        hint="write it with riser check --update",
+                        file=name,
+                    )
+                ]
+            )
+    return data
 
 
 def updated_baseline(
