@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import fnmatch
 import os
+import re
 import signal
 import socket
 import threading
@@ -26,6 +27,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from multiprocessing import get_context
+from typing import Any
 
 from riser_cli._version import __version__
 from riser_cli.case import CaseError
@@ -354,6 +356,114 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
         process.join(timeout=5)
 
 
+#: Seconds to wait for a dask scheduler to answer before giving up.
+SCHEDULER_TIMEOUT_S = 5.0
+#: Address schemes of ``dask.distributed`` communications (``inproc`` only from Python, for a
+#: cluster in this process).
+SCHEDULER_SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
+_ADDRESS = re.compile(
+    r"^(?:(?P<scheme>[a-z]+)://)?"
+    r"(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9](?:[A-Za-z0-9.-]*[A-Za-z0-9])?)"
+    r":(?P<port>[0-9]{1,5})/?$"
+)
+_INPROC = re.compile(r"^inproc://[\w.:/-]+$")
+
+
+class SchedulerProblem(ValueError):
+    """A scheduler address that is malformed, or a scheduler that does not answer."""
+
+
+def check_scheduler_address(address: str) -> str:
+    """The address if it reads ``[scheme://]host:port`` with a dask scheme and a port in
+    1..65535; otherwise :class:`SchedulerProblem` saying what is expected."""
+    text = str(address).strip()
+    if _INPROC.match(text):
+        return text
+    match = _ADDRESS.match(text)
+    expected = "expected scheme://host:port, e.g. tcp://scheduler:8786"
+    if match is None:
+        raise SchedulerProblem(f"scheduler address {address!r} is not valid ({expected})")
+    scheme = match["scheme"] or "tcp"
+    if scheme not in SCHEDULER_SCHEMES[:-1]:
+        raise SchedulerProblem(
+            f"scheduler address {address!r}: unknown scheme {scheme!r} (one of "
+            f"{', '.join(SCHEDULER_SCHEMES[:-1])}; {expected})"
+        )
+    if not 1 <= int(match["port"]) <= 65535:
+        raise SchedulerProblem(f"scheduler address {address!r}: port must be 1 to 65535")
+    return text
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return f"{type(exc).__name__}: {text.splitlines()[0]}" if text else type(exc).__name__
+
+
+def _reach(address: str, timeout_s: float) -> None:
+    """Open and close a TCP connection to a ``tcp://`` scheduler: a refused port, an unknown
+    host or a silent network is found in at most ``timeout_s`` [s], with its reason."""
+    match = _ADDRESS.match(address)
+    if match is None or (match["scheme"] or "tcp") != "tcp":
+        return
+    host = match["host"].strip("[]")
+    try:
+        socket.create_connection((host, int(match["port"])), timeout=timeout_s).close()
+    except socket.gaierror as exc:
+        raise SchedulerProblem(
+            f"scheduler host {host!r} is not known ({exc.strerror or exc})"
+        ) from None
+    except TimeoutError:
+        raise SchedulerProblem(
+            f"nothing answered at {address} within {timeout_s:g} s"
+        ) from None
+    except OSError as exc:
+        raise SchedulerProblem(
+            f"cannot connect to {address}: {exc.strerror or _first_line(exc)}"
+        ) from None
+
+
+def _identity(address: str, timeout_s: float) -> dict:
+    """The scheduler's answer to ``identity``, asked on a fresh event loop in a thread of its
+    own (the caller may be running an event loop), bounded by ``timeout_s`` [s]."""
+    import asyncio
+
+    from distributed.comm import connect
+
+    async def ask() -> dict:
+        comm = await connect(address, timeout=timeout_s)
+        try:
+            await comm.write({"op": "identity", "reply": True})
+            return await comm.read()
+        finally:
+            await comm.close()
+
+    answer: dict = {}
+
+    def target() -> None:
+        try:
+            answer["reply"] = asyncio.run(asyncio.wait_for(ask(), timeout_s))
+        except BaseException as exc:  # noqa: BLE001 - reported below, whatever it is
+            answer["error"] = exc
+
+    thread = threading.Thread(target=target, name="riser-scheduler-probe", daemon=True)
+    thread.start()
+    thread.join(timeout_s + 1.0)
+    error = answer.get("error")
+    if thread.is_alive() or isinstance(error, TimeoutError | asyncio.TimeoutError):
+        raise SchedulerProblem(f"no dask scheduler answered at {address} within {timeout_s:g} s")
+    if isinstance(error, OSError):
+        raise SchedulerProblem(f"cannot connect to {address} ({_first_line(error)})")
+    if error is not None:
+        # e.g. a web server: its bytes read as a dask message of absurd length
+        raise SchedulerProblem(
+            f"what answers at {address} does not speak the dask protocol ({_first_line(error)})"
+        )
+    reply = answer.get("reply")
+    if not isinstance(reply, dict) or reply.get("type") != "Scheduler":
+        raise SchedulerProblem(f"what answers at {address} is not a dask scheduler")
+    return reply
+
+
 class DaskCluster:
     """Run on a ``dask.distributed`` cluster (``pip install 'riser-cli[dask]'``).
 
@@ -365,29 +475,76 @@ class DaskCluster:
     ----------
     context : WorkerContext
     address : str
-        Scheduler address, ``tcp://host:8786``.
+        Scheduler address, ``tcp://host:8786`` (checked by :func:`check_scheduler_address`).
     chunk_size : int or None
         Variants per task; default from the number of worker threads.
+    timeout_s : float
+        Seconds to wait for the scheduler in :meth:`connect`.
+    function : callable
+        The worker function ``(context, tasks) -> outcomes`` (module level; tests pass one that
+        kills its worker).
     """
 
     name = "dask"
 
-    def __init__(self, context: WorkerContext, address: str, chunk_size: int | None = None):
+    def __init__(
+        self,
+        context: WorkerContext,
+        address: str,
+        chunk_size: int | None = None,
+        timeout_s: float = SCHEDULER_TIMEOUT_S,
+        function: Callable = run_chunk,
+    ):
         self.context = context
-        self.address = address
+        self.function = function
+        self.address = check_scheduler_address(address)
         self.chunk_size = chunk_size
+        self.timeout_s = float(timeout_s)
         self.workers = 0
+        self.client: Any = None  # a distributed.Client once connected
+
+    def connect(self) -> None:
+        """Connect to the scheduler now (before anything is stored).
+
+        Raises
+        ------
+        SchedulerProblem
+            dask.distributed is not installed, or the scheduler did not answer in time.
+        """
+        if self.client is not None:
+            return
+        try:
+            from distributed import Client
+        except ImportError:
+            raise SchedulerProblem(
+                "a dask scheduler needs dask.distributed: pip install 'riser-cli[dask]'"
+            ) from None
+        # the address answers, and as a dask scheduler: checked first, because a Client that
+        # fails to connect lingers (and waits again when it is collected)
+        _reach(self.address, self.timeout_s)
+        _identity(self.address, self.timeout_s)
+        try:
+            self.client = Client(
+                self.address, timeout=f"{self.timeout_s}s", set_as_default=False
+            )
+        except Exception as exc:  # noqa: BLE001 - whatever the connection raises
+            raise SchedulerProblem(
+                f"cannot connect to the dask scheduler at {self.address} ({_first_line(exc)})"
+            ) from None
+
+    def close(self) -> None:
+        """Disconnect from the scheduler."""
+        if self.client is not None:
+            self.client.close()
+            self.client = None
 
     def run(self, tasks: Iterable[Task]) -> Iterator[list[Outcome]]:
         """Outcomes, one list per finished chunk, in completion order."""
-        try:
-            from distributed import Client, as_completed
-        except ImportError:
-            raise RuntimeError(
-                "a dask scheduler needs dask.distributed: pip install 'riser-cli[dask]'"
-            ) from None
+        self.connect()
+        from distributed import as_completed
+
         tasks = list(tasks)
-        client = Client(self.address, timeout="30s", set_as_default=False)
+        client = self.client
         futures = []
         try:
             self.workers = max(1, sum(client.nthreads().values()))
@@ -395,7 +552,7 @@ class DaskCluster:
             context = client.scatter(self.context, broadcast=True)
             chunks = {}
             for chunk in chunked(tasks, size):
-                future = client.submit(run_chunk, context, chunk, pure=False)
+                future = client.submit(self.function, context, chunk, pure=False)
                 chunks[future.key] = chunk
                 futures.append(future)
             with client.as_current():
@@ -416,4 +573,4 @@ class DaskCluster:
             for future in futures:
                 if not future.done():
                     future.cancel()
-            client.close()
+            self.close()

@@ -15,14 +15,17 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import cast
 
 from riser_cli._version import __version__
 from riser_cli.batch import monte_carlo
 from riser_cli.batch.executors import (
+    SCHEDULER_TIMEOUT_S,
     DaskCluster,
     InProcess,
     Outcome,
     ProcessPool,
+    SchedulerProblem,
     Task,
     WorkerContext,
     run_chunk,
@@ -30,13 +33,12 @@ from riser_cli.batch.executors import (
 )
 from riser_cli.batch.export import store_table
 from riser_cli.batch.spec import BatchPlan, definition_changes, plan_batch
-from riser_cli.batch.store import STORE_NAME, BatchStore, StoreMismatch
-from riser_cli.case import CaseError, Problem
+from riser_cli.batch.store import STORE_NAME, BatchStore, StoreCorrupt, StoreMismatch
+from riser_cli.case import CaseError, LoadedCase, Problem
 from riser_cli.case.batch import BatchSource, load_batch_case
 from riser_cli.model.batch import MonteCarloSettings
 from riser_cli.model.results import AnalysisOutput, CaseResults, Paragraph, TableBlock
-from riser_cli.pipeline import run_loaded, write_results
-from riser_cli.reports.atomic import OutputDirectory
+from riser_cli.pipeline import case_inputs, check_output_directory, run_loaded, write_results
 from riser_cli.reports.provenance import provenance_line
 from riser_cli.reports.xlsx import sheet_from_table, workbook_bytes
 
@@ -49,6 +51,10 @@ XLSX_MAX_VARIANTS = 2000
 #: Target duration of one task sent to a worker [s] (amortises the inter-process traffic).
 TASK_SECONDS = 0.25
 MAX_CHUNK = 64
+#: What a batch's results directory holds besides its result files (kept when they are
+#: rewritten), and the files that mark a directory as one a batch may write into.
+BATCH_KEEP = (STORE_NAME, f"{STORE_NAME}-wal", f"{STORE_NAME}-shm", "variants")
+BATCH_MARKERS = ("summary.json", STORE_NAME)
 
 
 @dataclass(frozen=True)
@@ -114,6 +120,8 @@ class RunOptions:
         Called with a :class:`Progress` after each stored result.
     worker_function : callable
         The pool's worker function (tests inject one that crashes).
+    scheduler_timeout_s : float
+        Seconds to wait for the dask scheduler to answer.
     """
 
     out: Path
@@ -124,6 +132,7 @@ class RunOptions:
     plots: bool = True
     progress: Callable[[Progress], None] | None = None
     worker_function: Callable = run_chunk
+    scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S
 
 
 @dataclass
@@ -167,12 +176,34 @@ def _open_store(plan: BatchPlan, options: RunOptions) -> BatchStore:
     if options.restart:
         for suffix in ("", "-wal", "-shm"):
             candidate = Path(str(path) + suffix)
-            if candidate.exists():
+            if candidate.is_dir() and not candidate.is_symlink():
+                raise CaseError(
+                    [
+                        Problem(
+                            "is a directory, not a batch store; --restart removes only a store",
+                            file=str(candidate),
+                            hint="move the directory away, or choose another --out directory",
+                        )
+                    ]
+                )
+            if os.path.lexists(candidate):
                 candidate.unlink()
         variants_dir = Path(options.out) / "variants"
         if variants_dir.is_dir():
             shutil.rmtree(variants_dir)
-    store = BatchStore(path)
+    try:
+        store = BatchStore(path)
+    except StoreCorrupt as exc:
+        raise CaseError(
+            [
+                Problem(
+                    f"the batch store cannot be read ({exc.reason})",
+                    file=str(path),
+                    hint="rerun with --restart to discard it and run the batch again, or "
+                    "choose another --out directory",
+                )
+            ]
+        ) from None
     try:
         store.begin_session(
             plan.definition_hash,
@@ -201,6 +232,33 @@ def _open_store(plan: BatchPlan, options: RunOptions) -> BatchStore:
     return store
 
 
+def _connect(
+    context: WorkerContext, address: str, options: RunOptions, filename: str
+) -> DaskCluster:
+    """Connect to the dask scheduler, or a :class:`CaseError` saying why not."""
+    try:
+        cluster = DaskCluster(
+            context,
+            address,
+            timeout_s=options.scheduler_timeout_s,
+            function=options.worker_function,
+        )
+        cluster.connect()
+    except SchedulerProblem as exc:
+        raise CaseError(
+            [
+                Problem(
+                    str(exc),
+                    path=("--scheduler",),
+                    file=filename,
+                    hint="start the scheduler (dask scheduler), check the address, or run "
+                    "without --scheduler on this machine",
+                )
+            ]
+        ) from None
+    return cluster
+
+
 def _chunk_size(seconds_per_variant: float, pending: int, workers: int) -> int:
     by_time = int(TASK_SECONDS / max(seconds_per_variant, 1e-6))
     by_balance = max(1, pending // (4 * workers))
@@ -220,7 +278,25 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
     source = case if isinstance(case, BatchSource) else load_batch_case(case)
     plan = plan_batch(source)
     out = Path(options.out)
-    store = _open_store(plan, options)
+    # refused now, before the store is made or anything runs
+    inputs = case_inputs(cast(LoadedCase, source.loaded))
+    check_output_directory(out, inputs, markers=BATCH_MARKERS)
+    context = WorkerContext(
+        template=source.template,
+        filename=source.filename,
+        analyses=plan.analyses,
+        outputs=plan.outputs,
+        keep_results=plan.keep_results,
+        marks=source.marks,
+    )
+    scheduler = options.scheduler or plan.execution.scheduler
+    cluster = _connect(context, scheduler, options, source.filename) if scheduler else None
+    try:
+        store = _open_store(plan, options)
+    except BaseException:
+        if cluster is not None:
+            cluster.close()
+        raise
     start = time.perf_counter()
     total = len(plan.variants)
     done = store.done(include_failed=not options.retry_failed)
@@ -239,16 +315,7 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
         session=store.session,
         wall_time_s=0.0,
     )
-    context = WorkerContext(
-        template=source.template,
-        filename=source.filename,
-        analyses=plan.analyses,
-        outputs=plan.outputs,
-        keep_results=plan.keep_results,
-        marks=source.marks,
-    )
     workers = options.workers or plan.execution.workers
-    scheduler = options.scheduler or plan.execution.scheduler
 
     recorded: set[int] = set()
     previously_failed = (
@@ -294,8 +361,8 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
         tasks = _tasks(plan, pending)
         if options.progress:
             options.progress(Progress(report.ok + report.failed, total, report.failed, 0, 0.0))
-        if tasks and scheduler:
-            executor = DaskCluster(context, scheduler)
+        if tasks and cluster is not None:
+            executor = cluster
         elif tasks:
             # the first variant runs here: it times the analysis and checks the set-up
             report.executor, report.workers = "in-process", 1
@@ -332,6 +399,9 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
     except BaseException:
         store.close()
         raise
+    finally:
+        if cluster is not None:
+            cluster.close()
     report.wall_time_s = time.perf_counter() - start
     rows = list(store.rows())
     store.close()
@@ -415,14 +485,12 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         warnings=base.warnings,
     )
     tables = [t for o in outputs[1:] for t in o.tables]
-    files = []
+    extra = {}
     if len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx:
-        files.append(
-            OutputDirectory(out).write_bytes(
-                "batch.xlsx",
-                workbook_bytes(
-                    {"provenance": provenance_line(results)}, [sheet_from_table(t) for t in tables]
-                ),
-            )
+        extra["batch.xlsx"] = workbook_bytes(
+            {"provenance": provenance_line(results)}, [sheet_from_table(t) for t in tables]
         )
-    return files + write_results(results, out, plots=plots)
+    # the whole directory is replaced, the store (and kept variant results) carried over
+    return write_results(
+        results, out, plots=plots, extra=extra, keep=BATCH_KEEP, markers=BATCH_MARKERS
+    )

@@ -46,6 +46,15 @@ CREATE TABLE IF NOT EXISTS variants (
 """
 
 
+class StoreCorrupt(Exception):
+    """The store file is not a readable SQLite database of a batch."""
+
+    def __init__(self, path: Path, reason: str):
+        super().__init__(f"{path}: {reason}")
+        self.path = path
+        self.reason = reason
+
+
 class StoreMismatch(Exception):
     """The store holds another batch (its definition hash differs)."""
 
@@ -128,10 +137,33 @@ class BatchStore:
     def __init__(self, path: Path):
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")
-        self._db.executescript(_SCHEMA)
+        if self.path.is_dir():
+            raise StoreCorrupt(self.path, "it is a directory")
+        try:
+            self._db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
+        except sqlite3.Error as exc:
+            raise StoreCorrupt(self.path, str(exc)) from None
+        try:
+            # a damaged file is found now, before anything runs, not half-way through a batch,
+            # and before anything (the WAL switch, the schema) writes to it
+            check = self._db.execute("PRAGMA quick_check").fetchone()
+            if check is None or check[0] != "ok":
+                raise StoreCorrupt(self.path, f"the database is damaged ({check and check[0]})")
+            tables = {row[0] for row in self._db.execute("SELECT name FROM sqlite_master")}
+            if "variants" in tables:
+                columns = {row[1] for row in self._db.execute("PRAGMA table_info(variants)")}
+                if not {"variant", "status", "inputs", "outputs", "session"} <= columns:
+                    raise StoreCorrupt(self.path, "it holds a table of another layout")
+            self._db.execute("PRAGMA journal_mode=WAL")
+            self._db.execute("PRAGMA synchronous=NORMAL")
+            self._db.executescript(_SCHEMA)
+            self._db.execute("SELECT key, value FROM meta LIMIT 1").fetchall()
+        except sqlite3.DatabaseError as exc:
+            self._db.close()
+            raise StoreCorrupt(self.path, str(exc)) from None
+        except StoreCorrupt:
+            self._db.close()
+            raise
         self.session = 0
 
     def close(self) -> None:

@@ -103,6 +103,12 @@ def command(
     scheduler: str | None = typer.Option(
         None, "--scheduler", help="Run on a dask.distributed cluster: tcp://host:8786."
     ),
+    scheduler_timeout: float = typer.Option(
+        5.0,
+        "--scheduler-timeout",
+        min=0.1,
+        help="Seconds to wait for the dask scheduler to answer before giving up (exit 2).",
+    ),
     restart: bool = typer.Option(
         False,
         "--restart",
@@ -127,6 +133,7 @@ def command(
             out=directory,
             workers=workers,
             scheduler=scheduler,
+            scheduler_timeout_s=scheduler_timeout,
             restart=restart,
             retry_failed=retry_failed,
             plots=not no_plots,
