@@ -211,6 +211,8 @@ def _check(node: ast.expr, names: list[str]) -> int:
 
 def _eval(node: ast.expr, values, noise, state) -> np.ndarray | float:
     if isinstance(node, ast.Constant):
+        if not isinstance(node.value, int | float):  # rejected by _check already
+            raise ExpressionError(f"only numbers are allowed, not {node.value!r}", _where(node))
         return float(node.value)
     path = path_of(node)
     if path is not None:

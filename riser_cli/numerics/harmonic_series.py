@@ -58,17 +58,17 @@ class HarmonicSeries:
         self._real_t = np.ascontiguousarray(self._real.T)
         self.step = float(time_step) if time_step else None
         self.block = max(1, int(block))
-        self._block_index = None
-        self._values = None
-        self._direct_t = None
+        self._block_index: int | None = None
+        self._values: np.ndarray | None = None
+        self._direct_t: float | None = None
         self._direct = np.zeros(self.n_rows)
         if self.step is not None:
             m = np.arange(self.block)
             # phasors of the steps inside a block, relative to the block start
             self._within = np.exp(1j * np.outer(self.omega, m * self.step))
             self._advance = np.exp(1j * self.omega * self.block * self.step)
-            self._start = None
-            self._start_index = None
+            self._start: np.ndarray | None = None
+            self._start_index: int | None = None
             self._since_sync = 0
             self._phasors = np.empty((2 * self.omega.size, self.block))
 
@@ -78,28 +78,37 @@ class HarmonicSeries:
             n = round(t / self.step)
             if n >= 0 and abs(t - n * self.step) <= 1e-9 * max(1.0, abs(t)):
                 b, m = divmod(n, self.block)
-                if b != self._block_index:
-                    self._fill(b)
-                return self._values[m]
+                values = self._values
+                if b != self._block_index or values is None:  # None before the first block
+                    values = self._fill(b, self.step)
+                return values[m]
         if t != self._direct_t:
             p = np.exp(1j * self.omega * t)
             np.dot(self._real, np.concatenate([p.real, p.imag]), out=self._direct)
             self._direct_t = t
         return self._direct
 
-    def _fill(self, b: int) -> None:
-        """Values of every step of block ``b``."""
-        if self._start_index is not None and b == self._start_index + 1 and self._since_sync < RESYNC_BLOCKS:
-            self._start = self._start * self._advance
+    def _fill(self, b: int, step: float) -> np.ndarray:
+        """Values of every step of block ``b`` (grid step ``step``), also kept in ``_values``."""
+        start = self._start
+        if (
+            start is not None
+            and self._start_index is not None
+            and b == self._start_index + 1
+            and self._since_sync < RESYNC_BLOCKS
+        ):
+            start = start * self._advance
             self._since_sync += 1
         else:
-            self._start = np.exp(1j * self.omega * (b * self.block * self.step))
+            start = np.exp(1j * self.omega * (b * self.block * step))
             self._since_sync = 0
+        self._start = start
         self._start_index = b
-        p = self._start[:, None] * self._within
+        p = start[:, None] * self._within
         k = self.omega.size
         self._phasors[:k] = p.real
         self._phasors[k:] = p.imag
         # (B, n_rows): each step's values contiguous
         self._values = self._phasors.T @ self._real_t
         self._block_index = b
+        return self._values

@@ -189,7 +189,7 @@ class Evaluation:
     """
 
     force: np.ndarray
-    mass: np.ndarray
+    mass: np.ndarray | None
     tension: np.ndarray
     strain: np.ndarray
     tangent: np.ndarray
@@ -324,10 +324,13 @@ def evaluate(
     # Jacobian pieces by pattern (see _assemble): opposite-sign segment forces (tension),
     # same-sign segment forces depending on the segment vector (drag), forces depending on the
     # segment-mean velocity (drag), node diagonals, and full bending blocks
-    x_opp = v_opp = x_same = v_avg = None
+    x_opp: np.ndarray | None = None
+    v_opp: np.ndarray | None = None
+    x_same: np.ndarray | None = None
+    v_avg: np.ndarray | None = None
     x_diag = np.zeros((n, 3, 3)) if want else None
     v_diag = np.zeros((n, 3, 3)) if want else None
-    bend = []
+    bend: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
 
     # --- axial tension (OTC 5531 eqs 3-7)
     d = x[1:] - x[:-1]
@@ -385,7 +388,7 @@ def evaluate(
             angle[0], moment[0] = theta[0], k_end * theta[0]
             force[0] += gb[0]
             force[1] -= gb[0]
-            if want:
+            if x_opp is not None:  # that is, want
                 x_opp = x_opp.copy()
                 x_opp[0] += hbb[0]
         else:
@@ -393,7 +396,7 @@ def evaluate(
             angle[-1], moment[-1] = theta[0], k_end * theta[0]
             force[-2] += ga[0]
             force[-1] -= ga[0]
-            if want:
+            if x_opp is not None:  # that is, want
                 x_opp = x_opp.copy()
                 x_opp[-1] += haa[0]
 
@@ -415,13 +418,13 @@ def evaluate(
     node_mass = np.zeros(n)
     node_mass[:-1] += 0.5 * seg_mass
     node_mass[1:] += 0.5 * seg_mass
-    mass = None
+    mass: np.ndarray | None = None
     if need_mass:
         seg_added = 0.5 * (an[:, None, None] * ptt + at[:, None, None] * tt)
         mass = np.zeros((n, 3, 3))
         mass[:-1] += seg_added
         mass[1:] += seg_added
-    inertia = None
+    inertia: np.ndarray | None = None
     if acceleration is not None:
         # M a without forming M: half of each segment's added mass acts on each of its nodes'
         # accelerations, split into parts normal and along the segment
@@ -490,7 +493,7 @@ def evaluate(
         um = np.sqrt(np.einsum("ij,ij->i", ur, ur))
         cp = 0.5 * rho * cda
         force += (cp * um)[:, None] * ur
-        if want:
+        if v_diag is not None:  # that is, want
             uu = np.where(
                 um[:, None, None] > 1e-12,
                 _outer(ur, ur) / np.maximum(um, 1e-12)[:, None, None],
@@ -500,7 +503,7 @@ def evaluate(
     if mass is not None:
         idx = np.arange(3)
         mass[:, idx, idx] += node_mass[:, None]
-    if inertia is not None:
+    if inertia is not None and acceleration is not None:  # one is None when the other is
         inertia += node_mass[:, None] * acceleration
 
     # --- sea-floor springs with damping, and friction
@@ -528,7 +531,7 @@ def evaluate(
             seabed_force = fz
             force[:, 2] += fz
             dn = None
-            if want:
+            if x_diag is not None and v_diag is not None:  # that is, want
                 partial = (ramp < 1.0) & contact
                 dk = k_line * ramp - line.seabed_damping * ell * v[:, 2] * partial / depth
                 x_diag[:, 2, 2] -= np.where(pulls, 0.0, dk)
@@ -549,7 +552,7 @@ def evaluate(
         tight = stretch > 0.0
         tether_tension = np.where(tight, line.tether_stiffness * stretch, 0.0)
         np.add.at(force, jt, -tether_tension[:, None] * et)
-        if want:
+        if x_diag is not None:  # that is, want
             ee = _outer(et, et)
             kt = (line.tether_stiffness * tight)[:, None, None] * ee + (tether_tension / lt)[
                 :, None, None
@@ -572,6 +575,8 @@ def evaluate(
         ev.dfdx = _assemble(reach, n, x_opp, x_same, None, x_diag, bend, 1.0)
         ev.dfdv = _assemble(reach, n, v_opp, None, v_avg, v_diag, [], 1.0)
     if newton is not None:
+        if x_opp is None or v_opp is None or x_diag is None or v_diag is None or mass is None:
+            raise AssertionError("the Newton matrix needs the Jacobian pieces and the masses")
         c_a, c_v = newton
         opp = -x_opp if c_v == 0.0 else -x_opp - c_v * v_opp
         diag = -x_diag if c_v == 0.0 else -x_diag - c_v * v_diag
@@ -763,9 +768,9 @@ def potential_energy(line: LineArrays, x: np.ndarray) -> float:
     ):
         if k_end > 0.0 and direction is not None:
             seg = t[0] if end == 0 else t[-1]
-            c = float(np.clip(np.dot(seg, direction), -1.0, 1.0))
-            s = float(np.linalg.norm(np.cross(seg, direction)))
-            energy += 0.5 * k_end * np.arctan2(s, c) ** 2
+            c_end = float(np.clip(np.dot(seg, direction), -1.0, 1.0))
+            s_end = float(np.linalg.norm(np.cross(seg, direction)))
+            energy += 0.5 * k_end * np.arctan2(s_end, c_end) ** 2
     z = x[:, 2]
     g, rho = line.gravity, line.water_density
     wet = fraction_below(z[:-1], z[1:], line.surface_level)
@@ -827,9 +832,9 @@ class BandedMatrix:
         self.prescribed = np.asarray(prescribed, dtype=bool).reshape(-1)
         fixed = np.nonzero(self.prescribed)[0]
         pr, pc = [], []
-        for r in fixed:
-            c = np.arange(max(0, r - self.kl), min(self.size, r + self.ku + 1))
-            pr.append(self.kl + self.ku + r - c)
+        for row in fixed.tolist():
+            c = np.arange(max(0, row - self.kl), min(self.size, row + self.ku + 1))
+            pr.append(self.kl + self.ku + row - c)
             pc.append(c)
         self._prow = np.concatenate(pr) if pr else np.zeros(0, dtype=int)
         self._pcol = np.concatenate(pc) if pc else np.zeros(0, dtype=int)

@@ -217,7 +217,10 @@ def pinned_frequencies(
     step = max(string_spacing, beam_spacing) / 8.0
     args = (bending_stiffness, mass, top_tension, weight, length)
 
-    lows, highs, f_lows, f_highs = [], [], [], []
+    lows: list[float] = []
+    highs: list[float] = []
+    f_lows: list[float] = []
+    f_highs: list[float] = []
     lo = 0.5 * step
     f_lo = float(pinned_determinant(np.array([lo]), *args)[0])
     batch, scanned = 64, 0

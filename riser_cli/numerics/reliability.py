@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import stats
@@ -120,11 +121,11 @@ class Fit:
     """
 
     distribution: str
-    parameters: dict
+    parameters: dict[str, float]
     ks_statistic: float
     ks_p_value: float
     ad_statistic: float
-    _frozen: object
+    _frozen: Any  # a frozen scipy.stats distribution (scipy is untyped)
 
     def pdf(self, x: np.ndarray) -> np.ndarray:
         """Fitted density."""

@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import overload
 
 import numpy as np
 import scipy.linalg
@@ -133,7 +134,7 @@ class BandedCholesky:
                 "a negative effective tension or a time step far too large"
             )
         self.factor = np.asfortranarray(factor)
-        self._complex = None
+        self._complex: np.ndarray | None = None
 
     def solve(self, rhs: np.ndarray, overwrite: bool = False) -> np.ndarray:
         """``A^-1 rhs`` for rhs of shape (n,) or (n, k) (``overwrite``: rhs may be destroyed)."""
@@ -280,8 +281,7 @@ def generalized_alpha(
     s0_band = to_banded_lower(s0, bw)
     factor = BandedCholesky(s0_band)
     factorisations, solves, evaluations, unconverged = 1, 0, 0, 0
-    g = system.parametric_stiffness.tocsr() if system.has_parametric else None
-    alpha = system.parametric_factor
+    g, alpha = _parametric(system)
     # a tension that changes in time changes S every step: refactorise it (the band is narrow,
     # so LAPACK pbtrf costs about as much as one back-substitution pair)
     g_band = to_banded_lower(g, bw) if g is not None else None
@@ -352,7 +352,7 @@ def generalized_alpha(
     _set_coefficients(alpha_1, alpha_1)
     for step in range(1, n_steps + 1):
         t1 = t0 + step * dt
-        if g is not None:
+        if g_band is not None:  # that is, g is not None
             alpha_n, alpha_1 = alpha_1, alpha(t1)
             band = s0_band + (c2 * alpha_1) * g_band
             factor = BandedCholesky(band)
@@ -425,12 +425,24 @@ def generalized_alpha(
     )
 
 
+def _no_parametric_factor(t: float) -> float:
+    return 0.0
+
+
+def _parametric(
+    system: SecondOrderSystem,
+) -> tuple[sp.csr_matrix | None, Callable[[float], float]]:
+    """G in CSR form (None without a parametric stiffness) and its factor ``alpha(t)``."""
+    if system.parametric_stiffness is None or system.parametric_factor is None:
+        return None, _no_parametric_factor
+    return system.parametric_stiffness.tocsr(), system.parametric_factor
+
+
 def _acceleration_function(system: SecondOrderSystem):
     """``a(t, u, v) = M^-1 (F - C v - K(t) u)`` and the number of mass solves it made."""
     m_solve = _mass_solver(system.mass, system.bandwidth)
     c, k0 = system.damping.tocsr(), system.stiffness.tocsr()
-    g = system.parametric_stiffness.tocsr() if system.has_parametric else None
-    alpha = system.parametric_factor
+    g, alpha = _parametric(system)
 
     def accel(t: float, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         r = system.force(t, u, v) - c @ v - k0 @ u
@@ -548,6 +560,14 @@ def runge_kutta45(
     return IntegrationStats(
         steps=steps, solves=evaluations, factorisations=1, force_evaluations=evaluations
     )
+
+
+@overload
+def rk4_amplification(z: complex) -> complex: ...
+
+
+@overload
+def rk4_amplification(z: np.ndarray) -> np.ndarray: ...
 
 
 def rk4_amplification(z: complex | np.ndarray) -> complex | np.ndarray:
