@@ -75,9 +75,8 @@ def von_mises_envelope(env: StationEnvelope) -> np.ndarray:
     d_o, d_i = env.outer_diameter, env.inner_diameter
     area = steel_area(d_o, d_i)
     inertia = math.pi / 64.0 * (d_o**4 - d_i**4)
-    worst = None
-    for wall in (env.wall_tension_min, env.wall_tension_max):
-        s = pipe_stresses(
+    low, high = (
+        pipe_stresses(
             wall,
             env.bending_moment_max,
             env.internal_pressure,
@@ -87,8 +86,9 @@ def von_mises_envelope(env: StationEnvelope) -> np.ndarray:
             area,
             inertia,
         ).von_mises
-        worst = s if worst is None else np.maximum(worst, s)
-    return worst
+        for wall in (env.wall_tension_min, env.wall_tension_max)
+    )
+    return np.maximum(low, high)
 
 
 def check(env: StationEnvelope, criteria: ApiRp2rdCriteria) -> CheckResult:

@@ -202,7 +202,8 @@ def check_grid(
                 elif c.name == "positive_tension" and c.passed is False:
                     positive[i] = False
                 elif c.name == "minimum_top_tension":
-                    top_tension_u = float(c.max_utilisation)
+                    u = c.max_utilisation  # always a number: the criterion is a scalar ratio
+                    top_tension_u = math.nan if u is None else float(u)
     # a criterion with no value anywhere (von Mises without a yield_strength) was not
     # evaluated: it must not join the governing utilisation as if it passed
     not_evaluated = tuple(

@@ -14,6 +14,7 @@ summary.json and its ``status`` says ``not evaluated`` with the reason.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -237,10 +238,10 @@ class CheckResult:
 
     def governing(self) -> CriterionResult | None:
         """The criterion with the largest utilisation (None if no criterion has one)."""
-        rated = [c for c in self.criteria if c.max_utilisation is not None]
+        rated = [(u, c) for c in self.criteria if (u := c.max_utilisation) is not None]
         if not rated:
             return None
-        return max(rated, key=lambda c: c.max_utilisation)
+        return max(rated, key=lambda pair: pair[0])[1]
 
     @property
     def max_utilisation(self) -> float | None:
@@ -336,8 +337,9 @@ class CodeCheck:
         reasons = list(dict.fromkeys(missing.values()))
         return "; ".join(reasons) if reasons else "no criterion could be evaluated"
 
-    def summary(self) -> dict:
+    def summary(self) -> dict[str, Any]:
         """``checks.<code>`` of summary.json (docs/results.md), output units."""
+        out: dict[str, Any]
         g = self.governing()
         if g is None or self.passed is None:
             out = {

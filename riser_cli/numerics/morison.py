@@ -12,7 +12,10 @@ import numpy as np
 
 
 def drag_force(
-    density: float, drag_coefficient: np.ndarray, diameter: np.ndarray, relative_velocity: np.ndarray
+    density: float,
+    drag_coefficient: np.ndarray | float,
+    diameter: np.ndarray | float,
+    relative_velocity: np.ndarray,
 ) -> np.ndarray:
     """Quadratic drag per length ``1/2 rho Cd D |u_r| u_r`` [N/m].
 
@@ -20,7 +23,7 @@ def drag_force(
     ----------
     density : float
         Water density [kg/m^3].
-    drag_coefficient, diameter : ndarray, shape (n,)
+    drag_coefficient, diameter : ndarray, shape (n,), or float
         Cd [-] and drag diameter [m].
     relative_velocity : ndarray, shape (n,) or (n, 2)
         Fluid velocity minus structure velocity normal to the line [m/s]; with two components

@@ -39,7 +39,7 @@ import scipy.sparse as sp
 
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import Riser
-from riser_cli.model.vessel import HarmonicMotion, Vessel
+from riser_cli.model.vessel import HarmonicMotion, RaoMotion, Vessel
 from riser_cli.numerics import beam
 from riser_cli.numerics import finite_difference as fd
 from riser_cli.numerics.harmonic_series import HarmonicSeries
@@ -369,11 +369,14 @@ def harmonic_top_motion(vessel: Vessel, wave_period: float | None) -> HarmonicTo
     Raises
     ------
     ValueError
-        When the motion has no period and there is no regular wave to take it from.
+        When the motion has no period and there is no regular wave to take it from, or when
+        it is an RAO motion (not harmonic: see :class:`WaveTopMotion`).
     """
     motion = vessel.motion
     if motion is None:
         return StillTop()
+    if isinstance(motion, RaoMotion):
+        raise ValueError("vessel.motion from RAOs is not a harmonic top motion")
     period = motion.period if motion.period is not None else wave_period
     if period is None:
         raise ValueError("vessel.motion has no period and there is no regular wave to take it from")
@@ -539,7 +542,7 @@ class WaveKinematics:
         self._series = HarmonicSeries(rows, components.omega, time_step)
         self._m = m
         self._n_force = 0
-        self.force_rows = None
+        self.force_rows: slice | None = None
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         v = self._series(t)

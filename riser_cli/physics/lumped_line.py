@@ -545,7 +545,7 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
             t_anchor.append(np.asarray(a.anchor, dtype=float))
             t_k.append(a.stiffness)
             t_len.append(a.length)
-        elif a.distributed:
+        elif a.start is not None and a.end is not None:  # a.distributed
             inside = (mid > a.start) & (mid < a.end)
             span = a.end - a.start
             mass = mass + inside * a.mass / span
