@@ -7,7 +7,7 @@ Each analysis has one settings class with a ``name`` class attribute equal to it
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar, Literal
+from typing import ClassVar, Literal, TypeVar
 
 
 @dataclass(frozen=True)
@@ -112,6 +112,9 @@ class LumpedMassSettings:
     stretching: Literal["none", "vertical", "wheeler"] = "wheeler"
 
 
+_SettingsT = TypeVar("_SettingsT")
+
+
 @dataclass(frozen=True)
 class Analyses:
     """The analyses of a case, in the order the case lists them."""
@@ -128,6 +131,13 @@ class Analyses:
             if item.name == name:  # type: ignore[attr-defined]
                 return item
         return None
+
+    def settings(self, name: str, kind: type[_SettingsT]) -> _SettingsT | None:
+        """:meth:`get`, typed: the settings of analysis ``name``, of class ``kind``, or None."""
+        item = self.get(name)
+        if item is not None and not isinstance(item, kind):
+            raise TypeError(f"analyses.{name} holds {type(item).__name__}, not {kind.__name__}")
+        return item
 
 
 @dataclass(frozen=True)

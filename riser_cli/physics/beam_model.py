@@ -151,7 +151,9 @@ def distributed_load_vector(system: BeamSystem, load_nodes: np.ndarray) -> np.nd
     return beam.assemble_vector(fe)
 
 
-def solve_static(system: BeamSystem, load: np.ndarray, prescribed: dict[int, float] | None = None) -> np.ndarray:
+def solve_static(
+    system: BeamSystem, load: np.ndarray, prescribed: dict[int, float | np.ndarray] | None = None
+) -> np.ndarray:
     """Solve K u = F with prescribed DOF values (constrained DOFs not listed are zero).
 
     Parameters
@@ -159,7 +161,8 @@ def solve_static(system: BeamSystem, load: np.ndarray, prescribed: dict[int, flo
     load : ndarray, shape (n_dofs[, k])
         Global load vector [N, N*m].
     prescribed : dict, optional
-        DOF -> value (e.g. the top offset on ``top_displacement_dof``).
+        DOF -> value (e.g. the top offset on ``top_displacement_dof``), or one value per load
+        column.
 
     Returns
     -------

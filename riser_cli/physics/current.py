@@ -11,11 +11,12 @@ Depth d = -z below mean water level; above MWL there is no current (air).
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 from riser_cli.model.environment import Current, Environment
 
 
-def current_speed(current: Current | None, water_depth: float, z: np.ndarray) -> np.ndarray:
+def current_speed(current: Current | None, water_depth: float, z: npt.ArrayLike) -> np.ndarray:
     """Current speed [m/s] at elevations ``z`` [m] (0 above MWL and without a current)."""
     z = np.asarray(z, dtype=float)
     if current is None:

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, TypeGuard
 
 import numpy as np
 import scipy.sparse as sp
@@ -319,6 +319,19 @@ class TopMotion(Protocol):
     def periods(self) -> tuple[float, ...]:
         """Periods [s] present in the motion (for default steps and ramps)."""
         ...
+
+
+class TurningTopMotion(TopMotion, Protocol):
+    """A :class:`TopMotion` that also turns the top (``turns`` true; see there)."""
+
+    turns: bool
+
+    def rotation(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...
+
+
+def turns_top(top: TopMotion) -> TypeGuard[TurningTopMotion]:
+    """True when ``top`` turns the top connection (an attribute ``turns`` that is true)."""
+    return bool(getattr(top, "turns", False))
 
 
 class HarmonicTopMotion:

@@ -32,7 +32,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.linalg as sla
 
-from riser_cli.model.analyses import NaturalFrequencySettings, PeriodReference
+from riser_cli.model.analyses import NaturalFrequencySettings, PeriodReference, TensionSweep
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
@@ -589,7 +589,7 @@ def solve_natural_frequency(
     warnings += _method_warnings(ctx, results)
     sweep = None
     if settings.sweep is not None:
-        sweep, sweep_warnings = _sweep(ctx, settings)
+        sweep, sweep_warnings = _sweep(ctx, settings, settings.sweep)
         warnings += sweep_warnings
     references = []
     for ref in settings.references:
@@ -650,9 +650,8 @@ def _method_warnings(ctx: _Context, results) -> list[Diagnostic]:
     return out
 
 
-def _sweep(ctx: _Context, settings: NaturalFrequencySettings):
+def _sweep(ctx: _Context, settings: NaturalFrequencySettings, sweep: TensionSweep):
     warnings = []
-    sweep = settings.sweep
     weight = ctx.riser_weight
     if ctx.bottom == "free":
         warnings.append(

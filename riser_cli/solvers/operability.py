@@ -181,7 +181,10 @@ def offset_case(case: Case, offset: float) -> Case:
 
 
 def _frequency_settings(case: Case, settings: OperabilitySettings) -> FrequencyDomainSettings:
-    base = case.analyses.get("frequency_domain") or FrequencyDomainSettings()
+    base = (
+        case.analyses.settings("frequency_domain", FrequencyDomainSettings)
+        or FrequencyDomainSettings()
+    )
     return replace(base, mesh=settings.mesh, methods=("fe",))
 
 
@@ -222,7 +225,7 @@ def _combine(dyn: _Dynamics, slope: np.ndarray, moment: np.ndarray, nodes: np.nd
     top_mean = float(np.hypot(*slope[0]))
     bottom_mean = float(np.hypot(*slope[-1]))
     static_moment = np.hypot(moment[:, 0], moment[:, 1])
-    if dyn.slope is None:
+    if dyn.slope is None or dyn.vessel_slope is None or dyn.moment is None:  # (all or none)
         return top_mean, top_mean, bottom_mean, bottom_mean, static_moment
     mean = MeanState(
         arc_length=nodes,
@@ -274,7 +277,7 @@ def solve_operability(case: Case, settings: OperabilitySettings) -> OperabilityG
     speeds = np.unique(speeds)
     offsets = np.linspace(-1.0, 1.0, settings.offset_points) * settings.max_offset * env.water_depth
     fd_settings = _frequency_settings(case, settings)
-    static_settings = case.analyses.get("static") or StaticSettings()
+    static_settings = case.analyses.settings("static", StaticSettings) or StaticSettings()
     still = offset_case(scaled_current(case, 0.0), 0.0)
     _, line, system = discretised_riser(still, fd_settings)
     nodes = line.mesh.nodes

@@ -82,6 +82,7 @@ from riser_cli.physics.dynamic_model import (
     rayleigh_coefficients,
     rk4_stable_time_step,
     tension_variation,
+    turns_top,
 )
 from riser_cli.physics.mesh import build_mesh
 from riser_cli.physics.mesh_rules import (
@@ -384,12 +385,14 @@ def _timing(
     duration = settings.duration
     if duration is None:
         duration = max(start, ramp) + _default_window(components, longest)
-    if settings.scheme == "rk4":
-        dt = settings.time_step if settings.time_step is not None else RK4_SAFETY * rk4_step
-    else:
+    if settings.time_step is not None:
         dt = settings.time_step
-        if dt is None:
-            dt = min(DEFAULT_MAX_STEP, shortest / STEPS_PER_PERIOD) if shortest else DEFAULT_MAX_STEP
+    elif settings.scheme == "rk4":
+        if rk4_step is None:
+            raise ValueError("rk4 without a time_step needs its stable step")
+        dt = RK4_SAFETY * rk4_step
+    else:
+        dt = min(DEFAULT_MAX_STEP, shortest / STEPS_PER_PERIOD) if shortest else DEFAULT_MAX_STEP
     n_steps = max(1, int(math.ceil(duration / dt - 1e-9)))
     duration = n_steps * dt
     start = min(max(start, 0.0), duration)
@@ -568,9 +571,11 @@ def solve_time_domain(
     # the vessel turning the top (roll, pitch): followed by a fixed top, resisted by a flex
     # joint's spring; the beam elements only (their rotation DOFs)
     turning = None
-    if getattr(top, "turns", False) and riser.top.connection in ("fixed", "flex_joint"):
+    top_rotation = None
+    if turns_top(top) and riser.top.connection in ("fixed", "flex_joint"):
         if model.rotation_dofs is not None:
             turning = riser.top.connection
+            top_rotation = top.rotation
         else:
             warnings.append(_rotation_warning(riser.top.connection, "with finite differences"))
     top_rotation_dof = int(model.rotation_dofs[0]) if model.rotation_dofs is not None else -1
@@ -617,10 +622,12 @@ def solve_time_domain(
     inertia_ff = (loads.inertia_operator(model.load_map)[f].tocsc()[:, kin_nodes].tocsr()
                   if kinematics is not None else None)
     inertia_rows = None
+    wave_kinematics = None
     if isinstance(kinematics, WaveKinematics):
         # the inertia forces summed with the kinematics (linear in the wave components)
         kinematics.use_inertia_operator(inertia_ff)
         inertia_rows = kinematics.force_rows
+        wave_kinematics = kinematics
     load_ff = model.load_map[f].tocsr()
     # of the constrained DOFs only the top translation moves, and the top rotation of a fixed
     # top when the vessel turns (the bottom and other rotations stay zero): their coupling
@@ -663,8 +670,8 @@ def solve_time_domain(
         a_top = mean_a + ddr * d[:2] + 2.0 * dr * vel[:2] + r * acc[:2]
         heave = r * d[2]
         heave_acc = ddr * d[2] + 2.0 * dr * vel[2] + r * acc[2]
-        if turning is not None:
-            th, th_v, th_a = top.rotation(t)
+        if top_rotation is not None:  # that is, turning is not None
+            th, th_v, th_a = top_rotation(t)
             rotation = (r * th, dr * th + r * th_v, ddr * th + 2.0 * dr * th_v + r * th_a)
         else:
             rotation = no_rotation
@@ -716,13 +723,13 @@ def solve_time_domain(
                 fluid[kin_nodes] += wv
             else:
                 fluid[kin_nodes] += r * wv
-            if inertia_rows is not None:
+            if inertia_rows is not None and wave_kinematics is not None:  # (one implies the other)
                 if inertia_rows.start < inertia_rows.stop:
-                    inertia = kinematics.inertia_force(t)
+                    inertia = wave_kinematics.inertia_force(t)
                     out[inertia_rows] += inertia if r == 1.0 else r * inertia
             else:
                 out += inertia_ff @ (r * wa)
-        if lift_amplitude is not None:
+        if lift_amplitude is not None and lift_omega is not None:  # (set together)
             out += load_ff @ ((r * np.sin(lift_omega * t))[:, None] * lift_amplitude)
         if not still_top:
             fluid[top_node] -= v_top
@@ -816,7 +823,7 @@ def solve_time_domain(
             )
         )
     random_sea = components is not None and not components.regular
-    check = transient_check(
+    transient = transient_check(
         result.history_times,
         result.histories,
         line.mesh.nodes[result.history_nodes],
@@ -824,14 +831,14 @@ def solve_time_domain(
         result.statistics_end,
         random_sea,
     )
-    if check is not None and check.transient and initial is None:
+    if transient is not None and transient.transient and initial is None:
         if decay is None:
             # a window the user chose: the estimate only to say where the default would start
             decay = decay_estimate(
                 case, settings, rayleigh, periods, use_frequency_domain=own_loads
             )
-        warnings.append(_transient_warning(check, result, decay))
-    return replace(result, warnings=tuple(warnings), decay=decay, transient=check)
+        warnings.append(_transient_warning(transient, result, decay))
+    return replace(result, warnings=tuple(warnings), decay=decay, transient=transient)
 
 
 def _decay_cap_warning(decay: DecayEstimate) -> Diagnostic:
@@ -969,7 +976,10 @@ class _Recorder:
         stacked = sp.vstack([select, slopes, model.moment_map]).tocsc()
         self.maps_free = PairOperator(stacked[:, model.free])
         self.turning = turning
-        moving = [model.top_dof] + ([int(model.rotation_dofs[0])] if turning == "fixed" else [])
+        rotation = model.rotation_dofs  # not None when turning
+        moving = [model.top_dof] + (
+            [int(rotation[0])] if turning == "fixed" and rotation is not None else []
+        )
         top_columns = stacked[:, moving].toarray()  # (rows, moving DOFs)
         self.maps_top_rows = np.flatnonzero(np.abs(top_columns).sum(axis=1))
         self.maps_top = top_columns[self.maps_top_rows]
@@ -1152,6 +1162,7 @@ class _Recorder:
         snap_rows = np.concatenate(self.snapshot_rows) if self.snapshot_rows else np.zeros((0, len(recorded), self.line.mesh.nodes.size))
         snapshots = {q: snap_rows[:, i, :] for i, q in enumerate(recorded)}
         freqs, spectra = _spectra(times, histories, self.timing.statistics_start)
+        end_angles = np.hypot(*self.stats_end_slopes.mean)  # at the two end nodes
         return TimeDomainResult(
             line=self.line,
             spatial=self.model.method,
@@ -1173,7 +1184,7 @@ class _Recorder:
             wall_time=wall,
             stable_time_step=stable,
             highest_angular_frequency=omega_max,
-            mean_end_angles=tuple(float(x) for x in np.hypot(*self.stats_end_slopes.mean)),
+            mean_end_angles=(float(end_angles[0]), float(end_angles[-1])),
             top_joint_angle=(
                 (float(np.hypot(*self.joint_mean.mean)), float(self.joint_magnitude.maximum))
                 if self.turning == "flex_joint" and self.joint_magnitude.count else None

@@ -182,6 +182,7 @@ def solve_frequency_domain(
     results = []
     skipped: dict[str, str] = {}
     for name in settings.methods:
+        solver: FeSolver | KirkSolver
         if name == "fe":
             solver = FeSolver(problem)
             drag_method = "equivalent"
@@ -231,7 +232,7 @@ def solve_frequency_domain(
             settings.storm_duration,
         )
         spectra = {}
-        if not problem.regular:
+        if not problem.regular and problem.components is not None:  # (random: components)
             stations = _spectrum_stations(problem, settings, env.dynamic["bending_stress"])
             bins = problem.components.bin_width
             spectra = {

@@ -74,7 +74,7 @@ def static_mean_state(case: Case, system: BeamSystem) -> MeanState:
     bottom mass as in :func:`riser_cli.solvers.static.solve_static_on`, with the settings of
     the case's ``analyses.static`` block when it has one.
     """
-    settings = case.analyses.get("static") or StaticSettings()
+    settings = case.analyses.settings("static", StaticSettings) or StaticSettings()
     result = solve_static_on(case, system.line, settings, "fe", system=system)
     return MeanState(
         arc_length=result.arc_length.copy(),
