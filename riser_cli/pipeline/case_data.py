@@ -197,7 +197,7 @@ def design_basis_rows(case: Case) -> list[tuple[str, str]]:
             )
         )
     if c.api_rp_16q is not None:
-        q = c.api_rp_16q
+        p = c.api_rp_16q
 
         def limit(v):
             return "none" if v is None else _deg(v)
@@ -205,20 +205,20 @@ def design_basis_rows(case: Case) -> list[tuple[str, str]]:
         rows.append(
             (
                 "API RP 16Q",
-                f"{q.mode.replace('_', ' ')}: von Mises <= {q.stress_fraction:g} yield; flex-joint "
-                f"angles upper mean {limit(q.upper_mean_angle)} / max {limit(q.upper_max_angle)}, "
-                f"lower mean {limit(q.lower_mean_angle)} / max {limit(q.lower_max_angle)}; "
-                f"minimum top tension with N = {q.tensioners}, n = {q.tensioners_failed}, "
-                f"R_f = {q.reduction_factor:g}",
+                f"{p.mode.replace('_', ' ')}: von Mises <= {p.stress_fraction:g} yield; flex-joint "
+                f"angles upper mean {limit(p.upper_mean_angle)} / max {limit(p.upper_max_angle)}, "
+                f"lower mean {limit(p.lower_mean_angle)} / max {limit(p.lower_max_angle)}; "
+                f"minimum top tension with N = {p.tensioners}, n = {p.tensioners_failed}, "
+                f"R_f = {p.reduction_factor:g}",
             )
         )
     if c.dnv_st_f201 is not None:
-        q = c.dnv_st_f201
+        d = c.dnv_st_f201
         rows.append(
             (
                 "DNV-ST-F201",
-                f"{q.safety_class} safety class (gamma_SC {q.safety_factor:g}), gamma_m "
-                f"{q.gamma_m:g}, gamma_F {q.gamma_f:g}, gamma_E {q.gamma_e:g}",
+                f"{d.safety_class} safety class (gamma_SC {d.safety_factor:g}), gamma_m "
+                f"{d.gamma_m:g}, gamma_F {d.gamma_f:g}, gamma_E {d.gamma_e:g}",
             )
         )
     f = case.fatigue

@@ -284,7 +284,7 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
             elevation = _result_elevation(case, env, result.arc_length)
             rows_z.append(elevation)
             series.append(Series(f"{check.code}_{result.analysis}", result.utilisation, elevation))
-    tables = ()
+    tables: tuple[Table, ...] = ()
     figures: tuple[Figure, ...] = ()
     report: list = [
         Paragraph(

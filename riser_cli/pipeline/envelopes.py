@@ -91,7 +91,7 @@ def _curve_figures(
 
 def allowable_series(case: Case, env: StationEnvelope) -> list[tuple[str, np.ndarray]]:
     """(label, allowable von Mises per station [Pa]) of the codes in ``criteria:``."""
-    out = []
+    out: list[tuple[str, np.ndarray]] = []
     yield_strength = np.asarray(env.yield_strength, dtype=float)
     if not np.isfinite(yield_strength).any():
         return out
@@ -105,11 +105,11 @@ def allowable_series(case: Case, env: StationEnvelope) -> list[tuple[str, np.nda
             )
         )
     if c.api_rp_16q is not None:
-        q = c.api_rp_16q
+        p = c.api_rp_16q
         out.append(
             (
-                f"API RP 16Q allowable ({q.stress_fraction:g} yield)",
-                q.stress_fraction * yield_strength,
+                f"API RP 16Q allowable ({p.stress_fraction:g} yield)",
+                p.stress_fraction * yield_strength,
             )
         )
     return out

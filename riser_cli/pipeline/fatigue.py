@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -208,6 +209,8 @@ def frequency_domain_fatigue(case: Case, settings, result):
     warnings : tuple of Diagnostic
     """
     fatigue = case.fatigue
+    if fatigue is None:
+        raise ValueError("the fatigue assessment needs case.fatigue")
     waves = case.environment.waves
     if not result.methods:
         return None, ()
@@ -234,6 +237,8 @@ def frequency_domain_fatigue(case: Case, settings, result):
     warnings: list[Diagnostic] = []
     for index, cell in enumerate(cells):
         cell_case_waves = cell_waves(case, cell) if fatigue.scatter_diagram else waves
+        if cell_case_waves is None:  # still water without a scatter diagram returned above
+            raise ValueError("a fatigue sea state needs waves")
         if cell_case_waves == waves:
             solved = result
         else:
@@ -417,6 +422,8 @@ def time_domain_fatigue(case: Case, settings, result, progress=None):
         Of the fatigue simulations (their sea state named), not already in ``result``.
     """
     fatigue = case.fatigue
+    if fatigue is None:
+        raise ValueError("the fatigue assessment needs case.fatigue")
     waves = case.environment.waves
     seen = {(w.code, w.message) for w in result.warnings}
     warnings: list[Diagnostic] = []
@@ -620,18 +627,20 @@ def _sea_state_table(a: FatigueAssessment, name: str) -> Table:
         Column("probability", np.array([s.probability for s in states])),
         Column("wave_heading", np.array([s.heading for s in states])),
     ]
-    if all(s.stress_std is not None for s in states):
-        where = [int(np.argmax(s.stress_std)) for s in states]
+    stds = [s.stress_std for s in states if s.stress_std is not None]
+    tzs = [s.zero_crossing_period for s in states if s.zero_crossing_period is not None]
+    if len(stds) == n and len(tzs) == n:  # (a sea state has both or neither)
+        where = [int(np.argmax(std)) for std in stds]
         columns += [
             Column(
                 "fatigue_stress",
-                np.array([s.stress_std[j] for s, j in zip(states, where, strict=True)]),
+                np.array([std[j] for std, j in zip(stds, where, strict=True)]),
                 "std_max",
             ),
             Column("arc_length", a.arc_length[np.array(where, dtype=int)]),
             Column(
                 "zero_crossing_period",
-                np.array([s.zero_crossing_period[j] for s, j in zip(states, where, strict=True)]),
+                np.array([tz[j] for tz, j in zip(tzs, where, strict=True)]),
             ),
         ]
     for m in a.methods:
@@ -700,7 +709,7 @@ def present_fatigue_section(case: Case, outputs) -> tuple[dict, AnalysisOutput |
                 "no analysis of this case gives stress ranges for fatigue: add "
                 "frequency_domain or time_domain"
             )
-        summary = {
+        summary: dict[str, Any] = {
             "max_utilisation": None,
             "pass": None,
             "status": NOT_EVALUATED,
@@ -832,7 +841,7 @@ def present_fatigue_section(case: Case, outputs) -> tuple[dict, AnalysisOutput |
             )
         )
     blocks += [FigureRef(f.name) for f in figures]
-    warnings = ()
+    warnings: tuple[Diagnostic, ...] = ()
     if not summary["pass"]:
         warnings = (
             Diagnostic(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
@@ -152,7 +153,7 @@ def method_summary(
     i_stress = int(np.argmax(ext["bending_stress"]))
     i_total = int(np.argmax(tot["bending_stress_max"]))
     von_mises = envelope_of(case, settings, result, m).von_mises_max
-    out = {
+    out: dict[str, Any] = {
         "max_bending_stress_amplitude_MPa": _out(ext["bending_stress"][i_stress], "bending_stress"),
         "max_bending_stress_amplitude_arc_length_m": float(nodes[i_stress]),
         "max_displacement_amplitude_m": _out(ext["displacement"].max(), "displacement"),
@@ -191,7 +192,7 @@ def method_summary(
                 "storm_duration_s": float(settings.storm_duration),
             }
         )
-    if m.damping_ratios is not None:
+    if m.damping_ratios is not None and m.natural_periods is not None:  # kirk: both
         out["modes"] = int(m.damping_ratios.size)
         out["damping_ratios_pct"] = [_out(z, "damping_ratio") for z in m.damping_ratios]
         out["natural_periods_s"] = [float(t) for t in m.natural_periods]
@@ -272,7 +273,7 @@ def _rao_table(case: Case, heading: float) -> tuple[Table, tuple[Figure, ...]] |
         "RAO origin.",
         columns=tuple(columns),
     )
-    marks = ()
+    marks: tuple[tuple[float, str], ...] = ()
     waves = case.environment.waves
     if waves is not None:
         marks = ((waves.period, "wave period" if waves.is_regular else "peak period"),)
@@ -331,10 +332,13 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
         period = motion.period if isinstance(motion, HarmonicMotion) else float("nan")
         return f"Still water; the top connection moves harmonically with period {period:.4g} s."
     heading = math.degrees(waves.heading)
+    comps = p.components
+    if comps is None:
+        raise ValueError("a frequency-domain problem with waves has wave components")
     if waves.is_regular:
         return (
             f"Regular Airy wave H = {waves.height:.4g} m, T = {waves.period:.4g} s, heading "
-            f"{heading:.4g} deg (wave number {p.components.k[0]:.4g} rad/m)."
+            f"{heading:.4g} deg (wave number {comps.k[0]:.4g} rad/m)."
         )
     kind = {
         "jonswap": "JONSWAP",
@@ -347,7 +351,6 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
 
         g = waves.gamma if waves.gamma is not None else dnv_gamma(waves.height, waves.period)
         gamma = f", gamma = {g:.3g}" + ("" if waves.gamma is not None else " (DNV-RP-C205 3.5.5.5)")
-    comps = p.components
     return (
         f"{kind} sea Hs = {waves.height:.4g} m, Tp = {waves.period:.4g} s{gamma}, heading "
         f"{heading:.4g} deg: {comps.omega.size} components ({waves.discretisation.replace('_', ' ')}, "
@@ -533,8 +536,9 @@ def present(
             )
         blocks.append(KeyFigures(rows=tuple(rows), title=f"Key figures ({m.method})"))
     blocks += [FigureRef(f.name) for f in figures]
-    kirk = [m for m in result.methods if m.damping_ratios is not None]
-    for m in kirk:
+    for m in result.methods:
+        if m.damping_ratios is None or m.natural_periods is None:  # kirk has both
+            continue
         modes = Table(
             name=f"{NAME}_modes",
             title="Kirk et al. (1979) sine modes: natural periods and equivalent drag damping",
@@ -569,6 +573,8 @@ def present(
     if first.spectra:
         sp = first.spectra
         comps = p.components
+        if comps is None:
+            raise ValueError("response spectra come from a random sea's wave components")
         rows_station, rows_w, rows_wave, rows_d, rows_s = [], [], [], [], []
         wave_density = 0.5 * comps.amplitude**2 / comps.bin_width
         for j, s in enumerate(sp["stations"]):

@@ -14,6 +14,7 @@ from riser_cli.model.checks import StationEnvelope
 from riser_cli.model.quantities import column_name, summary_key, to_output
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
     Column,
     Figure,
     FigureRef,
@@ -290,8 +291,8 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
             horizontal_lines=((0.0, "zero tension"),),
         )
     )
-    hist = result.history
-    if hist is not None:
+    hist, dynamic = result.history, result.dynamic
+    if hist is not None and dynamic is not None:  # (both come with the dynamics)
         hcols = [
             Column("time", hist.time),
             Column("top_tension", hist.top_tension),
@@ -327,7 +328,7 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
                 y_quantity="top_tension",
                 y_label="Top tension (magnitude of the pull on the top node)",
                 series=(Series("top tension", hist.time, hist.top_tension),),
-                vertical_lines=((result.dynamic.window_start, "end of ramp"),),
+                vertical_lines=((dynamic.window_start, "end of ramp"),),
             )
         )
     settings = result.settings
@@ -384,7 +385,7 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
                 "dynamic_tension_amplification",
             ),
         ]
-    report = [
+    report: list[Block] = [
         Paragraph(text),
         KeyFigures(rows=tuple(rows)),
         FigureRef("lumped_mass_shape"),

@@ -11,6 +11,7 @@ from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
     Column,
     Figure,
     FigureRef,
@@ -81,7 +82,9 @@ def present(case: Case, result: NaturalFrequencyResult) -> AnalysisOutput:
     for r in results:
         summary[r.method] = _method_summary(r)
 
-    tables, figures, report = [], [], []
+    tables: list[Table] = []
+    figures: list[Figure] = []
+    report: list[Block] = []
     report.append(Paragraph(_intro(case, result)))
     report.append(
         KeyFigures(
@@ -108,7 +111,7 @@ def present(case: Case, result: NaturalFrequencyResult) -> AnalysisOutput:
         tables.append(_modes_table(result))
         figures.append(_modes_figure(result))
         report.append(FigureRef(figures[-1].name))
-    mode_files = ()
+    mode_files: tuple[ModeShapeFile, ...] = ()
     if result.uniform_shapes is not None:
         u = result.uniform_shapes
         mode_files = (
@@ -227,6 +230,8 @@ def _comparison_table(results, modes: int) -> Table:
 
 def _modes_table(result: NaturalFrequencyResult) -> Table:
     shapes = result.shapes
+    if shapes is None:
+        raise ValueError("the result has no fe mode shapes")
     n_modes, n_nodes = shapes.displacement.shape
     mode = tuple(str(k) for k in range(1, n_modes + 1) for _ in range(n_nodes))
     return Table(
@@ -247,6 +252,8 @@ def _modes_table(result: NaturalFrequencyResult) -> Table:
 
 def _modes_figure(result: NaturalFrequencyResult) -> Figure:
     shapes = result.shapes
+    if shapes is None:
+        raise ValueError("the result has no fe mode shapes")
     series = []
     for k in range(min(PLOTTED_MODES, shapes.displacement.shape[0])):
         period = 2.0 * math.pi / shapes.omega[k]
@@ -316,6 +323,8 @@ def _references(result: NaturalFrequencyResult):
 
 def _sweep(result: NaturalFrequencyResult):
     sweep = result.sweep
+    if sweep is None:
+        raise ValueError("the result has no tension sweep")
     method, ratio, top, mode, omega = ([] for _ in range(5))
     summary: dict = {
         "tension_ratios": _list(sweep.tension_ratios),
@@ -356,8 +365,10 @@ def _sweep(result: NaturalFrequencyResult):
 
 
 def _sweep_figure(result: NaturalFrequencyResult) -> Figure:
-    sweep = result.sweep
-    by_tension = bool(result.settings.sweep.top_tensions)
+    sweep, asked = result.sweep, result.settings.sweep
+    if sweep is None or asked is None:
+        raise ValueError("the result has no tension sweep")
+    by_tension = bool(asked.top_tensions)
     x = sweep.top_tensions if by_tension else sweep.tension_ratios
     series = []
     methods = [r.method for r in sweep.results[0]] if sweep.results else []

@@ -15,6 +15,7 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
     Column,
     Figure,
     FigureRef,
@@ -394,7 +395,7 @@ def present(
         if grid.method == "superposition"
         else "a static solve per grid point (a nonlinear flex-joint law)"
     )
-    report = [
+    report: list[Block] = [
         Paragraph(
             f"{grid.current_speeds.size} surface current speeds (the case's profile scaled) x "
             f"{grid.offsets.size} vessel offsets from {-100 * settings.max_offset:.3g} % to "

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from riser_cli.checks.envelope import response_envelope
@@ -141,6 +143,9 @@ def kirk_explanation(case: Case, settings: StaticSettings, analysis: StaticAnaly
     no_e = _find(rows, 40, False)
     with_e4 = _find(rows, 4, True)
     with_e40 = _find(rows, 40, True)
+    if paper is None or chosen is None or no_e is None or with_e4 is None or with_e40 is None:
+        # the comparison always holds the configured series and N = 4 and 40, E(m, n) either way
+        raise ValueError("the method comparison lacks a kirk series this explanation cites")
     text = [
         "**Kirk series against finite elements.** Converged finite elements: "
         f"{describe(fe, difference=False)}. "
@@ -180,7 +185,7 @@ def present(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> A
     if first is None:
         # every method listed is outside its assumptions: nothing to lay out but the reasons
         reason = next(iter(analysis.skipped.values()))
-        summary = {"skipped": reason}
+        summary: dict[str, Any] = {"skipped": reason}
         summary.update({m: {"skipped": r} for m, r in analysis.skipped.items()})
         return AnalysisOutput(
             name=NAME,

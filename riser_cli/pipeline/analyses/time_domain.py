@@ -14,6 +14,7 @@ from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
     Column,
     Figure,
     FigureRef,
@@ -473,7 +474,7 @@ def present(
         ("Maximum horizontal displacement", k["max_displacement"], "displacement"),
         ("Time step", result.time_step, "time"),
     )
-    report = [Paragraph(text), KeyFigures(rows=rows), TableBlock(statistics)]
+    report: list[Block] = [Paragraph(text), KeyFigures(rows=rows), TableBlock(statistics)]
     report += [FigureRef(f.name) for f in figures]
     if study is not None:
         report += [
