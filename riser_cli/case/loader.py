@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import stat
 from dataclasses import dataclass
 
 from riser_cli.case import build, checks, sea
@@ -20,8 +21,10 @@ from riser_cli.case.yamlio import Marks, load_yaml
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 
-#: Case files larger than this are refused unread [bytes].
-MAX_FILE_BYTES = 5_000_000
+#: Case files larger than this are refused unread [bytes]: the YAML parse, the schema
+#: validation and the checks of a file this size take well under a second
+#: (``docs/reliability.md``); long tables belong in CSV files.
+MAX_FILE_BYTES = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -56,29 +59,57 @@ def case_hash(resolved: dict) -> str:
 
 
 def read_case_text(path: str | os.PathLike) -> str:
-    """Text of a case file, or a :class:`CaseError` saying why it cannot be read."""
+    """Text of a case file, or a :class:`CaseError` saying why it cannot be read.
+
+    Only regular files are read (a FIFO would block, ``/dev/zero`` never ends), and never more
+    than :data:`MAX_FILE_BYTES` (+1 to tell that the file is longer).
+    """
     name = os.fspath(path)
-    if not os.path.exists(name):
-        raise CaseError([Problem("no such file", file=name, hint="check the path")])
-    if os.path.isdir(name):
-        raise CaseError([Problem("is a directory, not a case file", file=name)])
-    size = os.path.getsize(name)
-    if size > MAX_FILE_BYTES:
-        raise CaseError(
-            [
-                Problem(
-                    f"the file is {size:,} bytes; case files are at most {MAX_FILE_BYTES:,}",
-                    file=name,
-                )
-            ]
-        )
     try:
-        with open(name, encoding="utf-8") as handle:
-            return handle.read()
-    except UnicodeDecodeError:
-        raise CaseError([Problem("not a UTF-8 text file", file=name)]) from None
+        # O_NONBLOCK: opening a FIFO must not wait for a writer; the fstat below refuses it
+        fd = os.open(name, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise CaseError([Problem("no such file", file=name, hint="check the path")]) from None
+    except IsADirectoryError:
+        raise CaseError([Problem("is a directory, not a case file", file=name)]) from None
     except OSError as exc:
         raise CaseError([Problem(f"cannot read: {exc.strerror}", file=name)]) from None
+    try:
+        info = os.fstat(fd)
+        if stat.S_ISDIR(info.st_mode):
+            raise CaseError([Problem("is a directory, not a case file", file=name)])
+        if not stat.S_ISREG(info.st_mode):
+            raise CaseError(
+                [
+                    Problem(
+                        "is not a regular file (a pipe, device or socket)",
+                        file=name,
+                        hint="save the case to a file and give its path",
+                    )
+                ]
+            )
+        if info.st_size > MAX_FILE_BYTES:
+            raise CaseError([_too_large(name, info.st_size)])
+        with os.fdopen(fd, "rb", closefd=False) as handle:
+            data = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise CaseError([Problem(f"cannot read: {exc.strerror}", file=name)]) from None
+    finally:
+        os.close(fd)
+    if len(data) > MAX_FILE_BYTES:  # grew since the stat
+        raise CaseError([_too_large(name, len(data))])
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise CaseError([Problem("not a UTF-8 text file", file=name)]) from None
+
+
+def _too_large(name: str, size: int) -> Problem:
+    return Problem(
+        f"the file is {size:,} bytes or more; case files are at most {MAX_FILE_BYTES:,}",
+        file=name,
+        hint="put long tables (RAOs, wave records) in CSV files beside the case",
+    )
 
 
 def load_case(path: str | os.PathLike) -> LoadedCase:

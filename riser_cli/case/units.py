@@ -3,16 +3,36 @@
 Case-file quantities are SI numbers except angles, headings and phases, which are degrees
 (``docs/case-format.md``). A string with a unit is converted to that canonical unit here
 and nowhere else.
+
+A quantity string is read as a number and a unit name before pint sees it, with a short
+grammar (:data:`_QUANTITY`): a plain decimal number, then unit names joined by ``*``, ``/`` or
+a space, each with an optional small integer power (``ft**3``, ``m^2``). pint's own parser
+evaluates arithmetic (``10**10**10 m`` never ends) and reaches Python attributes, so nothing
+else is passed to it; the text is at most :data:`MAX_LENGTH` characters.
 """
 
 from __future__ import annotations
 
 import functools
+import math
 import re
 
 import pint
 
 _LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d)")
+#: Longest quantity string accepted [characters].
+MAX_LENGTH = 64
+#: Most unit names in one quantity string (``kN*m/deg`` has three).
+MAX_FACTORS = 6
+_NAME = r"[A-Za-z_\u00b5\u00b0%][A-Za-z_]*"
+_POWER = r"(?:\s*(?:\*\*|\^)\s*[-+]?[1-4])?"
+_FACTOR = _NAME + _POWER
+_UNIT = rf"(?:1\s*/\s*)?{_FACTOR}(?:(?:\s*[*/]\s*|\s+){_FACTOR})*"
+#: A quantity string: a decimal number and, optionally, a unit.
+_QUANTITY = re.compile(
+    rf"\s*(?P<number>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?P<unit>{_UNIT})?\s*"
+)
+_NAMES = re.compile(_NAME)
 
 
 class UnitProblem(ValueError):
@@ -82,13 +102,45 @@ def to_canonical(text: str, unit: str) -> float:
     """
     ureg = registry()
     if not _LEADING_NUMBER.match(text):
-        raise UnitProblem(f"{text!r} is not a number with a unit (write e.g. '16 in')")
+        raise UnitProblem(f"{_shown(text)} is not a number with a unit (write e.g. '16 in')")
+    if len(text) > MAX_LENGTH:
+        raise UnitProblem(
+            f"{_shown(text)} is {len(text)} characters long; a number with a unit is at most "
+            f"{MAX_LENGTH}"
+        )
+    match = _QUANTITY.fullmatch(text)
+    if match is None:
+        raise UnitProblem(
+            f"{_shown(text)} is not a number with a unit: write a plain number and unit names "
+            "joined by * or /, e.g. '16 in', '64 lb/ft**3' (no arithmetic)"
+        )
+    magnitude = float(match.group("number"))
+    if not math.isfinite(magnitude):
+        raise UnitProblem(f"{_shown(text)}: the number is not finite")
+    unit_text = match.group("unit") or ""
+    if len(_NAMES.findall(unit_text)) > MAX_FACTORS:
+        raise UnitProblem(f"{_shown(text)} has more than {MAX_FACTORS} unit names")
     try:
-        quantity = ureg.Quantity(text.strip())
+        quantity = ureg.Quantity(magnitude, unit_text.replace("^", "**"))
     except pint.UndefinedUnitError as exc:
         raise UnitProblem(f"unknown unit {_undefined_name(exc)!r} in {text!r}") from None
     except (pint.PintError, ValueError, TypeError, AttributeError, SyntaxError, KeyError):
         raise UnitProblem(f"{text!r} is not a number with a unit") from None
+    try:
+        value = _converted(quantity, text, unit)
+    except (OverflowError, ZeroDivisionError):
+        value = math.inf
+    if not math.isfinite(value):
+        raise UnitProblem(f"{text!r} is out of range once converted to {unit or 'a number'}")
+    return value
+
+
+def _shown(text: str) -> str:
+    return repr(text) if len(text) <= 40 else repr(text[:37] + "...")
+
+
+def _converted(quantity, text: str, unit: str) -> float:
+    ureg = registry()
     if not isinstance(quantity, pint.Quantity):
         quantity = ureg.Quantity(quantity, "")
     target = ureg.Unit(unit)
