@@ -31,6 +31,7 @@ from riser_cli._version import __version__
 from riser_cli.case import CaseError
 from riser_cli.case.batch import resolve_variant
 from riser_cli.case.yamlio import Marks
+from riser_cli.model.errors import AnalysisError
 from riser_cli.model.results import CaseResults
 from riser_cli.pipeline import run_loaded
 
@@ -166,6 +167,9 @@ def run_variant(context: WorkerContext, task: Task) -> Outcome:
             outcome.results = results
     except CaseError as exc:
         outcome.error = "\n".join(p.text() for p in exc.problems)
+    except AnalysisError as exc:
+        # a valid variant the solver cannot handle: what failed and what to change
+        outcome.error = f"variant {task.index}: {exc}"
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # noqa: BLE001 - a failed variant must not stop the batch

@@ -17,7 +17,7 @@ from riser_cli.case.batch import batch_problems
 from riser_cli.case.criteria import criteria_problems
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.case.schema import normalise, range_problems, schema_problems
-from riser_cli.case.yamlio import Marks, load_yaml
+from riser_cli.case.yamlio import Marks, load_yaml, number_problems
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 
@@ -151,7 +151,9 @@ def resolve(
     schema pass is skipped; every other check runs.
     """
     marks = marks or Marks()
-    problems = [] if schema_checked else schema_problems(raw, marks, filename)
+    # NaN and infinities pass every range check; a batch variant's values are new here
+    problems = number_problems(raw, marks, filename)
+    problems += [] if schema_checked else schema_problems(raw, marks, filename)
     doc = normalise(raw)
     problems += range_problems(raw, doc, marks, filename)
     if problems:

@@ -21,7 +21,6 @@ import yaml
 
 from riser_cli.case.errors import CaseError, Path, Problem
 
-
 #: Deepest nesting of mappings and lists a case file may have (the bundled cases use 6).
 MAX_DEPTH = 64
 #: Most aliases (``*name``) a case file may hold.

@@ -10,6 +10,7 @@ import typer
 from rich.console import Console
 
 from riser_cli.case.errors import CaseError
+from riser_cli.model.errors import AnalysisError
 
 #: Exit codes: 0 ok, 1 a check failed (differences, design checks), 2 bad input, 3 internal error.
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -30,12 +31,23 @@ def print_problems(error: CaseError) -> None:
         err.print(f"error: {problem.text()}", markup=False)
 
 
+def analysis_failure_text(exc: AnalysisError) -> str:
+    """``case.yaml: analyses.static: the analysis failed: ... (what to change)`` on one line."""
+    where = f"analyses.{exc.analysis}" if exc.analysis else "analyses"
+    text = f"{exc.file or '<case>'}: {where}: the analysis failed: {exc.message}"
+    return text + (f" ({exc.hint})" if exc.hint else "")
+
+
 def guarded(action: Callable[[], int]) -> None:
     """Run ``action``; turn user mistakes into exit code 2 and crashes into exit 3."""
     try:
         code = action()
     except CaseError as exc:
         print_problems(exc)
+        raise typer.Exit(EXIT_BAD_INPUT) from None
+    except AnalysisError as exc:
+        # a valid case the solver cannot handle: the user changes the case, so exit 2
+        err.print(f"error: {analysis_failure_text(exc)}", markup=False)
         raise typer.Exit(EXIT_BAD_INPUT) from None
     except typer.Exit:
         raise

@@ -14,11 +14,13 @@ from riser_cli._version import __version__
 from riser_cli.case import LoadedCase, load_case
 from riser_cli.case.build import ANALYSIS_BUILDERS
 from riser_cli.case.errors import CaseError, Problem
+from riser_cli.model.errors import AnalysisError
 from riser_cli.model.results import AnalysisOutput, CaseResults
 from riser_cli.pipeline.analyses import ANALYSES
 from riser_cli.pipeline.case_data import present_case_data
 from riser_cli.pipeline.checks import present_checks, present_overview
 from riser_cli.pipeline.envelopes import present_envelopes
+from riser_cli.pipeline.failures import SOLVER_FAILURES, solver_failure
 from riser_cli.pipeline.fatigue import present_fatigue_section
 from riser_cli.reports import write_all
 
@@ -92,6 +94,10 @@ def run_loaded(
                 output = module.run(loaded.case, settings)
         except CaseError as exc:
             raise CaseError(replace(p, file=p.file or loaded.source) for p in exc.problems) from None
+        except AnalysisError as exc:
+            raise exc.in_analysis(name, loaded.source) from None
+        except SOLVER_FAILURES as exc:
+            raise solver_failure(name, exc).in_analysis(name, loaded.source) from exc
         elapsed = time.perf_counter() - start
         outputs.append(_with_time(output, elapsed))
     start = time.perf_counter()

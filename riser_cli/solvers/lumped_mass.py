@@ -40,6 +40,7 @@ import numpy as np
 from riser_cli.model.analyses import LumpedMassSettings
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
+from riser_cli.model.errors import AnalysisError
 from riser_cli.numerics.lumped_mass import (
     BandedMatrix,
     Evaluation,
@@ -68,7 +69,7 @@ Progress = Callable[[float, str], None]
 SOURCE = "lumped_mass"
 
 
-class LumpedMassError(RuntimeError):
+class LumpedMassError(AnalysisError):
     """The statics or a time step did not converge."""
 
 
