@@ -215,7 +215,7 @@ def test_one_bad_case_stops_all(minimal, write_case, tmp_path):
 def test_absurd_step_count_refused(minimal, write_case, tmp_path):
     """A duration / time step ratio beyond 1e7 steps (a typo in a unit) is refused at load time,
     naming the duration's line, instead of running for days."""
-    minimal["analyses"] = {"time_domain": {"duration": 1e9, "time_step": 0.01}}
+    minimal["analyses"] = {"time_domain": {"duration": 1e6, "time_step": 1e-5}}
     stderr = _both_commands(write_case(minimal), tmp_path)
     _assert_line(stderr, "analyses.time_domain.duration", r"1e\+11 steps, more than 1e\+07")
 
