@@ -114,6 +114,13 @@ class RunOptions:
         Called with a :class:`Progress` after each stored result.
     worker_function : callable
         The pool's worker function (tests inject one that crashes).
+    oversubscribe : bool
+        Start as many worker processes as asked even when that is more than the cores (by
+        default the count is capped at the cores, with a warning: more processes than cores only
+        share the same cores and make the batch slower).
+    warn : callable or None
+        Called with each warning as it arises (the command line prints it at once); the
+        warnings are also kept in :attr:`BatchReport.warnings`.
     """
 
     out: Path
@@ -124,6 +131,19 @@ class RunOptions:
     plots: bool = True
     progress: Callable[[Progress], None] | None = None
     worker_function: Callable = run_chunk
+    oversubscribe: bool = False
+    warn: Callable[[str], None] | None = None
+
+
+def capped_workers(requested: int, cores: int, oversubscribe: bool) -> tuple[int, str | None]:
+    """Worker processes to start for ``requested`` on ``cores`` cores, and a warning if capped."""
+    if requested <= cores or oversubscribe:
+        return requested, None
+    return cores, (
+        f"{requested} workers asked for but this machine has {cores} cores: running {cores} "
+        "(more processes than cores only make the batch slower; --oversubscribe keeps "
+        f"{requested})"
+    )
 
 
 @dataclass
@@ -144,6 +164,7 @@ class BatchReport:
     files: list[Path] = field(default_factory=list)
     errors: list[tuple[int, str]] = field(default_factory=list)
     interrupted: bool = False
+    warnings: list[str] = field(default_factory=list)
 
 
 class BatchInterrupted(Exception):
@@ -307,6 +328,11 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
             if workers is None:
                 small = len(tasks) * per_variant < IN_PROCESS_SECONDS
                 workers = 1 if (small or cores == 1) else cores
+            workers, warning = capped_workers(workers, cores, options.oversubscribe)
+            if warning:
+                report.warnings.append(warning)
+                if options.warn:
+                    options.warn(warning)
             if workers <= 1 or not tasks:
                 executor = InProcess(context)
             else:

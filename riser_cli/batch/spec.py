@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from riser_cli.batch.variants import (
     SampleDesign,
+    SampleError,
     Variant,
     matrix_variants,
     monte_carlo_variants,
@@ -44,7 +46,8 @@ class BatchPlan:
         Analyses each variant runs (``properties`` first).
     outputs : tuple of str
         Glob patterns of the summary keys kept; empty = all.
-    variants : list of Variant
+    variants : sequence of Variant
+        Built lazily for a matrix (:class:`~riser_cli.batch.variants.MatrixVariants`).
     design : SampleDesign or None
         The Monte Carlo sample.
     definition : dict
@@ -60,7 +63,7 @@ class BatchPlan:
     settings: BatchSettings | MonteCarloSettings
     analyses: tuple[str, ...]
     outputs: tuple[str, ...]
-    variants: list[Variant]
+    variants: Sequence[Variant]
     design: SampleDesign | None
     definition: dict
     definition_hash: str
@@ -104,7 +107,24 @@ def plan_batch(source: BatchSource) -> BatchPlan:
             ]
         )
     if isinstance(mc, MonteCarloSettings):
-        design = sample_design(mc, doc)
+        try:
+            design = sample_design(mc, doc)
+        except SampleError as exc:
+            where = ("analyses", "monte_carlo", "variables", exc.path)
+            if exc.key == "expression":
+                where += ("expression",)
+            raise CaseError(
+                [
+                    Problem(
+                        str(exc),
+                        path=where,
+                        line=source.marks.line(where),
+                        file=source.filename,
+                        hint="change the expression or its bounds so that it stays finite "
+                        "(log and sqrt of positive numbers, no overflowing powers)",
+                    )
+                ]
+            ) from None
         variants = monte_carlo_variants(mc, doc, design)
         analyses = ("properties", mc.analysis) if mc.analysis != "properties" else ("properties",)
         outputs = (f"analyses.{mc.analysis}.*",)

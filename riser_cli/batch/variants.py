@@ -7,16 +7,17 @@ results do not depend on how many workers there are or which one ran what.
 
 from __future__ import annotations
 
-import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import overload
 
 import numpy as np
 
 from riser_cli.case.batch import get_path, parse_path
 from riser_cli.model.batch import BatchSettings, LoadCase, MonteCarloSettings, RandomVariable
 from riser_cli.numerics import sensitivity
-from riser_cli.numerics.expressions import parse
+from riser_cli.numerics.expressions import ExpressionError, parse
 from riser_cli.numerics.sampling import inverse_cdf, unit_design
 
 #: Key of the wave seed, set per variant when ``wave_seed: per_variant``.
@@ -67,26 +68,97 @@ def _wants_wave_seed(mode: str, base_doc: dict) -> bool:
     return mode == "per_variant" and "waves" in base_doc.get("environment", {})
 
 
-def matrix_variants(settings: BatchSettings, base_doc: dict) -> list[Variant]:
+class MatrixVariants(Sequence[Variant]):
+    """The variants of a ``batch:`` block, each built when it is asked for.
+
+    Variant ``i`` is decoded from its index (case-list entry, then the matrix combination as a
+    mixed-radix number, the last key fastest), so nothing proportional to the batch size is
+    held in memory.
+    """
+
+    def __init__(self, settings: BatchSettings, base_doc: dict):
+        self._seed = settings.seed
+        self._entries = settings.cases or (LoadCase(values=()),)
+        self._keys = [key for key, _ in settings.matrix]
+        self._lists = [list(values) for _, values in settings.matrix]
+        self._per_entry = math.prod(len(values) for values in self._lists)
+        self._wave = _wants_wave_seed(settings.wave_seed, base_doc)
+
+    def __len__(self) -> int:
+        return len(self._entries) * self._per_entry
+
+    @overload
+    def __getitem__(self, index: int) -> Variant: ...
+
+    @overload
+    def __getitem__(self, index: slice) -> list[Variant]: ...
+
+    def __getitem__(self, index: int | slice) -> Variant | list[Variant]:
+        if isinstance(index, slice):
+            return [self._variant(i) for i in range(*index.indices(len(self)))]
+        if index < 0:
+            index += len(self)
+        if not 0 <= index < len(self):
+            raise IndexError(index)
+        return self._variant(index)
+
+    def _variant(self, index: int) -> Variant:
+        entry = self._entries[index // self._per_entry]
+        rest = index % self._per_entry
+        combo = []
+        for values in reversed(self._lists):
+            rest, position = divmod(rest, len(values))
+            combo.append(values[position])
+        inputs = dict(entry.values)
+        inputs.update(zip(self._keys, reversed(combo), strict=True))
+        return Variant(index, inputs, variant_seed(self._seed, index), entry.label, self._wave)
+
+
+def matrix_variants(settings: BatchSettings, base_doc: dict) -> MatrixVariants:
     """Variants of a ``batch:`` block: each case-list entry times the full-factorial matrix.
 
     The order is that of the case list, then of the matrix with its last key varying fastest
-    (``itertools.product``); a matrix key also set by the entry takes the matrix value.
+    (``itertools.product``); a matrix key also set by the entry takes the matrix value. The
+    variants are built lazily (:class:`MatrixVariants`); the case loader has already refused
+    batches above the size limit (:func:`riser_cli.case.batch.max_variants`).
     """
-    entries = settings.cases or (LoadCase(values=()),)
-    keys = [key for key, _ in settings.matrix]
-    lists = [values for _, values in settings.matrix]
-    wave = _wants_wave_seed(settings.wave_seed, base_doc)
-    variants = []
-    for entry in entries:
-        for combo in itertools.product(*lists):
-            inputs = dict(entry.values)
-            inputs.update(zip(keys, combo, strict=True))
-            index = len(variants)
-            variants.append(
-                Variant(index, inputs, variant_seed(settings.seed, index), entry.label, wave)
-            )
-    return variants
+    return MatrixVariants(settings, base_doc)
+
+
+class SampleError(ValueError):
+    """A Monte Carlo variable whose samples cannot be used (not finite, bad noise parameters).
+
+    Attributes
+    ----------
+    path : str
+        The variable (its dotted case key).
+    key : str
+        ``expression`` or ``distribution``: the part of the variable at fault.
+    """
+
+    def __init__(self, message: str, path: str, key: str):
+        super().__init__(message)
+        self.path = path
+        self.key = key
+
+
+def _check_finite(var: RandomVariable, values: np.ndarray, key: str, env: dict) -> None:
+    """Refuse samples that are NaN or infinite (``log(-x)``, ``x**x``), naming the first."""
+    bad = np.flatnonzero(~np.isfinite(values))
+    if bad.size == 0:
+        return
+    first = int(bad[0])
+    inputs = ", ".join(
+        f"{name} = {float(np.broadcast_to(value, values.shape)[first]):.6g}"
+        for name, value in env.items()
+    )
+    raise SampleError(
+        f"gives {values[first]} for {bad.size} of {values.size} samples (first: sample {first}"
+        + (f", {inputs}" if inputs else "")
+        + "); every sampled value must be a finite number",
+        var.path,
+        key,
+    )
 
 
 @dataclass(frozen=True)
@@ -158,6 +230,12 @@ def sample_design(mc: MonteCarloSettings, base_doc: dict) -> SampleDesign:
     independent column goes through its variable's (truncated) inverse CDF; each expression is
     then evaluated on the values it refers to and its noise columns, and clipped to its bounds.
     Names an expression reads that are not variables are taken from the base case.
+
+    Raises
+    ------
+    SampleError
+        A variable gives a value that is not finite for some sample, or an expression's noise
+        has a negative standard deviation (or low above high) for some sample.
     """
     variables = mc.variables
     independent = [v for v in variables if v.distribution is not None]
@@ -194,6 +272,7 @@ def sample_design(mc: MonteCarloSettings, base_doc: dict) -> SampleDesign:
         dist = var.distribution
         assert dist is not None
         values[var.path] = inverse_cdf(dist.kind, dist.as_dict(), design[:, i], var.bounds)
+        _check_finite(var, values[var.path], "distribution", {})
     for var in _order(variables):
         if var.path in expressions:
             expr = expressions[var.path]
@@ -204,8 +283,13 @@ def sample_design(mc: MonteCarloSettings, base_doc: dict) -> SampleDesign:
                     env[name] = values[target]
                 else:
                     env[name] = float(get_path(base_doc, parse_path(name)))  # type: ignore[arg-type]
-            result = expr.evaluate(env, design[:, noise_columns[var.path]])
+            try:
+                result = expr.evaluate(env, design[:, noise_columns[var.path]])
+            except ExpressionError as exc:
+                raise SampleError(str(exc), var.path, "expression") from None
             result = np.broadcast_to(result, (design.shape[0],)).astype(float)
+            # NaN survives the clip, and an infinity clipped to a bound hides the mistake
+            _check_finite(var, result, "expression", env)
             if var.bounds is not None:
                 result = np.clip(result, var.bounds[0], var.bounds[1])
             values[var.path] = result

@@ -8,11 +8,14 @@ variant (the base case with some keys set) into a validated case through
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import copy
 import difflib
+import math
 import os
 import re
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
 from riser_cli.case.errors import CaseError, Path, Problem, format_path
@@ -38,8 +41,55 @@ _NOT_VARIABLE = (("batch",), ("analyses", "monte_carlo"))
 EXECUTION_KEYS = ("workers",)
 
 
+#: Most variants one batch may have (matrix combinations times case-list entries, or Monte
+#: Carlo runs): above it the batch is refused at load time, before anything is built or run.
+MAX_VARIANTS = 100_000
+#: Environment variable that overrides :data:`MAX_VARIANTS` (a positive whole number).
+MAX_VARIANTS_ENV = "RISER_MAX_VARIANTS"
+_VARIANT_LIMIT: contextvars.ContextVar[int | None] = contextvars.ContextVar(
+    "riser_variant_limit", default=None
+)
+
+
 class PathError(ValueError):
     """A dotted path that cannot be read."""
+
+
+def max_variants() -> int:
+    """The batch size limit in force: :func:`variant_limit`, else the environment, else the default.
+
+    Raises
+    ------
+    CaseError
+        ``RISER_MAX_VARIANTS`` is set but is not a positive whole number.
+    """
+    limit = _VARIANT_LIMIT.get()
+    if limit is not None:
+        return limit
+    text = os.environ.get(MAX_VARIANTS_ENV, "").strip()
+    if not text:
+        return MAX_VARIANTS
+    if not text.isdigit() or int(text) < 1:
+        raise CaseError(
+            [
+                Problem(
+                    f"{MAX_VARIANTS_ENV}={text[:40]!r} is not a positive whole number",
+                    file=MAX_VARIANTS_ENV,
+                    hint=f"set it to the largest batch to allow, e.g. {MAX_VARIANTS}, or unset it",
+                )
+            ]
+        )
+    return int(text)
+
+
+@contextlib.contextmanager
+def variant_limit(limit: int | None) -> Iterator[None]:
+    """Within the block, batches of up to ``limit`` variants load (None: leave it as it is)."""
+    token = _VARIANT_LIMIT.set(limit if limit is not None else _VARIANT_LIMIT.get())
+    try:
+        yield
+    finally:
+        _VARIANT_LIMIT.reset(token)
 
 
 def parse_path(text: str) -> Path:
@@ -326,11 +376,53 @@ def batch_problems(doc: dict, raw: dict, marks: Marks, filename: str) -> list[Pr
             ("batch",),
             "split them into two case files",
         )
-    if batch is not None:
+    # a batch above the size limit is refused alone: checking its values would take long
+    if batch is not None and not _size_problem(_matrix_size(batch), ("batch", "matrix"), add):
         _batch_block_problems(batch, raw, marks, filename, add, out)
-    if mc is not None:
+    where = ("analyses", "monte_carlo", "samples")
+    if mc is not None and not _size_problem(_monte_carlo_size(mc), where, add):
         _monte_carlo_problems(mc, doc, raw, add)
     return out
+
+
+def _matrix_size(batch: dict) -> tuple[int, str]:
+    """Number of variants of a ``batch:`` block and how it comes about (``3 cases x 10 x 4``)."""
+    lengths = [len(v) for v in (batch.get("matrix") or {}).values() if isinstance(v, list)]
+    cases = len(batch.get("cases") or []) or 1
+    parts = ([f"{cases} cases"] if batch.get("cases") else []) + [f"{n:,}" for n in lengths]
+    return cases * math.prod(lengths), " x ".join(parts)
+
+
+def _monte_carlo_size(mc: dict) -> tuple[int, str]:
+    """Number of runs of ``analyses.monte_carlo``: N, or N (d + 2) for the Saltelli design."""
+    samples = mc.get("samples", 1000)
+    if not isinstance(samples, int) or isinstance(samples, bool):
+        return 0, ""
+    if mc.get("sampler") != "saltelli":
+        return samples, f"{samples:,} samples"
+    columns = 0
+    for spec in (mc.get("variables") or {}).values():
+        if "distribution" in spec:
+            columns += 1
+        elif isinstance(spec.get("expression"), str):
+            with contextlib.suppress(ExpressionError):
+                columns += parse(spec["expression"]).noise_draws
+    return samples * (columns + 2), f"{samples:,} base points x ({columns} inputs + 2)"
+
+
+def _size_problem(size: tuple[int, str], where: Path, add) -> bool:
+    """Report a batch above :func:`max_variants`; True when it is."""
+    count, how = size
+    limit = max_variants()
+    if count > limit:
+        add(
+            f"the batch has {count:,} variants ({how}); at most {limit:,} run in one batch",
+            where,
+            "split it into several case files or use fewer values; a larger limit: riser batch "
+            f"--max-variants N (or the environment variable {MAX_VARIANTS_ENV})",
+        )
+        return True
+    return False
 
 
 def _key_problem(key: str, raw: dict) -> tuple[str, str] | None:
@@ -427,6 +519,45 @@ def value_problems(
     return out
 
 
+def _quick_check(raw: dict, key: str):
+    """A fast test that a value is valid for ``key``, or None when only a full check can tell.
+
+    For a quantity the case already gives as a number or a unit string, a new number or unit
+    string changes nothing else in the document, so the key's own schema (and range, once the
+    unit is converted) decides; a value it rejects still gets the full check for its message.
+    This keeps a matrix of thousands of values quick to validate.
+    """
+    from riser_cli.case.schema import _validator
+    from riser_cli.case.units import UnitProblem, to_canonical
+
+    try:
+        path = parse_path(key)
+        current = get_path(raw, path)
+    except (PathError, KeyError):
+        return None
+    schema = subschema_at(path)
+    if schema is None or "x-unit" not in schema:
+        return None
+    if isinstance(current, bool) or not isinstance(current, int | float | str):
+        return None
+    validator = _validator().evolve(schema=schema)
+    unit = schema["x-unit"] or "dimensionless"
+
+    def valid(value: object) -> bool:
+        if isinstance(value, bool) or not isinstance(value, int | float | str):
+            return False
+        if not validator.is_valid(value):
+            return False
+        if isinstance(value, str):
+            try:
+                return validator.is_valid(to_canonical(value, unit))
+            except UnitProblem:
+                return False
+        return True
+
+    return valid
+
+
 def _batch_block_problems(batch, raw, marks, filename, add, out) -> None:
     raw_batch = raw.get("batch") or {}
     for key, values in (raw_batch.get("matrix") or {}).items():
@@ -435,7 +566,10 @@ def _batch_block_problems(batch, raw, marks, filename, add, out) -> None:
         if problem:
             add(problem[0], where, problem[1])
             continue
+        quick = _quick_check(raw, key)
         for index, value in enumerate(values):
+            if quick is not None and quick(value):
+                continue
             out.extend(value_problems(raw, {key: value}, {key: where + (index,)}, marks, filename))
     for index, entry in enumerate(raw_batch.get("cases") or []):
         where = ("batch", "cases", index)

@@ -106,6 +106,15 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 "make the lengths add up to the span, or set riser.top.elevation / "
                 "riser.bottom.elevation",
             )
+    offset = (doc.get("vessel") or {}).get("offset", 0.0)
+    if isinstance(offset, int | float) and abs(offset) >= length:
+        add(
+            f"the vessel offset {offset:.6g} m is as long as the riser ({length:.6g} m) or "
+            "longer: the top cannot be moved that far",
+            ("vessel", "offset"),
+            "vessel.offset is the mean horizontal offset of the top [m], usually a few per "
+            "cent of the water depth; check its value and unit",
+        )
     if "top_tension" not in riser and bottom["connection"] != "free" and not has_positions:
         add(
             "missing required key 'top_tension'",
@@ -172,6 +181,9 @@ def attachment_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
     return out
 
 
+#: Vessel offsets beyond this fraction of the water depth are warned about [-].
+OFFSET_WARNING = 0.2
+
 #: Most time steps a time-domain or lumped-mass run may ask for (a 3-hour storm at 1 ms); the
 #: default step of either is at most 0.1 s, so a duration alone is checked against it.
 MAX_TIME_STEPS = 10_000_000
@@ -197,7 +209,11 @@ def step_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
             out.append(
                 Problem(
                     f"{duration:.6g} s of simulation at "
-                    + (f"a {step:.6g} s time step" if step else "the default time step (at most 0.1 s)")
+                    + (
+                        f"a {step:.6g} s time step"
+                        if step
+                        else "the default time step (at most 0.1 s)"
+                    )
                     + f" is {steps:.3g} steps, more than {MAX_TIME_STEPS:.0e}",
                     path=path,
                     line=marks.line(path),
@@ -247,7 +263,7 @@ def mesh_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Pr
     for name, options in doc.get("analyses", {}).items():
         options = options or {}
         try:
-            element_count(case.riser, mesh_settings(options), default_elements=100)
+            counts = element_count(case.riser, mesh_settings(options), default_elements=100)
         except MeshTooLargeError as exc:
             key = "element_length" if "element_length" in options else "elements"
             path = ("analyses", name, key)
@@ -260,7 +276,55 @@ def mesh_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Pr
                     file=filename,
                 )
             )
+            continue
+        if name == "lumped_mass":
+            segments = options.get("segments") or sum(counts)
+            out += _lumped_mass_size_problems(options, segments, marks, filename)
     return out
+
+
+#: Most segments of a lumped-mass line: the statics of a 10,000-segment line take seconds, and
+#: each time step costs about 3 microseconds per segment (``docs/reliability.md``).
+LUMPED_MASS_MAX_SEGMENTS = 10_000
+#: Most segments x time steps of one lumped-mass run (about an hour and a half of stepping).
+LUMPED_MASS_MAX_WORK = 2e9
+
+
+def _lumped_mass_size_problems(
+    options: dict, segments: int, marks: Marks, filename: str
+) -> list[Problem]:
+    """A lumped-mass line finer, or a run longer, than the solver can meet in reasonable time."""
+    key = next((k for k in ("segments", "element_length", "elements") if k in options), None)
+    base = ("analyses", "lumped_mass")
+    if segments > LUMPED_MASS_MAX_SEGMENTS:
+        path = base + (key,) if key else base
+        return [
+            Problem(
+                f"{segments:,} segments; the lumped-mass solver takes at most "
+                f"{LUMPED_MASS_MAX_SEGMENTS:,}",
+                path=path,
+                line=marks.line(path),
+                hint="a few hundred segments resolve a riser or mooring line; refine with "
+                "fewer, longer segments",
+                file=filename,
+            )
+        ]
+    duration, step = options.get("duration") or 0.0, options.get("time_step") or 0.1
+    work = segments * duration / step
+    if work > LUMPED_MASS_MAX_WORK:
+        path = base + ("duration",)
+        return [
+            Problem(
+                f"{segments:,} segments over {duration / step:,.0f} time steps is "
+                f"{work:.3g} segment-steps, more than {LUMPED_MASS_MAX_WORK:.0e} (hours of "
+                "computing)",
+                path=path,
+                line=marks.line(path),
+                hint="use fewer segments, a larger time_step or a shorter duration",
+                file=filename,
+            )
+        ]
+    return []
 
 
 def tension_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Problem]:
@@ -351,6 +415,18 @@ def load_warnings(doc: dict, raw: dict) -> list[Diagnostic]:
                     "Remove it, or change the profile type.",
                 )
             )
+    offset = (doc.get("vessel") or {}).get("offset", 0.0)
+    depth = doc["environment"]["water_depth"]
+    if isinstance(offset, int | float) and abs(offset) > OFFSET_WARNING * depth:
+        out.append(
+            Diagnostic(
+                "large-offset",
+                f"vessel.offset is {offset:.6g} m, {100 * abs(offset) / depth:.3g} % of the "
+                f"water depth ({depth:.6g} m)",
+                f"This warning appears above {100 * OFFSET_WARNING:.0f} % of the depth: drilling "
+                "risers disconnect within about 5 to 10 %. Check the value and its unit.",
+            )
+        )
     contents = doc["riser"]["contents_density"]
     if contents > 0 and all(s["inner_diameter"] == 0 for s in doc["riser"]["sections"]):
         out.append(

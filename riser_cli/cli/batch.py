@@ -9,6 +9,7 @@ import typer
 
 from riser_cli.batch import BatchInterrupted, Progress, RunOptions, run_batch
 from riser_cli.batch.executors import WorkersKeepDying
+from riser_cli.case.batch import variant_limit
 from riser_cli.cli.common import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, err, guarded, is_terminal, out
 from riser_cli.pipeline import output_directory
 
@@ -113,6 +114,18 @@ def command(
         False, "--retry-failed", help="Run the variants that failed before again."
     ),
     no_plots: bool = typer.Option(False, "--no-plots", help="Skip the PNG plots."),
+    oversubscribe: bool = typer.Option(
+        False,
+        "--oversubscribe",
+        help="Start every worker asked for, even more than the machine's cores (by default "
+        "the workers are capped at the cores, with a warning).",
+    ),
+    max_variants: int | None = typer.Option(
+        None,
+        "--max-variants",
+        min=1,
+        help="Largest batch to accept (default 100,000 variants, or RISER_MAX_VARIANTS).",
+    ),
 ) -> None:
     """Run every variant of a batch (resumes an interrupted one) and write the store, batch.csv,
     batch.xlsx, summary.json, report.md and, for Monte Carlo, its statistics and plots.
@@ -130,15 +143,18 @@ def command(
             restart=restart,
             retry_failed=retry_failed,
             plots=not no_plots,
+            oversubscribe=oversubscribe,
+            warn=lambda message: err.print(f"warning: {message}", markup=False),
         )
         try:
-            if is_terminal():
-                with RichProgress() as bar:
-                    options.progress = bar
+            with variant_limit(max_variants):
+                if is_terminal():
+                    with RichProgress() as bar:
+                        options.progress = bar
+                        report = run_batch(case, options)
+                else:
+                    options.progress = PlainProgress()
                     report = run_batch(case, options)
-            else:
-                options.progress = PlainProgress()
-                report = run_batch(case, options)
         except WorkersKeepDying as exc:
             err.print(f"error: {exc}", markup=False)
             return EXIT_INTERNAL

@@ -28,6 +28,9 @@ from scipy.special import ndtri
 
 #: Longest expression accepted [characters].
 MAX_LENGTH = 1000
+#: Deepest nesting of operations accepted (``-(-(-x))`` is 3 deep); deeper trees would exhaust
+#: the recursion of the parser and of the evaluation.
+MAX_DEPTH = 50
 
 _FUNCTIONS = {
     "sqrt": (1, np.sqrt),
@@ -98,7 +101,12 @@ class Expression:
         -------
         ndarray
             One value per sample (a 0-d array when every input is a scalar and there is no
-            noise).
+            noise); NaN or infinite where the arithmetic leaves the real numbers (``log(-1)``).
+
+        Raises
+        ------
+        ExpressionError
+            A noise call with a negative standard deviation or low above high.
         """
         if self.noise_draws:
             if noise is None or np.ndim(noise) != 2 or noise.shape[1] != self.noise_draws:
@@ -148,11 +156,50 @@ def parse(text: str) -> Expression:
     except SyntaxError as exc:
         column = (exc.offset - 1) if exc.offset else None
         raise ExpressionError(f"cannot read the expression: {exc.msg}", column) from None
+    except (RecursionError, MemoryError):
+        raise ExpressionError(_too_deep()) from None
+    _check_depth(tree.body)
     names: list[str] = []
     draws = _check(tree.body, names)
     return Expression(
         text=text, names=tuple(dict.fromkeys(names)), noise_draws=draws, _tree=tree.body
     )
+
+
+def _too_deep() -> str:
+    return f"the expression nests operations deeper than {MAX_DEPTH} levels; simplify it"
+
+
+def _check_depth(root: ast.expr) -> None:
+    """Refuse trees deeper than :data:`MAX_DEPTH` (walked without recursion)."""
+    stack: list[tuple[ast.AST, int]] = [(root, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            raise ExpressionError(_too_deep(), _where(node))
+        stack.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
+
+
+def _constant(node: ast.expr) -> float | None:
+    """Value of a number written as a constant (``5``, ``-5``, ``+0.5``), else None."""
+    sign = 1.0
+    while isinstance(node, ast.UnaryOp) and type(node.op) in _UNARY:
+        sign = -sign if isinstance(node.op, ast.USub) else sign
+        node = node.operand
+    if isinstance(node, ast.Constant) and isinstance(node.value, int | float):
+        if not isinstance(node.value, bool):
+            return sign * float(node.value)
+    return None
+
+
+def _noise_problem(func: str, args: list[ast.expr]) -> str | None:
+    """Why constant noise parameters are meaningless (a negative std, low above high)."""
+    a, b = (_constant(arg) for arg in args)
+    if func == "normal" and b is not None and b < 0:
+        return f"normal(mean, std) needs std >= 0, got {b:g}"
+    if func == "uniform" and a is not None and b is not None and a > b:
+        return f"uniform(low, high) needs low <= high, got {a:g} > {b:g}"
+    return None
 
 
 def _where(node: ast.AST) -> int | None:
@@ -195,6 +242,10 @@ def _check(node: ast.expr, names: list[str]) -> int:
                     f"got {len(node.args)}",
                     _where(node),
                 )
+            if func in _NOISE:
+                problem = _noise_problem(func, node.args)
+                if problem:
+                    raise ExpressionError(problem, _where(node))
             inner = sum(_check(arg, names) for arg in node.args)
             return inner + (1 if func in _NOISE else 0)
         allowed = ", ".join(sorted([*_FUNCTIONS, *_NOISE]))
@@ -230,6 +281,10 @@ def _eval(node: ast.expr, values, noise, state) -> np.ndarray | float:
     state["column"] += 1
     if func == "normal":
         mean, std = args
+        if np.any(np.asarray(std) < 0):
+            raise ExpressionError(f"normal(mean, std) got a negative std in {ast.unparse(node)}")
         return mean + std * ndtri(u)
     low, high = args
+    if np.any(np.asarray(low) > np.asarray(high)):
+        raise ExpressionError(f"uniform(low, high) got low above high in {ast.unparse(node)}")
     return low + (high - low) * u

@@ -64,6 +64,10 @@ class Mesh:
         return 0.5 * (self.nodes[:-1] + self.nodes[1:])
 
 
+#: Shortest interval the mesh splits off at MWL [m].
+_MIN_SPLIT = 1e-6
+
+
 def breakpoints(riser: Riser) -> list[tuple[float, float, int]]:
     """Intervals ``(s_start, s_end, section_index)`` split at section ends and at MWL."""
     ends = riser.section_ends
@@ -71,7 +75,11 @@ def breakpoints(riser: Riser) -> list[tuple[float, float, int]]:
     intervals: list[tuple[float, float, int]] = []
     for index in range(len(riser.sections)):
         a, b = ends[index], ends[index + 1]
-        if a < s_mwl < b and not (math.isclose(s_mwl, a) or math.isclose(s_mwl, b)):
+        # no split within a micrometre of a section end: a sliver element is singular
+        near = math.isclose(s_mwl, a, abs_tol=_MIN_SPLIT) or math.isclose(
+            s_mwl, b, abs_tol=_MIN_SPLIT
+        )
+        if a < s_mwl < b and not near:
             intervals.append((a, s_mwl, index))
             intervals.append((s_mwl, b, index))
         else:
@@ -92,9 +100,23 @@ def element_count(riser: Riser, settings: MeshSettings, default_elements: int) -
     total_length = float(lengths.sum())
     if settings.refinements:
         field = SizeField.of(riser, settings, default_elements)
+        ca, cb = field.integral([0.0, total_length])
+        if not float(cb - ca) <= MAX_ELEMENTS:  # NaN included (vanishing element lengths)
+            raise MeshTooLargeError(
+                f"the refined mesh would have more elements than the limit of {MAX_ELEMENTS:,}"
+            )
         counts = [field.count(a, b) for a, b, _ in intervals]
     elif settings.element_length is not None:
-        counts = [max(1, math.ceil(length / settings.element_length - 1e-9)) for length in lengths]
+        if total_length / settings.element_length > MAX_ELEMENTS:
+            # refused before ceil() meets an infinity
+            raise MeshTooLargeError(
+                f"the mesh would have about {total_length / settings.element_length:,.0f} "
+                f"elements, more than the limit of {MAX_ELEMENTS:,}"
+            )
+        else:
+            counts = [
+                max(1, math.ceil(length / settings.element_length - 1e-9)) for length in lengths
+            ]
     else:
         target = settings.elements if settings.elements is not None else default_elements
         target = max(target, len(intervals))
@@ -179,7 +201,11 @@ class SizeField:
         # h = h_z + ln(g) d: equal steps of the integral make neighbours differ by the ratio g
         slope = math.log(float(settings.growth))
         zones = [
-            (max(0.0, min(r.start, r.end)), min(length, max(r.start, r.end)), float(r.element_length))
+            (
+                max(0.0, min(r.start, r.end)),
+                min(length, max(r.start, r.end)),
+                float(r.element_length),
+            )
             for r in settings.refinements
         ]
         # the lines whose lower envelope h is: the base, each zone's level and its two ramps
@@ -207,9 +233,7 @@ class SizeField:
         ratio = h1 / h0
         with np.errstate(divide="ignore", invalid="ignore"):
             # integral of ds / (h0 + beta (s - s0)) over a linear piece
-            pieces = np.where(
-                np.abs(ratio - 1.0) < 1e-12, dx / h0, dx * np.log(ratio) / (h1 - h0)
-            )
+            pieces = np.where(np.abs(ratio - 1.0) < 1e-12, dx / h0, dx * np.log(ratio) / (h1 - h0))
         cumulative = np.concatenate(([0.0], np.cumsum(pieces)))
         return cls(knots_arr, sizes, cumulative)
 
@@ -221,7 +245,9 @@ class SizeField:
         beta = (self.sizes[i + 1] - h0) / (self.knots[i + 1] - x0)
         h = h0 + beta * (s - x0)
         with np.errstate(divide="ignore", invalid="ignore"):
-            part = np.where(np.abs(beta) * (s - x0) < 1e-12 * h0, (s - x0) / h0, np.log(h / h0) / beta)
+            part = np.where(
+                np.abs(beta) * (s - x0) < 1e-12 * h0, (s - x0) / h0, np.log(h / h0) / beta
+            )
         return self.cumulative[i] + part
 
     def inverse(self, c) -> np.ndarray:

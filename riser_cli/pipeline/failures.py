@@ -49,11 +49,22 @@ _ADVICE = {
 }
 
 
+def is_solver_failure(exc: BaseException) -> bool:
+    """True for the exceptions that mean "the numbers of this case defeat the solver".
+
+    Those of :data:`SOLVER_FAILURES`, and SuperLU's ``RuntimeError("Factor is exactly
+    singular")`` (SciPy raises no more specific type for it).
+    """
+    if isinstance(exc, SOLVER_FAILURES):
+        return True
+    return type(exc) is RuntimeError and "singular" in str(exc).lower()
+
+
 def solver_failure(analysis: str, exc: BaseException) -> AnalysisError:
     """An :class:`AnalysisError` for the solver exception ``exc`` raised by ``analysis``."""
     if isinstance(exc, ArpackError | ArpackNoConvergence):
         kind = "eigen"
-    elif isinstance(exc, np.linalg.LinAlgError):
+    elif isinstance(exc, np.linalg.LinAlgError) or type(exc) is RuntimeError:
         kind = "singular"
     elif isinstance(exc, IntegrationError):
         kind = "diverged"

@@ -20,7 +20,7 @@ from riser_cli.pipeline.analyses import ANALYSES
 from riser_cli.pipeline.case_data import present_case_data
 from riser_cli.pipeline.checks import present_checks, present_overview
 from riser_cli.pipeline.envelopes import present_envelopes
-from riser_cli.pipeline.failures import SOLVER_FAILURES, solver_failure
+from riser_cli.pipeline.failures import is_solver_failure, solver_failure
 from riser_cli.pipeline.fatigue import present_fatigue_section
 from riser_cli.reports import write_all
 
@@ -93,10 +93,14 @@ def run_loaded(
             else:
                 output = module.run(loaded.case, settings)
         except CaseError as exc:
-            raise CaseError(replace(p, file=p.file or loaded.source) for p in exc.problems) from None
+            raise CaseError(
+                replace(p, file=p.file or loaded.source) for p in exc.problems
+            ) from None
         except AnalysisError as exc:
             raise exc.in_analysis(name, loaded.source) from None
-        except SOLVER_FAILURES as exc:
+        except Exception as exc:
+            if not is_solver_failure(exc):
+                raise
             raise solver_failure(name, exc).in_analysis(name, loaded.source) from exc
         elapsed = time.perf_counter() - start
         outputs.append(_with_time(output, elapsed))

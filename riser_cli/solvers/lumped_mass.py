@@ -495,7 +495,9 @@ def solve_equilibrium(
                 break
     raise LumpedMassError(
         f"the statics did not converge: largest out-of-balance force {float(np.max(np.abs(r))):.3g} N "
-        f"after {max_iterations} iterations"
+        f"after {max_iterations} iterations",
+        hint="check that the line can hang in equilibrium (lengths, end positions, weights and "
+        "sea-bed data); fewer segments or a looser static_tolerance can also help",
     )
 
 
@@ -976,7 +978,10 @@ def _integrate(
                         surface_elevation=eta,
                     )
                 if not bm.factor(ev.matrix):
-                    raise LumpedMassError(f"singular Newton matrix at t = {t:.3f} s")
+                    raise LumpedMassError(
+                        f"singular Newton matrix at t = {t:.3f} s",
+                        hint="check the line's axial stiffness and masses; use fewer segments",
+                    )
                 factored_at = it
             # sea-bed friction: no sliding velocity carried across zero from beyond the
             # regularisation band, where Newton would cycle (limit_friction_step); a node so
@@ -994,7 +999,9 @@ def _integrate(
         if not converged:
             raise LumpedMassError(
                 f"time step at t = {t:.3f} s did not converge in {settings.max_iterations} "
-                "Newton iterations; reduce time_step"
+                "Newton iterations",
+                hint="reduce time_step (short segments of a stiff line need small steps) or use "
+                "fewer segments",
             )
         v, qdd = stepper.rates(q)
         v[0, :2], qdd[0, :2] = vp[:2], ap[:2]

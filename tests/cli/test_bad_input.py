@@ -174,7 +174,10 @@ def test_absurd_element_count_refused(minimal, write_case, tmp_path):
 
 
 def test_absurd_element_length_refused_before_allocation(minimal, write_case, tmp_path):
-    minimal["analyses"] = {"properties": {"element_length": 1e-7}}  # 1e9 elements
+    minimal["environment"]["water_depth"] = 1000.0
+    minimal["riser"]["sections"][0]["length"] = 1000.0
+    minimal["riser"]["top_tension"] = 5e6
+    minimal["analyses"] = {"properties": {"element_length": 1e-3}}  # 1e6 elements
     path = write_case(minimal)
     tracemalloc.start()
     with pytest.raises(CaseError) as info:
@@ -182,7 +185,7 @@ def test_absurd_element_length_refused_before_allocation(minimal, write_case, tm
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     assert peak < 50e6, f"loading allocated {peak / 1e6:.0f} MB before refusing"
-    assert "1,000,000,000 elements" in str(info.value)
+    assert "1,000,000 elements" in str(info.value)
     stderr = _both_commands(path, tmp_path)
     _assert_line(stderr, "analyses.properties.element_length", "more than the limit")
 

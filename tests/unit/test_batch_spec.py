@@ -89,7 +89,7 @@ def test_definition_hash_ignores_workers_but_not_values(tmp_path):
         ),
         (
             {"matrix": {"environment.water_depth": [100, -3]}},
-            ["batch.matrix.environment.water_depth[1]", "must be > 0"],
+            ["batch.matrix.environment.water_depth[1]", "must be >= 1"],
         ),
         (
             {"cases": [{"riser.top_tension": "lots"}]},
