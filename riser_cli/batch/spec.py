@@ -110,7 +110,7 @@ def plan_batch(source: BatchSource) -> BatchPlan:
         try:
             design = sample_design(mc, doc)
         except SampleError as exc:
-            where = ("analyses", "monte_carlo", "variables", exc.path)
+            where: tuple[str, ...] = ("analyses", "monte_carlo", "variables", exc.path)
             if exc.key == "expression":
                 where += ("expression",)
             raise CaseError(
@@ -125,7 +125,7 @@ def plan_batch(source: BatchSource) -> BatchPlan:
                     )
                 ]
             ) from None
-        variants = monte_carlo_variants(mc, doc, design)
+        variants: Sequence[Variant] = monte_carlo_variants(mc, doc, design)
         analyses = ("properties", mc.analysis) if mc.analysis != "properties" else ("properties",)
         outputs = (f"analyses.{mc.analysis}.*",)
         settings: BatchSettings | MonteCarloSettings = mc

@@ -24,7 +24,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from riser_cli.batch.spec import plan_batch
 from riser_cli.case import CaseError
+from riser_cli.case.batch import BatchSource
 from riser_cli.case.loader import LoadedCase, load_case_text
 from riser_cli.case.yamlio import load_yaml
 from riser_cli.model.errors import AnalysisError
@@ -101,6 +103,9 @@ def _mutated_text(case: Path, path: Path_, value_text: str) -> str:
     for part in path[:-1]:
         target = target[part]
     target[path[-1]] = "__MUTATED__"
+    mc = data.get("analyses", {}).get("monte_carlo") if isinstance(data, dict) else None
+    if isinstance(mc, dict) and path != ("analyses", "monte_carlo", "samples"):
+        mc["samples"] = min(mc.get("samples", 64), 64)  # the sample is drawn for every mutation
     text = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
     return text.replace("__MUTATED__", value_text)
 
@@ -171,6 +176,19 @@ def check(case_name: str, path: Path_, value_text: str, run: bool) -> None:
     assert time.perf_counter() - start < LOAD_SECONDS, f"slow load: {where}"
     if not run:
         return
+    doc = loaded.resolved
+    if "batch" in doc or "monte_carlo" in doc.get("analyses", {}):
+        raw, marks = load_yaml(text, str(case))
+        source = BatchSource(loaded=loaded, raw=raw, marks=marks, filename=str(case))
+        try:
+            with _time_limit(LOAD_SECONDS * 5):
+                plan_batch(source)  # draws the Monte Carlo sample: every value finite
+        except CaseError:
+            return
+        except Hang:
+            pytest.fail(f"planning the batch hung: {where}")
+        except Exception as exc:  # noqa: BLE001 - the property under test
+            pytest.fail(f"exit 3 on batch planning: {where}: {type(exc).__name__}: {exc}")
     try:
         with _time_limit(RUN_SECONDS):
             results = run_loaded(loaded, _cheap(loaded), summary_only=True)
