@@ -396,6 +396,8 @@ def _matrix_size(batch: dict) -> tuple[int, str]:
 def _monte_carlo_size(mc: dict) -> tuple[int, str]:
     """Number of runs of ``analyses.monte_carlo``: N, or N (d + 2) for the Saltelli design."""
     samples = mc.get("samples", 1000)
+    if isinstance(samples, float) and samples.is_integer():
+        samples = int(samples)  # the schema's "integer" takes 1e7 written as a float
     if not isinstance(samples, int) or isinstance(samples, bool):
         return 0, ""
     if mc.get("sampler") != "saltelli":

@@ -80,7 +80,8 @@ def test_same_results_with_2_and_4_workers(reference, tmp_path, workers):
     """Bit-identical rows and statistics: the samples and seeds are fixed in the main process,
     the workers only compute, and the statistics read the store by variant index."""
     path, expected = reference
-    report = _run(path, tmp_path / "out", workers=workers)
+    # oversubscribe: 4 workers even on a 2-core machine (by default they are capped)
+    report = _run(path, tmp_path / "out", workers=workers, oversubscribe=True)
     assert report.executor == "process pool" and report.workers == workers
     assert _results(tmp_path / "out") == expected
     with BatchStore(tmp_path / "out" / "batch.sqlite") as store:

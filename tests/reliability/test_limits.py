@@ -133,10 +133,11 @@ def test_huge_matrix_is_refused_at_load_time(tmp_path):
     )
 
 
-def test_monte_carlo_at_ten_million_samples_is_refused(tmp_path):
+@pytest.mark.parametrize("samples", [10_000_000, 1e7], ids=["int", "float"])
+def test_monte_carlo_at_ten_million_samples_is_refused(tmp_path, samples):
     case = repro()
     case["analyses"]["monte_carlo"] = {
-        "samples": 10_000_000,
+        "samples": samples,
         "analysis": "properties",
         "variables": {"riser.top_tension": {"distribution": "uniform", "low": 8e5, "high": 9e5}},
     }

@@ -103,7 +103,8 @@ def _mutated_text(case: Path, path: Path_, value_text: str) -> str:
     for part in path[:-1]:
         target = target[part]
     target[path[-1]] = "__MUTATED__"
-    mc = data.get("analyses", {}).get("monte_carlo") if isinstance(data, dict) else None
+    analyses = data.get("analyses")
+    mc = analyses.get("monte_carlo") if isinstance(analyses, dict) else None
     if isinstance(mc, dict) and path != ("analyses", "monte_carlo", "samples"):
         mc["samples"] = min(mc.get("samples", 64), 64)  # the sample is drawn for every mutation
     text = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
