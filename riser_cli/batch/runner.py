@@ -122,6 +122,13 @@ class RunOptions:
         The pool's worker function (tests inject one that crashes).
     scheduler_timeout_s : float
         Seconds to wait for the dask scheduler to answer.
+    oversubscribe : bool
+        Start as many worker processes as asked even when that is more than the cores (by
+        default the count is capped at the cores, with a warning: more processes than cores only
+        share the same cores and make the batch slower).
+    warn : callable or None
+        Called with each warning as it arises (the command line prints it at once); the
+        warnings are also kept in :attr:`BatchReport.warnings`.
     """
 
     out: Path
@@ -133,6 +140,19 @@ class RunOptions:
     progress: Callable[[Progress], None] | None = None
     worker_function: Callable = run_chunk
     scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S
+    oversubscribe: bool = False
+    warn: Callable[[str], None] | None = None
+
+
+def capped_workers(requested: int, cores: int, oversubscribe: bool) -> tuple[int, str | None]:
+    """Worker processes to start for ``requested`` on ``cores`` cores, and a warning if capped."""
+    if requested <= cores or oversubscribe:
+        return requested, None
+    return cores, (
+        f"{requested} workers asked for but this machine has {cores} cores: running {cores} "
+        "(more processes than cores only make the batch slower; --oversubscribe keeps "
+        f"{requested})"
+    )
 
 
 @dataclass
@@ -153,6 +173,7 @@ class BatchReport:
     files: list[Path] = field(default_factory=list)
     errors: list[tuple[int, str]] = field(default_factory=list)
     interrupted: bool = False
+    warnings: list[str] = field(default_factory=list)
 
 
 class BatchInterrupted(Exception):
@@ -374,6 +395,11 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
             if workers is None:
                 small = len(tasks) * per_variant < IN_PROCESS_SECONDS
                 workers = 1 if (small or cores == 1) else cores
+            workers, warning = capped_workers(workers, cores, options.oversubscribe)
+            if warning:
+                report.warnings.append(warning)
+                if options.warn:
+                    options.warn(warning)
             if workers <= 1 or not tasks:
                 executor = InProcess(context)
             else:

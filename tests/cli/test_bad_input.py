@@ -174,7 +174,10 @@ def test_absurd_element_count_refused(minimal, write_case, tmp_path):
 
 
 def test_absurd_element_length_refused_before_allocation(minimal, write_case, tmp_path):
-    minimal["analyses"] = {"properties": {"element_length": 1e-7}}  # 1e9 elements
+    minimal["environment"]["water_depth"] = 1000.0
+    minimal["riser"]["sections"][0]["length"] = 1000.0
+    minimal["riser"]["top_tension"] = 5e6
+    minimal["analyses"] = {"properties": {"element_length": 1e-3}}  # 1e6 elements
     path = write_case(minimal)
     tracemalloc.start()
     with pytest.raises(CaseError) as info:
@@ -182,7 +185,7 @@ def test_absurd_element_length_refused_before_allocation(minimal, write_case, tm
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     assert peak < 50e6, f"loading allocated {peak / 1e6:.0f} MB before refusing"
-    assert "1,000,000,000 elements" in str(info.value)
+    assert "1,000,000 elements" in str(info.value)
     stderr = _both_commands(path, tmp_path)
     _assert_line(stderr, "analyses.properties.element_length", "more than the limit")
 
@@ -215,7 +218,7 @@ def test_one_bad_case_stops_all(minimal, write_case, tmp_path):
 def test_absurd_step_count_refused(minimal, write_case, tmp_path):
     """A duration / time step ratio beyond 1e7 steps (a typo in a unit) is refused at load time,
     naming the duration's line, instead of running for days."""
-    minimal["analyses"] = {"time_domain": {"duration": 1e9, "time_step": 0.01}}
+    minimal["analyses"] = {"time_domain": {"duration": 1e6, "time_step": 1e-5}}
     stderr = _both_commands(write_case(minimal), tmp_path)
     _assert_line(stderr, "analyses.time_domain.duration", r"1e\+11 steps, more than 1e\+07")
 
