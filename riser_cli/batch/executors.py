@@ -27,7 +27,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from multiprocessing import get_context
-from typing import Any
+from typing import Any, Protocol
 
 from riser_cli._version import __version__
 from riser_cli.case import CaseError
@@ -225,6 +225,14 @@ def chunked(tasks: Sequence[Task], size: int) -> list[list[Task]]:
 
 
 # --------------------------------------------------------------------------- executors
+
+
+class Executor(Protocol):
+    """What the batch runner needs of an executor (workers, if any, are read with getattr)."""
+
+    name: str
+
+    def run(self, tasks: Iterable[Task]) -> Iterator[list[Outcome]]: ...
 
 
 class InProcess:

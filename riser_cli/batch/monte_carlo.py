@@ -33,6 +33,7 @@ from riser_cli.model.batch import MonteCarloSettings, Response
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
     Column,
     Figure,
     FigureRef,
@@ -636,7 +637,7 @@ def monte_carlo_output(stats: MonteCarloStatistics, design: SampleDesign, rows) 
         "random": "pseudo-random numbers (NumPy default_rng)",
         "saltelli": "a Saltelli design (SALib), N (d + 2) runs for Sobol' indices",
     }[mc.sampler]
-    report = [
+    report: list[Block] = [
         Paragraph(
             f"{stats.runs} runs of the `{mc.analysis}` analysis ({stats.completed} completed, "
             f"{stats.failed} failed), sampled with {sampler_text}, seed {mc.seed}. Distributions "

@@ -22,6 +22,7 @@ from riser_cli.batch import monte_carlo
 from riser_cli.batch.executors import (
     SCHEDULER_TIMEOUT_S,
     DaskCluster,
+    Executor,
     InProcess,
     Outcome,
     ProcessPool,
@@ -37,7 +38,7 @@ from riser_cli.batch.store import STORE_NAME, BatchStore, StoreCorrupt, StoreMis
 from riser_cli.case import CaseError, LoadedCase, Problem
 from riser_cli.case.batch import BatchSource, load_batch_case
 from riser_cli.model.batch import MonteCarloSettings
-from riser_cli.model.results import AnalysisOutput, CaseResults, Paragraph, TableBlock
+from riser_cli.model.results import AnalysisOutput, Block, CaseResults, Paragraph, TableBlock
 from riser_cli.pipeline import case_inputs, check_output_directory, run_loaded, write_results
 from riser_cli.reports.provenance import provenance_line
 from riser_cli.reports.xlsx import sheet_from_table, workbook_bytes
@@ -382,6 +383,7 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
         tasks = _tasks(plan, pending)
         if options.progress:
             options.progress(Progress(report.ok + report.failed, total, report.failed, 0, 0.0))
+        executor: Executor | None
         if tasks and cluster is not None:
             executor = cluster
         elif tasks:
@@ -462,7 +464,7 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         "variant_wall_time_s": sum(r.wall_time_s or 0.0 for r in rows),
     }
     workbook = len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx
-    blocks = [
+    blocks: list[Block] = [
         Paragraph(
             f"{len(plan.variants)} variants of this case, each validated as a full case and run "
             f"with {', '.join(plan.analyses)}: {ok} completed, {failed} failed. One row per "

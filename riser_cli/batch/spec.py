@@ -126,8 +126,10 @@ def plan_batch(source: BatchSource) -> BatchPlan:
                 ]
             ) from None
         variants: Sequence[Variant] = monte_carlo_variants(mc, doc, design)
-        analyses = ("properties", mc.analysis) if mc.analysis != "properties" else ("properties",)
-        outputs = (f"analyses.{mc.analysis}.*",)
+        analyses: tuple[str, ...] = (
+            ("properties", mc.analysis) if mc.analysis != "properties" else ("properties",)
+        )
+        outputs: tuple[str, ...] = (f"analyses.{mc.analysis}.*",)
         settings: BatchSettings | MonteCarloSettings = mc
         block = {k: v for k, v in doc["analyses"]["monte_carlo"].items()}
         described = {

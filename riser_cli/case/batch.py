@@ -17,6 +17,7 @@ import os
 import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, overload
 
 from riser_cli.case.errors import CaseError, Path, Problem, format_path
 from riser_cli.case.schema import normalise, range_problems, schema_problems, subschema_at
@@ -32,6 +33,9 @@ from riser_cli.model.batch import (
 )
 from riser_cli.numerics.expressions import ExpressionError, parse
 from riser_cli.numerics.sampling import parameter_problem
+
+if TYPE_CHECKING:  # riser_cli.case.loader imports this module
+    from riser_cli.case.loader import LoadedCase
 
 _PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[[0-9]+\])*)")
 _INDEX = re.compile(r"\[([0-9]+)\]")
@@ -173,6 +177,10 @@ def variant_template(raw: dict, numbers: bool = False) -> dict:
     return template
 
 
+@overload
+def _units_to_numbers(value: dict, schema: dict) -> dict[str, Any]: ...
+@overload
+def _units_to_numbers(value: object, schema: dict) -> object: ...
 def _units_to_numbers(value: object, schema: dict) -> object:
     """Copy of ``value`` with every unit string at a quantity converted (no defaults added)."""
     from riser_cli.case.schema import _properties, _resolve
@@ -330,7 +338,7 @@ class BatchSource:
     filename : str
     """
 
-    loaded: object
+    loaded: LoadedCase
     raw: dict
     marks: Marks
     filename: str

@@ -330,7 +330,7 @@ def _lumped_mass_size_problems(
 def tension_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Problem]:
     """The static effective tension must not be negative anywhere (the riser would buckle)."""
     riser, env = case.riser, case.environment
-    out = []
+    out: list[Problem] = []
     if riser.top.position is not None and riser.bottom.position is not None:
         # a line laid out between two points is not a vertical riser: its statics (and any
         # compression) are found by the lumped-mass analysis

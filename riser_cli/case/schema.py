@@ -16,6 +16,7 @@ import json
 import re
 from collections.abc import Iterator
 from importlib import resources
+from typing import Any, overload
 
 import jsonschema
 import referencing
@@ -125,7 +126,7 @@ def schema_problems(instance: object, marks, filename: str) -> list[Problem]:
 
 def range_problems(raw: object, normalised: object, marks, filename: str) -> list[Problem]:
     """Range violations that only show once unit strings are numbers (``"-5 ft"``)."""
-    problems = []
+    problems: list[Problem] = []
     if not _converted_strings(raw, normalised):
         return problems  # no unit string became a number: the first validation saw it all
     for error in _validator().iter_errors(normalised):
@@ -182,7 +183,7 @@ _TYPE_WORDS = {
 }
 
 
-def _unit_text(unit: str) -> str:
+def _unit_text(unit: str | None) -> str:
     return f" in {unit}" if unit else ""
 
 
@@ -226,8 +227,8 @@ def _translate(error, marks, filename: str, original: object = None) -> list[Pro
         ]
     if kind == "type":
         wanted = error.validator_value
-        wanted = wanted if isinstance(wanted, list) else [wanted]
-        words = " or ".join(_TYPE_WORDS.get(w, w) for w in wanted)
+        names: list[str] = wanted if isinstance(wanted, list) else [wanted]
+        words = " or ".join(_TYPE_WORDS.get(w, w) for w in names)
         return [
             problem(
                 f"expected {words}, got {_describe(error.instance)}", here.get("description", "")
@@ -288,6 +289,10 @@ def _example(unit: str | None) -> str:
     return _EXAMPLES.get(unit or "", "'1.5'")
 
 
+@overload
+def normalise(instance: dict) -> dict[str, Any]: ...
+@overload
+def normalise(instance: object) -> object: ...
 def normalise(instance: object) -> object:
     """Copy of ``instance`` with unit strings converted and schema defaults filled in.
 

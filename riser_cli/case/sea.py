@@ -24,6 +24,7 @@ import csv
 import io
 import math
 import os
+from typing import Any
 
 import numpy as np
 
@@ -97,7 +98,7 @@ def _copy_tables(tables: list[dict]) -> list[dict]:
     """A copy of heading tables (dicts of numbers, lists of numbers and dicts of lists)."""
     out = []
     for table in tables:
-        copied = {}
+        copied: dict[str, Any] = {}
         for key, value in table.items():
             if isinstance(value, dict):
                 copied[key] = {k: list(v) for k, v in value.items()}
@@ -302,7 +303,7 @@ def expand_wave_record(doc: dict, marks: Marks, filename: str) -> list[Problem]:
 
 def _record_problems(waves: dict) -> list[tuple[str, tuple, str]]:
     """(message, path below environment.waves, hint) of an inline wave record."""
-    out = []
+    out: list[tuple[str, tuple, str]] = []
     record = waves.get("record") or {}
     times, elevations = record.get("time", []), record.get("elevation", [])
     where = waves.get("from_file")
@@ -349,7 +350,7 @@ def sea_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
 
     waves = doc["environment"].get("waves")
     if waves:
-        base = ("environment", "waves")
+        base: tuple[str, ...] = ("environment", "waves")
         if "period_range" in waves:
             short, long_ = waves["period_range"]
             if not short < long_:
@@ -427,6 +428,9 @@ def build_waves(w: dict) -> Waves:
         frequencies = tuple(row[0] * scale for row in table["points"])
         densities = tuple(row[1] / scale for row in table["points"])
         height, period = sea_state.table_height_and_period(frequencies, densities)
+    if height is None or period is None:
+        # the schema requires both for regular and parametric-spectrum waves
+        raise ValueError(f"{w['type']} waves need a height and a period")
     period_range = tuple(w["period_range"]) if "period_range" in w else None
     return Waves(
         type=w["type"],
@@ -437,7 +441,7 @@ def build_waves(w: dict) -> Waves:
         components=int(w.get("components", 200)),
         seed=int(w.get("seed", 1)),
         discretisation=w.get("discretisation", "equal_energy"),
-        period_range=period_range,  # type: ignore[arg-type]
+        period_range=period_range,
         table_frequencies=frequencies,
         table_densities=densities,
         record_time=record_time,

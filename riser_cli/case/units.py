@@ -71,7 +71,7 @@ _DIMENSION_NAMES = {
 @functools.cache
 def registry() -> pint.UnitRegistry:
     """The package's pint registry (created once)."""
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=False)
+    ureg: pint.UnitRegistry = pint.UnitRegistry(autoconvert_offset_to_baseunit=False)
     for definition in _EXTRA_DEFINITIONS:
         ureg.define(definition)
     return ureg

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -49,6 +50,7 @@ class RichProgress:
         from rich.progress import (
             BarColumn,
             MofNCompleteColumn,
+            TaskID,
             TextColumn,
             TimeElapsedColumn,
             TimeRemainingColumn,
@@ -68,7 +70,7 @@ class RichProgress:
             console=err,
             transient=False,
         )
-        self.task = None
+        self.task: TaskID | None = None
 
     def __enter__(self):
         self.bar.start()
@@ -78,7 +80,7 @@ class RichProgress:
         self.bar.stop()
 
     def __call__(self, p: Progress) -> None:
-        fields = {
+        fields: dict[str, Any] = {
             "rate": f"{p.rate:.1f}/s",
             "failed": p.failed,
             "where": f"{p.executor} x{p.workers}" if p.executor else "",

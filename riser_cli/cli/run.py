@@ -176,6 +176,7 @@ def _step_progress(case_name: str):
     from rich.progress import (
         BarColumn,
         Progress,
+        TaskID,
         TextColumn,
         TimeElapsedColumn,
         TimeRemainingColumn,
@@ -189,7 +190,7 @@ def _step_progress(case_name: str):
         TimeRemainingColumn(),
     )
     with Progress(*columns, console=err, transient=True) as bar:
-        tasks: dict[str, int] = {}
+        tasks: dict[str, TaskID] = {}
 
         def draw(analysis: str, done: float, total: float) -> None:
             if analysis not in tasks:

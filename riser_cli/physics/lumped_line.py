@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal, Protocol
+from typing import Literal, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -64,6 +64,23 @@ class FluidKinematics(Protocol):
     """
 
     def __call__(self, x: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+@runtime_checkable
+class WaveFieldKinematics(FluidKinematics, Protocol):
+    """Fluid kinematics with waves from an :class:`AiryField` (:class:`WaveKinematics`, or a
+    wrapper of it that passes its ``field`` and ``cutoff`` on).
+
+    ``field`` is None without waves; ``cutoff`` is the z below which the nodes skip the waves
+    [m]; ``evaluate(x, t)`` also returns the wave elevation over the nodes (or None).
+    """
+
+    field: AiryField | None
+    cutoff: float
+
+    def evaluate(
+        self, x: np.ndarray, t: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]: ...
 
 
 @dataclass(frozen=True)

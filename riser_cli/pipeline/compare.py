@@ -10,6 +10,7 @@ evaluated``); positions (``*_arc_length_m``) and factors have none. Wall times a
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 
 from riser_cli.case.errors import CaseError, Problem
@@ -47,7 +48,7 @@ def _governing(values: tuple, rule: str) -> int | None:
     return max(numbers, key=lambda item: (item[0], -item[1]))[1]  # first case on a tie
 
 
-def compare_directories(directories: list[str | os.PathLike]) -> Comparison:
+def compare_directories(directories: Sequence[str | os.PathLike]) -> Comparison:
     """Read ``summary.json`` of each directory and build the comparison."""
     summaries = []
     for directory in directories:

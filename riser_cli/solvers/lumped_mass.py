@@ -56,6 +56,7 @@ from riser_cli.physics.lumped_line import (
     LumpedLine,
     RampedTop,
     TopMotion,
+    WaveFieldKinematics,
     build_lumped_line,
     sea_components,
     vessel_top,
@@ -650,9 +651,10 @@ def solve_lumped_mass(
         iterations += it0
         t_top = (x0[1] - x0[0]) / np.linalg.norm(x0[1] - x0[0])
         t_bot = (x0[-1] - x0[-2]) / np.linalg.norm(x0[-1] - x0[-2])
-        dirs = tuple(
-            given if given is not None else computed
-            for given, computed in zip(arrays.end_direction, (t_top, t_bot), strict=True)
+        given_top, given_bot = arrays.end_direction
+        dirs = (
+            given_top if given_top is not None else t_top,
+            given_bot if given_bot is not None else t_bot,
         )
         arrays = replace(arrays, end_direction=dirs)
         line = replace(line, arrays=arrays)
@@ -715,7 +717,8 @@ def solve_lumped_mass(
         else wave_kinematics(case, line, settings, ramp, components)
     )
     warnings.extend(_record_warnings(case, settings))
-    field = getattr(kin, "field", None)
+    waves = kin if isinstance(kin, WaveFieldKinematics) else None
+    field = None if waves is None else waves.field
     env, hist, dyn = _integrate(
         case,
         line,
@@ -751,7 +754,7 @@ def solve_lumped_mass(
         wall_time_s=time.perf_counter() - start,
         warnings=tuple(warnings),
         wave_components=0 if field is None else field.n_components,
-        wave_cutoff_depth=None if field is None else float(kin.cutoff),
+        wave_cutoff_depth=None if waves is None or field is None else float(waves.cutoff),
     )
 
 
@@ -856,6 +859,7 @@ def _integrate(
     bm = BandedMatrix(n, arrays.reach, prescribed)
     q0 = x_static.copy()
     zeros = np.zeros_like(q0)
+    stepper: Houbolt | GeneralizedAlpha
     if settings.scheme == "houbolt":
         stepper = Houbolt(h, q0)
     else:
@@ -981,6 +985,8 @@ def _integrate(
                         acceleration=qdd,
                         surface_elevation=eta,
                     )
+                if ev.matrix is None:
+                    raise AssertionError("evaluate(newton=...) returns the Newton matrix")
                 if not bm.factor(ev.matrix):
                     raise LumpedMassError(
                         f"singular Newton matrix at t = {t:.3f} s",
@@ -1014,6 +1020,8 @@ def _integrate(
         if line.bottom_fixed:
             v[-1], qdd[-1] = 0.0, 0.0
         stepper.commit(q, v, qdd)
+        if ev.inertia is None:
+            raise AssertionError("evaluate(acceleration=...) returns the inertia forces")
         # reaction of the supports: line force minus the inertia of the held node
         top_force_line = ev.force[0] - ev.inertia[0]
         bot_force_line = ev.force[-1] - ev.inertia[-1]

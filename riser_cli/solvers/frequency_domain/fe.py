@@ -31,6 +31,7 @@ import numpy as np
 from scipy.linalg.lapack import zgbsv
 
 from riser_cli.numerics import beam
+from riser_cli.physics.beam_model import BeamSystem
 from riser_cli.solvers.frequency_domain.problem import DynamicProblem
 
 #: Off-diagonal part of G (relative) below which the planes are solved apart.
@@ -199,7 +200,7 @@ class _Structure:
     Monte Carlo batch that share a system share it (:func:`_structure`).
     """
 
-    def __init__(self, system):
+    def __init__(self, system: BeamSystem) -> None:
         n1 = system.n_dofs
         self.n1, self.n2 = n1, 2 * n1
         self.constrained = system.constrained
@@ -269,7 +270,7 @@ _STRUCTURES_LOCK = threading.Lock()
 STRUCTURE_CACHE_SIZE = 4
 
 
-def _structure(system) -> _Structure:
+def _structure(system: BeamSystem) -> _Structure:
     """The :class:`_Structure` of ``system``, memoised on the system object."""
     key = id(system)
     with _STRUCTURES_LOCK:
@@ -332,7 +333,7 @@ class FeSolver:
         return self.structure.coupled
 
     @staticmethod
-    def _coo_pair(k_coo, m_coo):
+    def _coo_pair(k_coo, m_coo) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         rows = np.concatenate([k_coo.row, m_coo.row])
         cols = np.concatenate([k_coo.col, m_coo.col])
         kd = np.concatenate([k_coo.data, np.zeros(m_coo.nnz)])
