@@ -24,7 +24,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import ndtri
 
 #: Longest expression accepted [characters].
 MAX_LENGTH = 1000
@@ -285,6 +284,8 @@ def _eval(node: ast.expr, values, noise, state) -> np.ndarray | float:
         mean, std = args
         if np.any(np.asarray(std) < 0):
             raise ExpressionError(f"normal(mean, std) got a negative std in {ast.unparse(node)}")
+        from scipy.special import ndtri  # here: scipy.special is slow to import
+
         return mean + std * ndtri(u)
     low, high = args
     if np.any(np.asarray(low) > np.asarray(high)):

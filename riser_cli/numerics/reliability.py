@@ -27,7 +27,9 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy import stats
+
+# scipy.stats and scipy.signal are imported where they are used: together they take most of a
+# second, which every command of the CLI (riser validate among them) would pay at start-up.
 
 #: Distributions :func:`fit` knows.
 FITS = ("lognormal", "weibull", "gumbel")
@@ -64,6 +66,8 @@ def failure_probability(
     low = B^-1(alpha/2; k, n - k + 1), high = B^-1(1 - alpha/2; k + 1, n - k), with B^-1 the
     inverse beta CDF and alpha = 1 - confidence; low = 0 for k = 0, high = 1 for k = n.
     """
+    from scipy import stats
+
     if samples <= 0:
         return FailureProbability(failures, samples, math.nan, math.nan, math.nan, confidence)
     if not 0 <= failures <= samples:
@@ -98,6 +102,8 @@ def failure_probability_bounds(
 
 def reliability_index(pf: float) -> float:
     """beta = -Phi^-1(Pf): +inf for Pf = 0, -inf for Pf = 1, NaN for NaN."""
+    from scipy import stats
+
     if math.isnan(pf):
         return math.nan
     return float(-stats.norm.ppf(pf))
@@ -154,6 +160,8 @@ def fit(name: str, data: np.ndarray) -> Fit | None:
     Lognormal and Weibull need positive data (location fixed at 0); every fit needs at least 3
     distinct values.
     """
+    from scipy import stats
+
     x = np.asarray(data, dtype=float)
     x = x[np.isfinite(x)]
     if x.size < 3 or np.ptp(x) == 0.0:
@@ -190,6 +198,8 @@ def spearman(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
 
     NaN pairs are dropped; a constant input or fewer than 3 pairs gives (NaN, NaN).
     """
+    from scipy import stats
+
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     keep = np.isfinite(x) & np.isfinite(y)

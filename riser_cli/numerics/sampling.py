@@ -21,8 +21,9 @@ import warnings
 from collections.abc import Mapping
 
 import numpy as np
-from scipy import stats
-from scipy.stats import qmc
+
+# scipy.stats and scipy.signal are imported where they are used: together they take most of a
+# second, which every command of the CLI (riser validate among them) would pay at start-up.
 
 #: Parameters of each distribution, in the case-file spelling.
 DISTRIBUTION_PARAMETERS: dict[str, tuple[str, ...]] = {
@@ -76,6 +77,8 @@ def distribution(kind: str, params: Mapping[str, float]):
     - gumbel {loc, scale}: the largest-value Gumbel, F = exp(-exp(-(x - loc)/scale))
       (``gumbel_r``).
     """
+    from scipy import stats
+
     problem = parameter_problem(kind, params)
     if problem:
         raise ValueError(problem)
@@ -163,6 +166,8 @@ def unit_design(sampler: str, n: int, d: int, seed: int) -> np.ndarray:
         Seed of a NumPy ``default_rng`` handed to the sampler: the same seed gives the same
         design.
     """
+    from scipy.stats import qmc
+
     if d == 0:
         return np.empty((n, 0))
     rng = np.random.default_rng(seed)

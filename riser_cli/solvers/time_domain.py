@@ -52,7 +52,6 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.signal import welch
 
 from riser_cli.model.analyses import MeshSettings, TimeDomainSettings
 from riser_cli.model.case import Case
@@ -1199,6 +1198,9 @@ def _spectra(times: np.ndarray, histories: dict[str, np.ndarray], start: float):
     n_st = next(iter(histories.values())).shape[1] if histories else 0
     if n < 16 or times.size < 2:
         return np.zeros(0), {q: np.zeros((0, n_st)) for q in SPECTRUM_QUANTITIES}
+    # imported here: scipy.signal takes a few tenths of a second, paid by every CLI start-up
+    from scipy.signal import welch
+
     fs = 1.0 / float(np.median(np.diff(times)))
     nperseg = min(n, max(16, n // 4))
     out = {}
