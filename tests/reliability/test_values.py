@@ -126,6 +126,10 @@ def test_monte_carlo_expression_nonsense_is_refused_at_load_time(tmp_path, expre
         ("environment.water_depth", 1e-9, "must be >= 1"),
         ("riser.sections[0].length", 1e-9, "must be >= 0.01"),
         ("environment.water_density", 10**401, "too large"),
+        # a strength of a few pascals is a unit slip; the checks would divide by it and
+        # overflow (found by the mutation test)
+        ("riser.sections[0].yield_strength", 5e-324, "must be >= 1e+06"),
+        ("riser.sections[0].yield_strength", 999999.0, "must be >= 1e+06"),
     ],
 )
 def test_extreme_values_are_refused_by_physical_bounds(tmp_path, key, value, words):
@@ -204,3 +208,4 @@ def test_workers_cap_warning_in_the_cli(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     assert "warning: 24 workers asked for but this machine has 1 cores" in result.stderr
     assert "in-process x1" in result.stdout
+
