@@ -487,6 +487,11 @@ def _identity(address: str, timeout_s: float) -> dict:
     return reply
 
 
+#: Exceptions of ``distributed`` that mean a chunk was lost with its workers, by class name
+#: (``distributed`` is optional, so its classes cannot be imported here).
+LOST_CHUNK_ERRORS = frozenset({"KilledWorker", "FutureCancelledError", "CancelledError"})
+
+
 class DaskCluster:
     """Run on a ``dask.distributed`` cluster (``pip install 'riser-cli[dask]'``).
 
@@ -572,7 +577,10 @@ class DaskCluster:
         try:
             self.workers = max(1, sum(client.nthreads().values()))
             size = self.chunk_size or max(1, min(50, len(tasks) // (self.workers * 10) or 1))
-            context = client.scatter(self.context, broadcast=True)
+            # the context (the case template, a few kB) travels with each task rather than
+            # scattered: scattered data lives only on the workers, and a batch whose failing
+            # chunk kills them all would lose it and have dask cancel every other chunk
+            context = self.context
             chunks = {}
             for chunk in chunked(tasks, size):
                 future = client.submit(self.function, context, chunk, pure=False)
@@ -583,7 +591,9 @@ class DaskCluster:
                     try:
                         outcomes = future.result()
                     except Exception as exc:  # noqa: BLE001 - KilledWorker and friends
-                        if type(exc).__name__ != "KilledWorker":
+                        # a chunk dask gave up on (its workers died) or cancelled (lost
+                        # dependencies): its variants died and a later run retries them
+                        if type(exc).__name__ not in LOST_CHUNK_ERRORS:
                             raise
                         outcomes = [
                             died_outcome(

@@ -19,13 +19,19 @@ DRILLSHIP = CASES / "drillship-1500m.yaml"
 MINING = CASES / "mining-riser-5000m.yaml"
 
 
-@pytest.fixture(scope="module")
-def drillship_results(tmp_path_factory):
-    """A drill-ship run with outputs: {xlsx: true} (the workbook written by the run)."""
+@pytest.fixture(
+    scope="module",
+    params=[MINING, pytest.param(DRILLSHIP, marks=pytest.mark.slow)],
+    ids=lambda p: p.stem,
+)
+def xlsx_results(request, tmp_path_factory):
+    """A run with outputs: {xlsx: true} (the workbook written by the run). The mining riser
+    (static, natural frequencies, frequency and time domain, API RP 2RD: 5 s) by default; the
+    drill ship (every table kind, operability and fatigue too: 30 s) under ``slow``."""
     tmp = tmp_path_factory.mktemp("xlsx")
-    case = yaml.safe_load(DRILLSHIP.read_text())
+    case = yaml.safe_load(request.param.read_text())
     case["outputs"] = {"xlsx": True}
-    path = tmp / "drillship.yaml"
+    path = tmp / request.param.name
     path.write_text(yaml.safe_dump(case, sort_keys=False))
     result = runner.invoke(app, ["run", str(path), "--out", str(tmp / "out"), "--no-plots"])
     assert result.exit_code == 0, result.output
@@ -56,23 +62,27 @@ def _assert_workbook_matches_csvs(workbook_path, directory):
     rows = dict(book["summary"].iter_rows(min_row=2, values_only=True))
     key = "analyses.properties.top_effective_tension_kN"
     assert rows[key] == summary["analyses"]["properties"]["top_effective_tension_kN"]
-    assert rows["checks.api_rp_16q.pass"] == "true"
+    verdicts = [k for k in rows if k.startswith("checks.") and k.endswith(".pass")]
+    assert verdicts
+    for k in verdicts:
+        code = k.split(".")[1]
+        assert rows[k] == json.dumps(summary["checks"][code]["pass"]), k
 
 
-def test_outputs_xlsx_writes_a_workbook_equal_to_the_csvs(drillship_results):
-    assert (drillship_results / "results.xlsx").exists()
-    summary = json.loads((drillship_results / "summary.json").read_text())
+def test_outputs_xlsx_writes_a_workbook_equal_to_the_csvs(xlsx_results):
+    assert (xlsx_results / "results.xlsx").exists()
+    summary = json.loads((xlsx_results / "summary.json").read_text())
     assert "results.xlsx" in summary["files"]
-    _assert_workbook_matches_csvs(drillship_results / "results.xlsx", drillship_results)
+    _assert_workbook_matches_csvs(xlsx_results / "results.xlsx", xlsx_results)
 
 
-def test_export_writes_the_same_workbook_from_the_directory(drillship_results, tmp_path):
+def test_export_writes_the_same_workbook_from_the_directory(xlsx_results, tmp_path):
     target = tmp_path / "export.xlsx"
-    result = runner.invoke(app, ["export", str(drillship_results), "--xlsx", str(target)])
+    result = runner.invoke(app, ["export", str(xlsx_results), "--xlsx", str(target)])
     assert result.exit_code == 0, result.output
-    _assert_workbook_matches_csvs(target, drillship_results)
+    _assert_workbook_matches_csvs(target, xlsx_results)
     ours = load_workbook(target)
-    theirs = load_workbook(drillship_results / "results.xlsx")
+    theirs = load_workbook(xlsx_results / "results.xlsx")
     assert ours.sheetnames == theirs.sheetnames
     for name in ours.sheetnames[1:]:
         a = list(ours[name].iter_rows(values_only=True))
