@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import zipfile
 
 import pandas as pd
 import pytest
@@ -42,7 +43,9 @@ def _assert_workbook_matches_csvs(workbook_path, directory):
     """Every CSV is a sheet with the same header (units in it), the same values as numbers
     (read back by pandas: equal to the CSV within 0, the same 10 significant digits) and a
     frozen header row."""
+    # the workbook read once by openpyxl and once by pandas (every sheet at once)
     book = load_workbook(workbook_path)
+    frames = pd.read_excel(workbook_path, sheet_name=None)
     csvs = sorted(directory.glob("*.csv"))
     assert csvs
     assert book.sheetnames[0] == "summary"
@@ -52,11 +55,12 @@ def _assert_workbook_matches_csvs(workbook_path, directory):
         expected = pd.read_csv(csv_path, comment="#")
         header = [cell.value for cell in sheet[1]]
         assert header == list(expected.columns)
+        body = list(sheet.iter_rows(min_row=2, values_only=True))
         for column_index, column in enumerate(expected.columns):
             if pd.api.types.is_numeric_dtype(expected[column]):
-                cells = [row[column_index] for row in sheet.iter_rows(min_row=2, values_only=True)]
+                cells = [row[column_index] for row in body]
                 assert all(c is None or isinstance(c, float | int) for c in cells), column
-        actual = pd.read_excel(workbook_path, sheet_name=csv_path.stem)
+        actual = frames[csv_path.stem]
         pd.testing.assert_frame_equal(actual, expected, check_dtype=False, rtol=0, atol=0)
     summary = json.loads((directory / "summary.json").read_text())
     rows = dict(book["summary"].iter_rows(min_row=2, values_only=True))
@@ -81,13 +85,20 @@ def test_export_writes_the_same_workbook_from_the_directory(xlsx_results, tmp_pa
     result = runner.invoke(app, ["export", str(xlsx_results), "--xlsx", str(target)])
     assert result.exit_code == 0, result.output
     _assert_workbook_matches_csvs(target, xlsx_results)
-    ours = load_workbook(target)
-    theirs = load_workbook(xlsx_results / "results.xlsx")
-    assert ours.sheetnames == theirs.sheetnames
-    for name in ours.sheetnames[1:]:
-        a = list(ours[name].iter_rows(values_only=True))
-        b = list(theirs[name].iter_rows(values_only=True))
-        assert a == b, name
+    # the table sheets are the same XML as the run's workbook, byte for byte (the summary
+    # sheet, sheet1, may differ: the run writes it before its summary.json is final)
+    ours, theirs = _sheets(target), _sheets(xlsx_results / "results.xlsx")
+    assert ours.keys() == theirs.keys()
+    for name in ours:
+        if name != "xl/worksheets/sheet1.xml":
+            assert ours[name] == theirs[name], name
+
+
+def _sheets(path) -> dict[str, bytes]:
+    """The sheet list and the worksheets of an xlsx file (a zip of XML parts)."""
+    with zipfile.ZipFile(path) as z:
+        names = ["xl/workbook.xml"] + [n for n in z.namelist() if n.startswith("xl/worksheets/")]
+        return {n: z.read(n) for n in names}
 
 
 def test_export_errors(tmp_path):
