@@ -91,7 +91,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path, variants = batch_case(Path(tmp), args.offsets)
         t0 = time.perf_counter()
-        report = run_batch(path, RunOptions(out=Path(tmp) / "out", workers=args.workers, plots=False))
+        report = run_batch(
+            path, RunOptions(out=Path(tmp) / "out", workers=args.workers, plots=False)
+        )
         total = time.perf_counter() - t0
     print(
         f"  batch engine (static + frequency_domain per variant, {report.executor} "

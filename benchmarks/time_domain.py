@@ -57,8 +57,13 @@ def mining_case(vessel_motion: bool = False):
     return resolve(doc).case
 
 
-def run(case, duration: float | None, element_length: float = 2.5, spatial: str = "finite_element",
-        **options):
+def run(
+    case,
+    duration: float | None,
+    element_length: float = 2.5,
+    spatial: str = "finite_element",
+    **options,
+):
     """One run with the default settings but for the mesh, dt = 0.1 s and ``options``:
     (wall s, CPU s, result)."""
     settings = TimeDomainSettings(
@@ -89,17 +94,23 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="600 s simulations only")
     args = parser.parse_args()
     case = mining_case()
-    print(f"time-domain benchmark: mining riser, JONSWAP Hs 6 m Tp 10 s (200 components), implicit, "
-          f"dt = 0.1 s, {os.cpu_count()} CPUs visible (numpy on one core)")
+    print(
+        f"time-domain benchmark: mining riser, JONSWAP Hs 6 m Tp 10 s (200 components), implicit, "
+        f"dt = 0.1 s, {os.cpu_count()} CPUs visible (numpy on one core)"
+    )
     if args.quick:
         wall, cpu, result = run(case, 600.0)
         print(line("10 min, 2.5 m elements, defaults", wall, cpu, result))
-        print(f"extrapolated to 3 h: {wall * 10820 / 600:.1f} s wall, {cpu * 10820 / 600:.1f} s CPU")
+        print(
+            f"extrapolated to 3 h: {wall * 10820 / 600:.1f} s wall, {cpu * 10820 / 600:.1f} s CPU"
+        )
         return
     wall, cpu, result = run(case, None)
     print(line("3 h (default duration), defaults: THE TARGET", wall, cpu, result))
-    print(f"  -> {'UNDER' if wall < 60 else 'OVER'} the 60 s target (wall), "
-          f"{'UNDER' if cpu < 60 else 'OVER'} (CPU)")
+    print(
+        f"  -> {'UNDER' if wall < 60 else 'OVER'} the 60 s target (wall), "
+        f"{'UNDER' if cpu < 60 else 'OVER'} (CPU)"
+    )
     base = result.key_maxima()
     wall, cpu, result = run(mining_case(vessel_motion=True), None)
     print(line("3 h, vessel RAO motion (refactorising)", wall, cpu, result))
@@ -107,7 +118,9 @@ def main() -> None:
     print(line("3 h, drag iterated (max_iterations 10)", wall, cpu, result))
     iterated = result.key_maxima()
     worst = max(abs(base[k] / iterated[k] - 1) for k in base if "arc" not in k and iterated[k])
-    print(f"  default predictor against the iterated drag: largest change of a key maximum {worst:.1e}")
+    print(
+        f"  default predictor against the iterated drag: largest change of a key maximum {worst:.1e}"
+    )
     wall, cpu, result = run(case, None, spatial="finite_difference")
     print(line("3 h, finite differences", wall, cpu, result))
     print("cost against the element count (600 s):")

@@ -34,16 +34,25 @@ def beam_case():
         "environment": {"water_depth": L},
         "riser": {
             "top_tension": T,
-            "sections": [{"length": L, "outer_diameter": OD, "inner_diameter": 0.0,
-                          "bending_stiffness": EI, "mass_per_length": MASS,
-                          "added_mass_coefficient": 0.0}],
+            "sections": [
+                {
+                    "length": L,
+                    "outer_diameter": OD,
+                    "inner_diameter": 0.0,
+                    "bending_stiffness": EI,
+                    "mass_per_length": MASS,
+                    "added_mass_coefficient": 0.0,
+                }
+            ],
         },
     }
     return resolve(doc).case
 
 
 def model_for(case, elements: int, method: str):
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements))
+    )
     return build_spatial_model(case.riser, case.environment, line, method)
 
 
@@ -97,13 +106,17 @@ def main() -> None:
     for method in ("finite_element", "finite_difference"):
         wall, cpu, result = run(mining, 300.0, 2.5, method)
         k_max = result.key_maxima()
-        print(f"  {method:<18} {1e6 * cpu / result.integration.steps:6.0f} us/step (CPU)  "
-              f"max bending {k_max['max_bending_stress'] / 1e6:.4f} MPa  max top angle "
-              f"{math.degrees(k_max['max_top_angle']):.4f} deg")
+        print(
+            f"  {method:<18} {1e6 * cpu / result.integration.steps:6.0f} us/step (CPU)  "
+            f"max bending {k_max['max_bending_stress'] / 1e6:.4f} MPa  max top angle "
+            f"{math.degrees(k_max['max_top_angle']):.4f} deg"
+        )
     start = time.perf_counter()
     fine = run(mining, 300.0, 1.25, "finite_element")[2].key_maxima()
-    print(f"  finite_element 1.25 m (reference): max bending {fine['max_bending_stress'] / 1e6:.4f} MPa "
-          f"({time.perf_counter() - start:.0f} s)")
+    print(
+        f"  finite_element 1.25 m (reference): max bending {fine['max_bending_stress'] / 1e6:.4f} MPa "
+        f"({time.perf_counter() - start:.0f} s)"
+    )
 
 
 if __name__ == "__main__":

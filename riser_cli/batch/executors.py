@@ -436,9 +436,7 @@ def _reach(address: str, timeout_s: float) -> None:
             f"scheduler host {host!r} is not known ({exc.strerror or exc})"
         ) from None
     except TimeoutError:
-        raise SchedulerProblem(
-            f"nothing answered at {address} within {timeout_s:g} s"
-        ) from None
+        raise SchedulerProblem(f"nothing answered at {address} within {timeout_s:g} s") from None
     except OSError as exc:
         raise SchedulerProblem(
             f"cannot connect to {address}: {exc.strerror or _first_line(exc)}"
@@ -552,9 +550,7 @@ class DaskCluster:
         _reach(self.address, self.timeout_s)
         _identity(self.address, self.timeout_s)
         try:
-            self.client = Client(
-                self.address, timeout=f"{self.timeout_s}s", set_as_default=False
-            )
+            self.client = Client(self.address, timeout=f"{self.timeout_s}s", set_as_default=False)
         except Exception as exc:  # noqa: BLE001 - whatever the connection raises
             raise SchedulerProblem(
                 f"cannot connect to the dask scheduler at {self.address} ({_first_line(exc)})"

@@ -100,7 +100,11 @@ def set_line_top_tension(doc: dict) -> None:
     estimate of it (the lumped-mass statics find the true value; the vertical-riser analyses
     use this one)."""
     riser = doc["riser"]
-    if "top_tension" in riser or "position" not in riser["top"] or "position" not in riser["bottom"]:
+    if (
+        "top_tension" in riser
+        or "position" not in riser["top"]
+        or "position" not in riser["bottom"]
+    ):
         return
     env = build_environment(doc["environment"])
     provisional = build_riser({**riser, "top_tension": 1.0})
@@ -421,4 +425,3 @@ def unknown_analysis_problems(names, filename: str) -> list[Problem]:
         for name in names
         if name not in ANALYSIS_BUILDERS
     ]
-

@@ -56,9 +56,7 @@ def output_directories(paths: list[Path], loaded, out_dir: Path | None) -> list[
     cannot be written, or that holds an input, is refused now rather than after the run)."""
     many = len(paths) > 1
     inputs = [f for item in loaded for f in case_inputs(item)]
-    return [
-        check_output_directory(output_directory(path, out_dir, many), inputs) for path in paths
-    ]
+    return [check_output_directory(output_directory(path, out_dir, many), inputs) for path in paths]
 
 
 def print_warnings(results) -> None:

@@ -170,6 +170,8 @@ class StaticSettings:
     kirk_e_terms: bool = False
     tolerance: float = 1.0e-10
     max_iterations: int = 50
+
+
 #: Methods of the natural-frequency analysis, in the order the report lists them.
 NATURAL_FREQUENCY_METHODS = ("fe", "kirk", "galerkin", "rayleigh_ritz", "power_series")
 

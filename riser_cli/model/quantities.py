@@ -159,7 +159,11 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("depth_fraction", "pct", "Depth below MWL as a fraction of the water depth"),
         _q("relative_difference", "pct", "Relative difference from the reference answer"),
         # natural frequency comparisons
-        _q("top_tension", "kN", "Tension at the top: the effective tension at s = 0 (beam-column analyses) or the magnitude of the line's pull on its top support (lumped mass)"),
+        _q(
+            "top_tension",
+            "kN",
+            "Tension at the top: the effective tension at s = 0 (beam-column analyses) or the magnitude of the line's pull on its top support (lumped mass)",
+        ),
         _q("reference_period", "s", "Published natural period a computed one is compared with"),
         _q("source", "", "Where a reference value comes from"),
         # batches and Monte Carlo
@@ -169,8 +173,16 @@ QUANTITIES: dict[str, QuantitySpec] = {
         # waves, vessel motion and frequency-domain response (issue 5)
         _q("wave_amplitude", "m", "Amplitude of a wave component"),
         _q("wave_spectral_density", "m2_s_rad", "Wave elevation spectral density S(w), one-sided"),
-        _q("displacement_spectral_density", "m2_s_rad", "Spectral density of the horizontal displacement along its major axis"),
-        _q("bending_stress_spectral_density", "MPa2_s_rad", "Spectral density of the bending stress along the moment's major axis"),
+        _q(
+            "displacement_spectral_density",
+            "m2_s_rad",
+            "Spectral density of the horizontal displacement along its major axis",
+        ),
+        _q(
+            "bending_stress_spectral_density",
+            "MPa2_s_rad",
+            "Spectral density of the bending stress along the moment's major axis",
+        ),
         _q("zero_crossing_period", "s", "Zero-up-crossing period of a response, 2 pi sqrt(m0/m2)"),
         _q("surge_rao", "m_m", "Surge RAO amplitude per unit wave amplitude"),
         _q("sway_rao", "m_m", "Sway RAO amplitude per unit wave amplitude"),
@@ -178,8 +190,16 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("roll_rao", "deg_m", "Roll RAO amplitude per unit wave amplitude"),
         _q("pitch_rao", "deg_m", "Pitch RAO amplitude per unit wave amplitude"),
         _q("yaw_rao", "deg_m", "Yaw RAO amplitude per unit wave amplitude"),
-        _q("rao_translation", "m_m", "Translation RAO amplitude (surge, sway, heave) per unit wave amplitude"),
-        _q("rao_rotation", "deg_m", "Rotation RAO amplitude (roll, pitch, yaw) per unit wave amplitude"),
+        _q(
+            "rao_translation",
+            "m_m",
+            "Translation RAO amplitude (surge, sway, heave) per unit wave amplitude",
+        ),
+        _q(
+            "rao_rotation",
+            "deg_m",
+            "Rotation RAO amplitude (roll, pitch, yaw) per unit wave amplitude",
+        ),
         _q("phase", "deg", "Phase lag relative to the wave elevation at the vessel"),
         _q("surge_phase", "deg", "Surge RAO phase lag"),
         _q("sway_phase", "deg", "Sway RAO phase lag"),
@@ -190,10 +210,18 @@ QUANTITIES: dict[str, QuantitySpec] = {
         # lumped-mass lines
         _q("horizontal_tension", "kN", "Horizontal part of the line's pull on its top support"),
         _q("touchdown_arc_length", "m", "Arc length from the top of the first sea-bed contact"),
-        _q("dynamic_tension_amplification", "", "Maximum dynamic tension / maximum quasi-static tension"),
+        _q(
+            "dynamic_tension_amplification",
+            "",
+            "Maximum dynamic tension / maximum quasi-static tension",
+        ),
         _q("position_x", "m", "x coordinate"),
         _q("position_y", "m", "y coordinate"),
-        _q("horizontal_distance", "m", "Horizontal distance from the top in the vertical plane through the ends"),
+        _q(
+            "horizontal_distance",
+            "m",
+            "Horizontal distance from the top in the vertical plane through the ends",
+        ),
         # fatigue sea states and the report (issue 7)
         _q("sea_state", "", "Sea state of the fatigue scatter diagram"),
         _q("analysis", "", "Analysis that gave the values"),
@@ -201,12 +229,20 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("peak_period", "s", "Spectral peak period Tp of a sea state"),
         _q("probability", "", "Probability of occurrence"),
         _q("wave_heading", "deg", "Direction of travel of the waves, from +x toward +y"),
-        _q("fatigue_stress", "MPa", "Axial stress at a point of the wall from wall tension and bending, SCF not applied"),
+        _q(
+            "fatigue_stress",
+            "MPa",
+            "Axial stress at a point of the wall from wall tension and bending, SCF not applied",
+        ),
         _q("wall_angle", "deg", "Angle around the pipe wall from the local x axis toward y"),
         _q("fatigue_damage_share", "pct", "Share of the long-term fatigue damage at a station"),
         # operability envelope
         _q("vessel_offset", "m", "Mean vessel offset along the current (negative: up-current)"),
-        _q("offset_fraction", "pct", "Mean vessel offset along the current as a fraction of the water depth (negative: up-current)"),
+        _q(
+            "offset_fraction",
+            "pct",
+            "Mean vessel offset along the current as a fraction of the water depth (negative: up-current)",
+        ),
     )
 }
 

@@ -89,7 +89,9 @@ def curvature_operator(nodes: np.ndarray, start: str, end: str) -> tuple[sp.csr_
     interior = sp.diags(1.0 / hbar[1:-1]) @ diff
     rows = [sp.csr_matrix((1, n)), interior, sp.csr_matrix((1, n))]
     if start == "fixed":
-        rows[0] = sp.csr_matrix(([-2.0 / h[0] ** 2, 2.0 / h[0] ** 2], ([0, 0], [0, 1])), shape=(1, n))
+        rows[0] = sp.csr_matrix(
+            ([-2.0 / h[0] ** 2, 2.0 / h[0] ** 2], ([0, 0], [0, 1])), shape=(1, n)
+        )
         hbar[0] = 0.5 * h[0]
     if end == "fixed":
         rows[2] = sp.csr_matrix(

@@ -38,7 +38,10 @@ def drag_force(
 
 
 def inertia_force(
-    density: float, added_mass_coefficient: np.ndarray, diameter: np.ndarray, fluid_acceleration: np.ndarray
+    density: float,
+    added_mass_coefficient: np.ndarray,
+    diameter: np.ndarray,
+    fluid_acceleration: np.ndarray,
 ) -> np.ndarray:
     """Fluid-acceleration force per length ``rho (1 + Ca) pi/4 D^2 u_dot`` [N/m]."""
     area = np.pi / 4.0 * np.asarray(diameter) ** 2

@@ -287,7 +287,9 @@ def dirlik_damage_rate(m0, m1, m2, m4, log_a1, slope1, log_a2, slope2, s_knee) -
         p = special.gammainc if below else special.gammaincc
         h = 1.0 + m / 2.0
         exponential = d1 * q**m * special.gamma(1.0 + m) * p(1.0 + m, z_knee / q)
-        rayleigh_r = d2 * (math.sqrt(2.0) * r) ** m * special.gamma(h) * p(h, z_knee**2 / (2 * r**2))
+        rayleigh_r = (
+            d2 * (math.sqrt(2.0) * r) ** m * special.gamma(h) * p(h, z_knee**2 / (2 * r**2))
+        )
         rayleigh = d3 * math.sqrt(2.0) ** m * special.gamma(h) * p(h, z_knee**2 / 2.0)
         return exponential + rayleigh_r + rayleigh
 

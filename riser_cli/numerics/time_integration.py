@@ -331,8 +331,12 @@ def generalized_alpha(
         # columns: u, v, a, a_previous
         q[0] = (-1.0, -(1.0 - af) * dt, rho * c2 - (1.0 - af) * c_uhat, 0.0)
         if n_g:
-            q[1] = (-((1.0 - af) * alpha_1 + af * alpha_n), -(1.0 - af) * alpha_1 * dt,
-                    alpha_1 * (rho * c2 - (1.0 - af) * c_uhat), 0.0)
+            q[1] = (
+                -((1.0 - af) * alpha_1 + af * alpha_n),
+                -(1.0 - af) * alpha_1 * dt,
+                alpha_1 * (rho * c2 - (1.0 - af) * c_uhat),
+                0.0,
+            )
         q[ic] = (0.0, -1.0, rho * c1 - (1.0 - af) * c_vhat, 0.0)
         q[iu_hat] = (1.0, dt, c_uhat, 0.0)
         q[iv_hat] = (0.0, 1.0, c_vhat, 0.0)
@@ -623,6 +627,14 @@ def highest_angular_frequency(
         top = scipy.linalg.eigh(k.toarray(), mass.toarray(), eigvals_only=True)[-1]
         return math.sqrt(max(float(top), 0.0))
     minv = spla.LinearOperator((n, n), matvec=lambda x: m_solve(np.ravel(x)), dtype=float)
-    value = spla.eigsh(k, k=1, M=mass.tocsc(), Minv=minv, which="LA", tol=tolerance,
-                       return_eigenvectors=False, maxiter=20 * n)[0]
+    value = spla.eigsh(
+        k,
+        k=1,
+        M=mass.tocsc(),
+        Minv=minv,
+        which="LA",
+        tol=tolerance,
+        return_eigenvectors=False,
+        maxiter=20 * n,
+    )[0]
     return math.sqrt(max(float(value), 0.0))

@@ -122,7 +122,12 @@ def build_beam_system(
             springs[t_dof, t_dof] = end.rotational_stiffness
     m[bottom_v, bottom_v] += bottom_mass_dynamic(riser, environment)
     constrained = np.array(
-        sorted(set(_end_constraints(riser.top, top_v, top_t) + _end_constraints(riser.bottom, bottom_v, bottom_t))),
+        sorted(
+            set(
+                _end_constraints(riser.top, top_v, top_t)
+                + _end_constraints(riser.bottom, bottom_v, bottom_t)
+            )
+        ),
         dtype=int,
     )
     free = np.setdiff1d(np.arange(n_dofs), constrained)
@@ -212,7 +217,9 @@ def stress_resultants(system: BeamSystem, u: np.ndarray) -> dict[str, np.ndarray
     the nodes prefer :func:`end_force_resultants`.
     """
     line = system.line
-    ends = beam.section_results(line.mesh.element_lengths, line.bending_stiffness, system.element_values(u))
+    ends = beam.section_results(
+        line.mesh.element_lengths, line.bending_stiffness, system.element_values(u)
+    )
     return {key: beam.nodal_average(value) for key, value in ends.items()}
 
 
@@ -245,7 +252,11 @@ def end_force_resultants(
     tension = line.effective_tension
     if element_stiffness is None:
         kb, kg, _ = beam.element_matrices(
-            mesh.element_lengths, line.bending_stiffness, line.dynamic_mass, tension[:-1], tension[1:]
+            mesh.element_lengths,
+            line.bending_stiffness,
+            line.dynamic_mass,
+            tension[:-1],
+            tension[1:],
         )
         element_stiffness = kb + kg
     q = system.element_values(u)

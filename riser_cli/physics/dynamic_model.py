@@ -127,7 +127,9 @@ class SpatialModel:
 
 
 def _end_kind(connection: str) -> str:
-    return {"pinned": "pinned", "fixed": "fixed", "flex_joint": "spring", "free": "free"}[connection]
+    return {"pinned": "pinned", "fixed": "fixed", "flex_joint": "spring", "free": "free"}[
+        connection
+    ]
 
 
 def build_spatial_model(
@@ -148,7 +150,9 @@ def build_spatial_model(
         weights[1:, 0] = 0.5
         weights[:-1, 1] = 0.5
         vals = (line.bending_stiffness[:, None, None] * weights[:, :, None]) * ddn
-        rows = np.broadcast_to((np.arange(n_el)[:, None] + np.array([0, 1]))[:, :, None], vals.shape)
+        rows = np.broadcast_to(
+            (np.arange(n_el)[:, None] + np.array([0, 1]))[:, :, None], vals.shape
+        )
         cols = np.broadcast_to(dofs[:, None, :], vals.shape)
         moment_map = sp.csr_matrix(
             (vals.ravel(), (rows.ravel(), cols.ravel())), shape=(n_nodes, system.n_dofs)
@@ -194,8 +198,12 @@ def build_spatial_model(
     )
     lumped = chain.mass.copy()
     lumped[-1] += bottom_mass_dynamic(riser, environment)
-    stiffness = (chain.bending_stiffness + fd.geometric_stiffness(mesh.nodes, line.effective_tension)).tocsc()
-    constrained = [i for i, end in ((0, riser.top), (n_nodes - 1, riser.bottom)) if end.connection != "free"]
+    stiffness = (
+        chain.bending_stiffness + fd.geometric_stiffness(mesh.nodes, line.effective_tension)
+    ).tocsc()
+    constrained = [
+        i for i, end in ((0, riser.top), (n_nodes - 1, riser.bottom)) if end.connection != "free"
+    ]
     constrained_arr = np.array(constrained, dtype=int)
     return SpatialModel(
         method=method,
@@ -251,7 +259,11 @@ class TensionVariation:
 
     def factor_bound(self, heave_amplitude: float, heave_acceleration_amplitude: float) -> float:
         """Largest |alpha(t)| for a top heave of the given amplitudes."""
-        return abs(self.factor(heave_amplitude, heave_acceleration_amplitude)) if self.kind != "none" else 0.0
+        return (
+            abs(self.factor(heave_amplitude, heave_acceleration_amplitude))
+            if self.kind != "none"
+            else 0.0
+        )
 
 
 def mass_below(riser: Riser, environment: Environment, line: DiscreteRiser) -> np.ndarray:
@@ -265,15 +277,25 @@ def mass_below(riser: Riser, environment: Environment, line: DiscreteRiser) -> n
     per_length = np.empty(mesh.n_elements)
     for index, section in enumerate(riser.sections):
         props = section_properties(section, riser.contents_density, environment)
-        tangential = section.tangential_added_mass_coefficient * environment.water_density * props.displaced_area
+        tangential = (
+            section.tangential_added_mass_coefficient
+            * environment.water_density
+            * props.displaced_area
+        )
         mask = mesh.element_section == index
-        per_length[mask] = props.structural_mass + props.contents_mass + np.where(line.submerged[mask], tangential, 0.0)
+        per_length[mask] = (
+            props.structural_mass
+            + props.contents_mass
+            + np.where(line.submerged[mask], tangential, 0.0)
+        )
     element_mass = per_length * mesh.element_lengths
     below = np.concatenate([np.cumsum(element_mass[::-1])[::-1], [0.0]])
     return below + bottom_mass_dynamic(riser, environment)
 
 
-def tension_variation(riser: Riser, environment: Environment, vessel: Vessel, line: DiscreteRiser) -> TensionVariation:
+def tension_variation(
+    riser: Riser, environment: Environment, vessel: Vessel, line: DiscreteRiser
+) -> TensionVariation:
     """The time-varying part of the effective tension for the riser's ends and tensioner.
 
     Sign convention (case format: ``T(t) = top_tension - stiffness * heave(t)``): there
@@ -417,18 +439,29 @@ class WaveTopMotion:
         Periods to report for default ramps and steps [s].
     """
 
-    def __init__(self, motion: ComplexTopMotion, omega, time_step: float | None = None,
-                 periods: tuple[float, ...] = ()):
+    def __init__(
+        self,
+        motion: ComplexTopMotion,
+        omega,
+        time_step: float | None = None,
+        periods: tuple[float, ...] = (),
+    ):
         x = np.asarray(motion.translation, dtype=complex)  # (k, 3)
         w = np.asarray(omega, dtype=float)
         slope = np.asarray(motion.slope, dtype=complex)  # (k, 2)
-        rows = np.concatenate([x.T, (1j * w) * x.T, -(w * w) * x.T,
-                               slope.T, (1j * w) * slope.T, -(w * w) * slope.T])  # (15, k)
+        rows = np.concatenate(
+            [x.T, (1j * w) * x.T, -(w * w) * x.T, slope.T, (1j * w) * slope.T, -(w * w) * slope.T]
+        )  # (15, k)
         self._series = HarmonicSeries(rows, w, time_step)
         #: True when the vessel's vertical turns (roll or pitch): see :meth:`rotation`.
         self.turns = bool(np.any(slope != 0.0))
-        self._bounds = np.stack([np.abs(x).sum(axis=0), (w[:, None] * np.abs(x)).sum(axis=0),
-                                 (w[:, None] ** 2 * np.abs(x)).sum(axis=0)])
+        self._bounds = np.stack(
+            [
+                np.abs(x).sum(axis=0),
+                (w[:, None] * np.abs(x)).sum(axis=0),
+                (w[:, None] ** 2 * np.abs(x)).sum(axis=0),
+            ]
+        )
         self._periods = tuple(periods)
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -532,24 +565,44 @@ class WaveKinematics:
         Relative bound below which the deeper nodes are left out [-].
     """
 
-    def __init__(self, components: WaveComponents, depth: float, elevation, position=(0.0, 0.0),
-                 time_step: float | None = None, tolerance: float = 1.0e-4):
+    def __init__(
+        self,
+        components: WaveComponents,
+        depth: float,
+        elevation,
+        position=(0.0, 0.0),
+        time_step: float | None = None,
+        tolerance: float = 1.0e-4,
+    ):
         z = np.asarray(elevation, dtype=float)
         n = z.size
         vel, acc = airy_kinematics(
-            components.amplitude, components.omega, components.k, components.phase,
-            components.heading, depth, np.full(n, position[0]), np.full(n, position[1]), z,
+            components.amplitude,
+            components.omega,
+            components.k,
+            components.phase,
+            components.heading,
+            depth,
+            np.full(n, position[0]),
+            np.full(n, position[1]),
+            z,
         )
         vel, acc = vel[..., :2], acc[..., :2]  # (n, k, 2)
         bound_v = np.abs(vel).sum(axis=(1, 2))
         bound_a = np.abs(acc).sum(axis=(1, 2))
-        keep = (bound_v > tolerance * max(bound_v.max(), 0.0)) | (bound_a > tolerance * max(bound_a.max(), 0.0))
+        keep = (bound_v > tolerance * max(bound_v.max(), 0.0)) | (
+            bound_a > tolerance * max(bound_a.max(), 0.0)
+        )
         deepest = int(np.flatnonzero(keep).max()) if keep.any() else -1
         self.nodes = np.arange(deepest + 1)
         m = self.nodes.size
         # rows: velocity (node, direction) then acceleration (node, direction)
-        rows = np.concatenate([vel[:m].transpose(0, 2, 1).reshape(2 * m, -1),
-                               acc[:m].transpose(0, 2, 1).reshape(2 * m, -1)])
+        rows = np.concatenate(
+            [
+                vel[:m].transpose(0, 2, 1).reshape(2 * m, -1),
+                acc[:m].transpose(0, 2, 1).reshape(2 * m, -1),
+            ]
+        )
         self._omega, self._step = components.omega, time_step
         self._rows = rows
         self._series = HarmonicSeries(rows, components.omega, time_step)
@@ -560,7 +613,7 @@ class WaveKinematics:
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         v = self._series(t)
         m = self._m
-        return v[: 2 * m].reshape(m, 2), v[2 * m: 4 * m].reshape(m, 2)
+        return v[: 2 * m].reshape(m, 2), v[2 * m : 4 * m].reshape(m, 2)
 
     def use_inertia_operator(self, operator) -> None:
         """Also sum the fluid-inertia forces ``operator @ acceleration`` in the recurrence.
@@ -577,17 +630,19 @@ class WaveKinematics:
         if reached.size == 0:
             return
         lo, hi = int(reached.min()), int(reached.max()) + 1
-        acc = self._rows[2 * m:].reshape(m, 2, -1)  # (node, direction, component)
+        acc = self._rows[2 * m :].reshape(m, 2, -1)  # (node, direction, component)
         k = acc.shape[2]
         force = op[lo:hi] @ acc.transpose(0, 2, 1).reshape(m, 2 * k)  # (rows, k * 2)
         force = force.reshape(hi - lo, k, 2).transpose(0, 2, 1).reshape(2 * (hi - lo), k)
-        self._series = HarmonicSeries(np.concatenate([self._rows[: 4 * m], force]), self._omega, self._step)
+        self._series = HarmonicSeries(
+            np.concatenate([self._rows[: 4 * m], force]), self._omega, self._step
+        )
         self._n_force = hi - lo
         self.force_rows = slice(lo, hi)
 
     def inertia_force(self, t: float) -> np.ndarray:
         """The forces of :meth:`use_inertia_operator` at time ``t``, shape (n_rows, 2)."""
-        return self._series(t)[4 * self._m:].reshape(self._n_force, 2)
+        return self._series(t)[4 * self._m :].reshape(self._n_force, 2)
 
 
 @dataclass(frozen=True)
@@ -633,7 +688,10 @@ class MorisonLoads:
         self.drag_coefficient = (line.drag_coefficient * wet)[ends]
         self.drag_diameter = line.drag_diameter[ends]
         displaced = np.array(
-            [section_properties(s, riser.contents_density, environment).displaced_area for s in riser.sections]
+            [
+                section_properties(s, riser.contents_density, environment).displaced_area
+                for s in riser.sections
+            ]
         )[mesh.element_section]
         self.buoyancy_diameter = np.sqrt(4.0 * displaced / math.pi)[ends]
         self.added_mass_coefficient = line.added_mass_coefficient[ends]
@@ -642,10 +700,13 @@ class MorisonLoads:
         self.current_ends = self.current_nodes[self.end_nodes]
         self.n_nodes = mesh.nodes.size
         self._gather = sp.csr_matrix(
-            (np.ones(2 * n_el), (np.arange(2 * n_el), self.end_nodes)), shape=(2 * n_el, self.n_nodes)
+            (np.ones(2 * n_el), (np.arange(2 * n_el), self.end_nodes)),
+            shape=(2 * n_el, self.n_nodes),
         )
 
-    def unit_drag(self, relative_velocity_nodes: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    def unit_drag(
+        self, relative_velocity_nodes: np.ndarray, out: np.ndarray | None = None
+    ) -> np.ndarray:
         """``1/2 rho |u_r| u_r`` at the nodes [kg/m^3 m^2/s^2], shape (n_nodes, 2).
 
         With ``out`` (shape (n_nodes, 2)) the result is written there with no temporaries but
@@ -665,12 +726,18 @@ class MorisonLoads:
 
     def drag_operator(self, load_map: sp.spmatrix) -> sp.csr_matrix:
         """DOF forces from :meth:`unit_drag` at the nodes: ``load_map diag(Cd D) gather``."""
-        return (load_map @ sp.diags(self.drag_coefficient * self.drag_diameter) @ self._gather).tocsr()
+        return (
+            load_map @ sp.diags(self.drag_coefficient * self.drag_diameter) @ self._gather
+        ).tocsr()
 
     def inertia_operator(self, load_map: sp.spmatrix) -> sp.csr_matrix:
         """DOF forces from the fluid acceleration at the nodes [m/s^2]: ``rho (1 + Ca) A_b``."""
-        unit = inertia_force(self.density, self.added_mass_coefficient, self.buoyancy_diameter,
-                             np.ones(self.end_nodes.size))
+        unit = inertia_force(
+            self.density,
+            self.added_mass_coefficient,
+            self.buoyancy_diameter,
+            np.ones(self.end_nodes.size),
+        )
         return (load_map @ sp.diags(unit * self.wet) @ self._gather).tocsr()
 
     def linear_drag_coefficient(self) -> np.ndarray:
@@ -684,7 +751,9 @@ class MorisonLoads:
         speed = np.hypot(u[:, 0], u[:, 1])
         amplitude = 0.5 * self.density * lift.coefficient * self.drag_diameter * speed**2 * self.wet
         with np.errstate(invalid="ignore", divide="ignore"):
-            normal = np.where(speed[:, None] > 0.0, np.stack([-u[:, 1], u[:, 0]], axis=1) / speed[:, None], 0.0)
+            normal = np.where(
+                speed[:, None] > 0.0, np.stack([-u[:, 1], u[:, 0]], axis=1) / speed[:, None], 0.0
+            )
         if lift.frequency is not None:
             omega = np.full(speed.shape, 2.0 * math.pi * lift.frequency)
         else:

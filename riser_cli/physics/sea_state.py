@@ -131,6 +131,8 @@ def _record_fourier(waves: Waves) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     tapered = wave_record.taper(waves.record_elevation, dt, record_taper(waves))
     omega, amplitude, phase, _ = wave_record.record_components(tapered, dt)
     return omega, amplitude, phase
+
+
 #: Spectrum grids of the last sea states (the case checks and the solver of one run, or the
 #: samples of a batch, ask for the same sea state more than once).
 _GRIDS: OrderedDict = OrderedDict()

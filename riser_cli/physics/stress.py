@@ -94,5 +94,7 @@ def pipe_stresses(
     bending = np.abs(bending_moment) * np.asarray(d_outer) / (2.0 * np.asarray(second_moment))
     axial = np.asarray(wall_tension) / np.asarray(steel_area)
     hoop, radial = lame_stresses(np.asarray(p_inner), np.asarray(p_outer), d_outer, d_inner)
-    vm = np.maximum(von_mises(axial + bending, hoop, radial), von_mises(axial - bending, hoop, radial))
+    vm = np.maximum(
+        von_mises(axial + bending, hoop, radial), von_mises(axial - bending, hoop, radial)
+    )
     return PipeStresses(bending=bending, axial=axial, hoop=hoop, radial=radial, von_mises=vm)

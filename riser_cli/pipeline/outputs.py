@@ -72,9 +72,7 @@ def _stat(path: Path, option: str):
             path, option, "a part of this path is a file, not a directory", "give another path"
         ) from None
     except OSError as exc:
-        why = (
-            "is a symbolic link loop" if exc.errno == errno.ELOOP else f"unusable: {exc.strerror}"
-        )
+        why = "is a symbolic link loop" if exc.errno == errno.ELOOP else f"unusable: {exc.strerror}"
         raise _problem(path, option, why, "give another path") from None
 
 
@@ -89,9 +87,7 @@ def _probe(directory: Path, target: Path, option: str) -> None:
             raise _problem(target, option, "no existing directory on this path")
         folder = folder.parent
     if not stat.S_ISDIR(info.st_mode):
-        raise _problem(
-            target, option, f"{folder} is a file, not a directory", "give another path"
-        )
+        raise _problem(target, option, f"{folder} is a file, not a directory", "give another path")
     try:
         os.rmdir(tempfile.mkdtemp(dir=folder, prefix=".riser-probe-"))
     except OSError as exc:

@@ -282,9 +282,7 @@ def load_baseline(path: Path, strict: bool = True) -> dict:
         )
     for key in (*COMPARED_SECTIONS, "_tolerances", "_provenance"):
         if key in data and not isinstance(data[key], dict):
-            problems.append(
-                Problem("expected a mapping", (key,), _line_of(text, key), hint, name)
-            )
+            problems.append(Problem("expected a mapping", (key,), _line_of(text, key), hint, name))
     for section in COMPARED_SECTIONS:
         if isinstance(data.get(section), dict):
             for where, value in _unusable_numbers(data[section], (section,)):
@@ -303,9 +301,7 @@ def load_baseline(path: Path, strict: bool = True) -> dict:
         for key, value in tolerances.items():
             why = _tolerance_problem(value)
             if why:
-                problems.append(
-                    Problem(why, ("_tolerances", key), _line_of(text, key), hint, name)
-                )
+                problems.append(Problem(why, ("_tolerances", key), _line_of(text, key), hint, name))
     if problems:
         raise CaseError(problems)
     if strict:

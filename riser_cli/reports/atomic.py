@@ -183,7 +183,13 @@ def _exchange(a: Path, b: Path) -> bool:
         renameat2 = libc.renameat2
     except (OSError, AttributeError):
         return False
-    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    renameat2.argtypes = [
+        ctypes.c_int,
+        ctypes.c_char_p,
+        ctypes.c_int,
+        ctypes.c_char_p,
+        ctypes.c_uint,
+    ]
     renameat2.restype = ctypes.c_int
     result = renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE)
     return result == 0
@@ -253,7 +259,9 @@ class StagedDirectory(OutputDirectory):
             )
         self.path.parent.mkdir(parents=True, exist_ok=True)
         recover_directory(self.path)
-        stage = tempfile.mkdtemp(dir=self.path.parent, prefix=f".{self.path.name}{_STAGE}{os.getpid()}-")
+        stage = tempfile.mkdtemp(
+            dir=self.path.parent, prefix=f".{self.path.name}{_STAGE}{os.getpid()}-"
+        )
         _chmod_default(stage, directory=True)
         self.stage = Path(stage)
 

@@ -74,7 +74,9 @@ def sheet_from_table(table: Table) -> Sheet:
 
 def sheets_from_results(results: CaseResults) -> list[Sheet]:
     """One sheet per table of the run (by name), cell for cell what its CSV file holds."""
-    sheets = [sheet_from_table(table) for output in results.all_outputs() for table in output.tables]
+    sheets = [
+        sheet_from_table(table) for output in results.all_outputs() for table in output.tables
+    ]
     # the order of the files in a results directory, so that both sources give one workbook
     return sorted(sheets, key=lambda sheet: sheet.name)
 

@@ -288,8 +288,14 @@ class TimeDomainResult:
         angle = self.envelopes["angle"].maximum
         tension = self.envelopes["effective_tension"]
         disp = np.hypot(
-            np.maximum(np.abs(self.envelopes["displacement_x"].minimum), np.abs(self.envelopes["displacement_x"].maximum)),
-            np.maximum(np.abs(self.envelopes["displacement_y"].minimum), np.abs(self.envelopes["displacement_y"].maximum)),
+            np.maximum(
+                np.abs(self.envelopes["displacement_x"].minimum),
+                np.abs(self.envelopes["displacement_x"].maximum),
+            ),
+            np.maximum(
+                np.abs(self.envelopes["displacement_y"].minimum),
+                np.abs(self.envelopes["displacement_y"].maximum),
+            ),
         )
         return {
             "max_bending_stress": float(stress[i]),
@@ -337,7 +343,9 @@ class _Timing:
     n_steps: int
 
 
-def _load_periods(top: TopMotion, inputs: TimeDomainInputs, loads: MorisonLoads, settings) -> list[float]:
+def _load_periods(
+    top: TopMotion, inputs: TimeDomainInputs, loads: MorisonLoads, settings
+) -> list[float]:
     periods = list(top.periods) + list(inputs.periods)
     lift = settings.lift
     if lift.coefficient > 0.0:
@@ -395,7 +403,13 @@ def _timing(
     n_steps = max(1, int(math.ceil(duration / dt - 1e-9)))
     duration = n_steps * dt
     start = min(max(start, 0.0), duration)
-    return _Timing(duration=duration, time_step=dt, ramp=min(ramp, duration), statistics_start=start, n_steps=n_steps)
+    return _Timing(
+        duration=duration,
+        time_step=dt,
+        ramp=min(ramp, duration),
+        statistics_start=start,
+        n_steps=n_steps,
+    )
 
 
 def _wave_periods(waves) -> list[float]:
@@ -562,8 +576,9 @@ def solve_time_domain(
     if inputs.kinematics is not None:
         kinematics = inputs.kinematics(line)
     elif components is not None:
-        kinematics = WaveKinematics(components, env.water_depth, line.elevation,
-                                    _wave_position(vessel), grid)
+        kinematics = WaveKinematics(
+            components, env.water_depth, line.elevation, _wave_position(vessel), grid
+        )
     else:
         kinematics = None
 
@@ -618,8 +633,11 @@ def solve_time_domain(
     drag_ff = PairOperator(drag_all[f])
     kin_nodes = _compact(kinematics.nodes) if kinematics is not None else None
     # the fluid inertia only reaches the DOFs of the covered nodes: its operator's columns there
-    inertia_ff = (loads.inertia_operator(model.load_map)[f].tocsc()[:, kin_nodes].tocsr()
-                  if kinematics is not None else None)
+    inertia_ff = (
+        loads.inertia_operator(model.load_map)[f].tocsc()[:, kin_nodes].tocsr()
+        if kinematics is not None
+        else None
+    )
     inertia_rows = None
     wave_kinematics = None
     if isinstance(kinematics, WaveKinematics):
@@ -634,8 +652,14 @@ def solve_time_domain(
     moving = [model.top_dof] + ([top_rotation_dof] if turning == "fixed" else [])
     columns = []
     for dof in moving:
-        columns += [mat.tocsc()[f][:, [dof]].toarray().ravel() for mat in (mass, damping, stiffness)]
-        columns.append(g_full.tocsc()[f][:, [dof]].toarray().ravel() if g_full is not None else np.zeros(f.size))
+        columns += [
+            mat.tocsc()[f][:, [dof]].toarray().ravel() for mat in (mass, damping, stiffness)
+        ]
+        columns.append(
+            g_full.tocsc()[f][:, [dof]].toarray().ravel()
+            if g_full is not None
+            else np.zeros(f.size)
+        )
     near_top = np.flatnonzero(np.abs(np.stack(columns)).sum(axis=0) > 0.0)
     coupling = np.stack([col[near_top] for col in columns], axis=1)  # (rows, 4 per moving DOF)
     # a flex joint's spring acts on the riser's rotation relative to the vessel's: k theta_v
@@ -644,7 +668,9 @@ def solve_time_domain(
     lift_amplitude, lift_omega = (None, None)
     if settings.lift.coefficient > 0.0:
         lift = settings.lift
-        lift_amplitude, lift_omega = loads.lift_terms(LiftModel(lift.coefficient, lift.strouhal_number, lift.frequency))
+        lift_amplitude, lift_omega = loads.lift_terms(
+            LiftModel(lift.coefficient, lift.strouhal_number, lift.frequency)
+        )
     # node velocities from the free DOFs: the node's translation DOF among the free ones
     position = -np.ones(n_dofs, dtype=int)
     position[f] = np.arange(f.size)
@@ -760,7 +786,9 @@ def solve_time_domain(
         parametric_factor=parametric_factor if g_ff is not None else None,
     )
 
-    recorder = _Recorder(case, settings, model, tension, timing, prescribed, top, g_full is not None, turning)
+    recorder = _Recorder(
+        case, settings, model, tension, timing, prescribed, top, g_full is not None, turning
+    )
     start = time.perf_counter()
     if settings.scheme == "implicit":
         stats = generalized_alpha(
@@ -777,7 +805,9 @@ def solve_time_domain(
             progress=progress,
         )
     elif settings.scheme == "rk4":
-        stats = runge_kutta4(system, u0[f], v0[f], 0.0, dt, timing.n_steps, observer=recorder, progress=progress)
+        stats = runge_kutta4(
+            system, u0[f], v0[f], 0.0, dt, timing.n_steps, observer=recorder, progress=progress
+        )
     else:
         stats = runge_kutta45(
             system,
@@ -949,9 +979,18 @@ def _gather_plan(positions: np.ndarray):
 class _Recorder:
     """Observer of the stepping: envelopes, histories and snapshots, nothing else kept."""
 
-    def __init__(self, case: Case, settings: TimeDomainSettings, model: SpatialModel,
-                 tension: TensionVariation, timing: _Timing, prescribed, top: TopMotion,
-                 parametric: bool = True, turning: str | None = None):
+    def __init__(
+        self,
+        case: Case,
+        settings: TimeDomainSettings,
+        model: SpatialModel,
+        tension: TensionVariation,
+        timing: _Timing,
+        prescribed,
+        top: TopMotion,
+        parametric: bool = True,
+        turning: str | None = None,
+    ):
         line = model.line
         mesh = line.mesh
         n_nodes = mesh.nodes.size
@@ -967,9 +1006,13 @@ class _Recorder:
         # top displacement reaches
         n_dofs = model.n_dofs
         nodes_all = np.arange(n_nodes)
-        select = sp.csr_matrix((np.ones(n_nodes), (nodes_all, model.translation_dofs)), shape=(n_nodes, n_dofs))
+        select = sp.csr_matrix(
+            (np.ones(n_nodes), (nodes_all, model.translation_dofs)), shape=(n_nodes, n_dofs)
+        )
         if model.rotation_dofs is not None:
-            slopes = sp.csr_matrix((np.ones(n_nodes), (nodes_all, model.rotation_dofs)), shape=(n_nodes, n_dofs))
+            slopes = sp.csr_matrix(
+                (np.ones(n_nodes), (nodes_all, model.rotation_dofs)), shape=(n_nodes, n_dofs)
+            )
         else:
             slopes = model.slope_map
         stacked = sp.vstack([select, slopes, model.moment_map]).tocsc()
@@ -991,8 +1034,10 @@ class _Recorder:
         self.stress_factor = line.outer_diameter[node_elem] / (2.0 * line.second_moment[node_elem])
         self.steel_area = line.steel_area[node_elem]
         hoop, radial = lame_stresses(
-            line.internal_pressure, line.external_pressure,
-            line.outer_diameter[node_elem], line.inner_diameter[node_elem],
+            line.internal_pressure,
+            line.external_pressure,
+            line.outer_diameter[node_elem],
+            line.inner_diameter[node_elem],
         )
         self.hoop, self.radial = hoop, radial
         self.profile = tension.profile
@@ -1019,10 +1064,16 @@ class _Recorder:
         if settings.history_every_station:
             self.history_nodes = np.arange(n_nodes)
         else:
-            nodes = [0] + [int(np.argmin(np.abs(mesh.nodes - s))) for s in settings.history_stations] + [n_nodes - 1]
+            nodes = (
+                [0]
+                + [int(np.argmin(np.abs(mesh.nodes - s))) for s in settings.history_stations]
+                + [n_nodes - 1]
+            )
             self.history_nodes = np.array(list(dict.fromkeys(nodes)), dtype=int)
         samples = timing.n_steps // self.history_every + 1
-        values = samples * self.history_nodes.size * (len(HISTORY_QUANTITIES) + len(SIGNED_QUANTITIES))
+        values = (
+            samples * self.history_nodes.size * (len(HISTORY_QUANTITIES) + len(SIGNED_QUANTITIES))
+        )
         if values > MAX_HISTORY_VALUES:
             raise HistoryTooLargeError(values, self.history_nodes.size, samples)
         self.history_times: list[float] = []
@@ -1070,8 +1121,8 @@ class _Recorder:
         row = self.block[j]
         row[:6].reshape(3, 2, n_nodes)[...] = mapped.reshape(3, n_nodes, 2).transpose(0, 2, 1)
         pairs = mapped.view(complex)[:, 0]
-        np.abs(pairs[n_nodes:2 * n_nodes], out=row[_ANGLE])
-        np.abs(pairs[2 * n_nodes:], out=row[_MOMENT])
+        np.abs(pairs[n_nodes : 2 * n_nodes], out=row[_ANGLE])
+        np.abs(pairs[2 * n_nodes :], out=row[_MOMENT])
         self.block_alpha[j] = alpha
         self.block_time[j] = t
         if self.turning == "flex_joint" and in_window:
@@ -1097,7 +1148,11 @@ class _Recorder:
         flags = self.block_flags[:b]
         window = np.flatnonzero(flags[:, 0])
         if window.size:
-            w = slice(window[0], window[-1] + 1) if window.size == window[-1] - window[0] + 1 else window
+            w = (
+                slice(window[0], window[-1] + 1)
+                if window.size == window[-1] - window[0] + 1
+                else window
+            )
             bending = blk[w, _MOMENT] * self.stress_factor[None, :]
             if self.constant_axial:
                 # vm^2 = vm(axial)^2 + b (b + |2 axial - h - r|) (physics.stress.von_mises_bending)
@@ -1110,9 +1165,9 @@ class _Recorder:
             else:
                 axial = self.static_axial[None, :] + alpha[w, None] * self.axial_profile[None, :]
                 blk[w, _VM] = von_mises_bending(axial, bending, self.hoop, self.radial)
-            self.stats_displacement.update_many(blk[w, _DX:_DY + 1])
-            self.stats_end_slopes.update_many(blk[w, _SX:_SY + 1][:, :, [0, -1]])
-            self.stats_magnitude.update_many(blk[w, _ANGLE:_VM + 1])
+            self.stats_displacement.update_many(blk[w, _DX : _DY + 1])
+            self.stats_end_slopes.update_many(blk[w, _SX : _SY + 1][:, :, [0, -1]])
+            self.stats_magnitude.update_many(blk[w, _ANGLE : _VM + 1])
             self.alpha_stats.update_many(alpha[w])
         for column, times, rows, nodes in (
             (1, self.history_times, self.history_rows, self.history_nodes),
@@ -1142,9 +1197,17 @@ class _Recorder:
     def result(self, stats: IntegrationStats, wall: float, stable, omega_max) -> TimeDomainResult:
         self.flush()
         env = {}
-        for r, names in ((self.stats_displacement, _TRACKED[:2]), (self.stats_magnitude, _TRACKED[2:])):
+        for r, names in (
+            (self.stats_displacement, _TRACKED[:2]),
+            (self.stats_magnitude, _TRACKED[2:]),
+        ):
             mean, std = r.mean, r.std
-            env.update({q: Envelope(r.minimum[i], r.maximum[i], mean[i], std[i]) for i, q in enumerate(names)})
+            env.update(
+                {
+                    q: Envelope(r.minimum[i], r.maximum[i], mean[i], std[i])
+                    for i, q in enumerate(names)
+                }
+            )
         m = env["bending_moment"]
         k = self.stress_factor
         env["bending_stress"] = Envelope(m.minimum * k, m.maximum * k, m.mean * k, m.std * k)
@@ -1152,13 +1215,23 @@ class _Recorder:
         g = self.profile
         lo = self.static_tension + np.minimum(a.minimum * g, a.maximum * g)
         hi = self.static_tension + np.maximum(a.minimum * g, a.maximum * g)
-        env["effective_tension"] = Envelope(lo, hi, self.static_tension + a.mean * g, np.abs(g) * a.std)
+        env["effective_tension"] = Envelope(
+            lo, hi, self.static_tension + a.mean * g, np.abs(g) * a.std
+        )
         env = {q: env[q] for q in ENVELOPE_QUANTITIES}
         times = np.array(self.history_times)
         recorded = HISTORY_QUANTITIES + SIGNED_QUANTITIES
-        rows = np.concatenate(self.history_rows) if self.history_rows else np.zeros((0, len(recorded), self.history_nodes.size))
+        rows = (
+            np.concatenate(self.history_rows)
+            if self.history_rows
+            else np.zeros((0, len(recorded), self.history_nodes.size))
+        )
         histories = {q: rows[:, i, :] for i, q in enumerate(recorded)}
-        snap_rows = np.concatenate(self.snapshot_rows) if self.snapshot_rows else np.zeros((0, len(recorded), self.line.mesh.nodes.size))
+        snap_rows = (
+            np.concatenate(self.snapshot_rows)
+            if self.snapshot_rows
+            else np.zeros((0, len(recorded), self.line.mesh.nodes.size))
+        )
         snapshots = {q: snap_rows[:, i, :] for i, q in enumerate(recorded)}
         freqs, spectra = _spectra(times, histories, self.timing.statistics_start)
         end_angles = np.hypot(*self.stats_end_slopes.mean)  # at the two end nodes
@@ -1186,7 +1259,8 @@ class _Recorder:
             mean_end_angles=(float(end_angles[0]), float(end_angles[-1])),
             top_joint_angle=(
                 (float(np.hypot(*self.joint_mean.mean)), float(self.joint_magnitude.maximum))
-                if self.turning == "flex_joint" and self.joint_magnitude.count else None
+                if self.turning == "flex_joint" and self.joint_magnitude.count
+                else None
             ),
         )
 
@@ -1242,7 +1316,9 @@ class ConvergenceStudy:
                 if key.endswith("arc_length"):
                     continue
                 ref = base[key]
-                row[key] = abs(value - ref) / abs(ref) if ref else (0.0 if value == ref else math.inf)
+                row[key] = (
+                    abs(value - ref) / abs(ref) if ref else (0.0 if value == ref else math.inf)
+                )
             out.append(row)
         return out
 
@@ -1266,17 +1342,38 @@ def convergence_study(
     converged (Wang, Zhou & Hu 2025, Tables 5-6, halve the step and the segment length in turn).
     For rk4 the step is halved from the one the base run used.
     """
-    base_settings = replace(settings, convergence_study=False, duration=base.duration,
-                            ramp_duration=base.ramp_duration, statistics_start=base.statistics_start)
+    base_settings = replace(
+        settings,
+        convergence_study=False,
+        duration=base.duration,
+        ramp_duration=base.ramp_duration,
+        statistics_start=base.statistics_start,
+    )
     half_step = replace(base_settings, time_step=base.time_step / 2.0)
-    fine_mesh = replace(base_settings, mesh=refined_mesh(case, settings.mesh), time_step=base.time_step)
+    fine_mesh = replace(
+        base_settings, mesh=refined_mesh(case, settings.mesh), time_step=base.time_step
+    )
     if settings.scheme == "rk4":
         # a finer mesh lowers the stable step: keep rk4 on its own automatic step there
         fine_mesh = replace(fine_mesh, time_step=None)
-    runs = [ConvergenceRun("base", base.time_step, float(base.line.mesh.element_lengths.max()),
-                           base.key_maxima(), base.wall_time)]
+    runs = [
+        ConvergenceRun(
+            "base",
+            base.time_step,
+            float(base.line.mesh.element_lengths.max()),
+            base.key_maxima(),
+            base.wall_time,
+        )
+    ]
     for label, s in (("time step halved", half_step), ("element length halved", fine_mesh)):
         r = solve_time_domain(case, s, inputs, progress)
-        runs.append(ConvergenceRun(label, r.time_step, float(r.line.mesh.element_lengths.max()),
-                                   r.key_maxima(), r.wall_time))
+        runs.append(
+            ConvergenceRun(
+                label,
+                r.time_step,
+                float(r.line.mesh.element_lengths.max()),
+                r.key_maxima(),
+                r.wall_time,
+            )
+        )
     return ConvergenceStudy(tuple(runs))

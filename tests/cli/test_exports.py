@@ -155,8 +155,16 @@ def test_fail_on_check_exit_codes(tmp_path):
     low.write_text(DRILLSHIP.read_text().replace("top_tension: 7000 kN", "top_tension: 6705 kN"))
     failing = runner.invoke(
         app,
-        ["run", str(low), "--out", str(tmp_path / "d"), "--no-plots", "--fail-on-check",
-         "--only", "static"],  # the minimum top tension is checked on any envelope
+        [
+            "run",
+            str(low),
+            "--out",
+            str(tmp_path / "d"),
+            "--no-plots",
+            "--fail-on-check",
+            "--only",
+            "static",
+        ],  # the minimum top tension is checked on any envelope
     )
     assert failing.exit_code == 1, failing.output
     assert "check FAIL api_rp_16q" in failing.stdout
@@ -173,6 +181,8 @@ def test_fail_on_check_exit_codes(tmp_path):
     summary = json.loads((tmp_path / "m" / "summary.json").read_text())
     entry = summary["checks"]["api_rp_2rd"]
     assert set(entry) >= {"max_utilisation", "governing_arc_length_m", "governing_analysis", "pass"}
-    assert entry["governing_analysis"] in ("frequency_domain", "time_domain") and entry["pass"] is True
+    assert (
+        entry["governing_analysis"] in ("frequency_domain", "time_domain") and entry["pass"] is True
+    )
     report = (tmp_path / "m" / "report.md").read_text()
     assert "## Design checks" in report and "PASS" in report

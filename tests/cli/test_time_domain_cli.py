@@ -13,8 +13,14 @@ runner = CliRunner()
 
 def _case(**time_domain):
     doc = {**MINIMAL, "riser": {**MINIMAL["riser"]}}
-    doc["vessel"] = {"offset": 2.0, "motion": {"type": "harmonic", "period": 8.0, "surge": {"amplitude": 1.0}}}
-    doc["environment"] = {"water_depth": 100.0, "current": {"profile": {"type": "uniform", "surface_speed": 0.5}}}
+    doc["vessel"] = {
+        "offset": 2.0,
+        "motion": {"type": "harmonic", "period": 8.0, "surge": {"amplitude": 1.0}},
+    }
+    doc["environment"] = {
+        "water_depth": 100.0,
+        "current": {"profile": {"type": "uniform", "surface_speed": 0.5}},
+    }
     doc["analyses"] = {"time_domain": {"elements": 20, "history_stations": [50.0], **time_domain}}
     return doc
 
@@ -27,8 +33,13 @@ def test_run_writes_the_time_domain_files(write_case, tmp_path):
     # plain progress lines when not on a terminal
     assert "time_domain: 100%" in result.stderr
     table = pd.read_csv(out / "time_domain.csv", comment="#")
-    for column in ("bending_stress_max_MPa", "displacement_x_std_m", "von_mises_stress_max_MPa",
-                   "effective_tension_min_kN", "angle_mean_deg"):
+    for column in (
+        "bending_stress_max_MPa",
+        "displacement_x_std_m",
+        "von_mises_stress_max_MPa",
+        "effective_tension_min_kN",
+        "angle_mean_deg",
+    ):
         assert column in table.columns
     assert len(table) == 21
     history = pd.read_csv(out / "time_domain_history.csv", comment="#")

@@ -48,8 +48,13 @@ from riser_cli.solvers.time_domain import solve_time_domain
 from tests.conftest import CASES
 
 ELEMENTS = 60
-FATIGUE = {"sn_curve": "D", "environment": "air", "scf": 1.3, "design_life": 20,
-           "design_fatigue_factor": 1}
+FATIGUE = {
+    "sn_curve": "D",
+    "environment": "air",
+    "scf": 1.3,
+    "design_life": 20,
+    "design_fatigue_factor": 1,
+}
 
 
 def _api2j(waves=None, fatigue=None, motion=True, period=12.0):
@@ -77,9 +82,14 @@ def _harmonic_damage(history_interval):
     period = 12.0
     case = _api2j()
     mesh = MeshSettings(elements=ELEMENTS)
-    settings = TimeDomainSettings(mesh=mesh, time_step=period / 100, ramp_duration=200.0,
-                                  duration=200.0 + 40 * period, spectral_radius=1.0,
-                                  history_interval=history_interval)
+    settings = TimeDomainSettings(
+        mesh=mesh,
+        time_step=period / 100,
+        ramp_duration=200.0,
+        duration=200.0 + 40 * period,
+        spectral_radius=1.0,
+        history_interval=history_interval,
+    )
     td = solve_time_domain(case, settings)
     assessment, _ = time_domain_fatigue(case, settings, td)
     fd = solve_frequency_domain(case, FrequencyDomainSettings(mesh=mesh))
@@ -127,8 +137,13 @@ def test_near_linear_random_sea_rainflow_agrees_with_frequency_domain_dirlik():
     standard deviations within 5 %. Measured: rainflow / Dirlik 1.12 (seed 1: 1.06), standard
     deviations 0.7 % apart (seed 1: 2.9 %)."""
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
-    doc["environment"]["waves"] = {"type": "jonswap", "height": 1.0, "period": 10.0,
-                                   "components": 100, "seed": 4}
+    doc["environment"]["waves"] = {
+        "type": "jonswap",
+        "height": 1.0,
+        "period": 10.0,
+        "components": 100,
+        "seed": 4,
+    }
     doc["vessel"].pop("motion")
     doc["fatigue"] = dict(FATIGUE)
     case = resolve(doc).case
@@ -146,7 +161,9 @@ def test_near_linear_random_sea_rainflow_agrees_with_frequency_domain_dirlik():
     assert counted[i] / dirlik[i] == pytest.approx(1.0, abs=0.30)
     (fd_state,), (td_state,) = spectral.sea_states, timed.sea_states
     assert td_state.stress_std[i] == pytest.approx(fd_state.stress_std[i], rel=0.05)
-    assert td_state.zero_crossing_period[i] == pytest.approx(fd_state.zero_crossing_period[i], rel=0.15)
+    assert td_state.zero_crossing_period[i] == pytest.approx(
+        fd_state.zero_crossing_period[i], rel=0.15
+    )
 
 
 def test_scatter_diagram_runs_one_simulation_per_cell_weighted_by_probability():
@@ -181,12 +198,19 @@ def test_run_fatigue_section_compares_time_and_frequency_domain():
     writes its own fatigue tables. Measured (Hs 4 m, Tp 9 s, the case's current): the time
     domain governs, 325 against 426 years (Dirlik)."""
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
-    doc["environment"]["waves"] = {"type": "jonswap", "height": 4.0, "period": 9.0,
-                                   "components": 60, "seed": 3}
+    doc["environment"]["waves"] = {
+        "type": "jonswap",
+        "height": 4.0,
+        "period": 9.0,
+        "components": 60,
+        "seed": 3,
+    }
     doc["vessel"].pop("motion")
     doc["fatigue"] = dict(FATIGUE)
-    doc["analyses"] = {"frequency_domain": {"elements": 30},
-                       "time_domain": {"elements": 30, "duration": 620, "time_step": 0.1}}
+    doc["analyses"] = {
+        "frequency_domain": {"elements": 30},
+        "time_domain": {"elements": 30, "duration": 620, "time_step": 0.1},
+    }
     loaded = load_case_text(yaml.safe_dump(doc), "case.yaml")
     results = run_loaded(loaded)
     entry = results.checks["fatigue"]

@@ -32,7 +32,9 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 def _api2j(elements: int):
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
     case = resolve(doc).case
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements))
+    )
     model = build_spatial_model(case.riser, case.environment, line)
     f = model.free
     k, m = model.stiffness.tocsc()[f][:, f], model.mass.tocsc()[f][:, f]
@@ -65,20 +67,33 @@ def _free_system(elements=20, drag=None):
         "environment": {"water_depth": 100.0},
         "riser": {
             "top_tension": 5.0e5,
-            "sections": [{"length": 100.0, "outer_diameter": 0.5, "inner_diameter": 0.0,
-                          "bending_stiffness": 3.0e7, "mass_per_length": 201.2,
-                          "added_mass_coefficient": 0.0}],
+            "sections": [
+                {
+                    "length": 100.0,
+                    "outer_diameter": 0.5,
+                    "inner_diameter": 0.0,
+                    "bending_stiffness": 3.0e7,
+                    "mass_per_length": 201.2,
+                    "added_mass_coefficient": 0.0,
+                }
+            ],
         },
     }
     case = resolve(doc).case
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements))
+    )
     model = build_spatial_model(case.riser, case.environment, line)
     f = model.free
     k, m = model.stiffness.tocsr()[f][:, f], model.mass.tocsr()[f][:, f]
     s = line.mesh.nodes
     u0 = np.zeros((model.n_dofs, 2))
-    u0[model.translation_dofs, 0] = 0.1 * np.sin(np.pi * s / 100) + 0.02 * np.sin(3 * np.pi * s / 100)
-    u0[model.rotation_dofs, 0] = 0.1 * np.pi / 100 * np.cos(np.pi * s / 100) + 0.06 * np.pi / 100 * np.cos(3 * np.pi * s / 100)
+    u0[model.translation_dofs, 0] = 0.1 * np.sin(np.pi * s / 100) + 0.02 * np.sin(
+        3 * np.pi * s / 100
+    )
+    u0[model.rotation_dofs, 0] = 0.1 * np.pi / 100 * np.cos(
+        np.pi * s / 100
+    ) + 0.06 * np.pi / 100 * np.cos(3 * np.pi * s / 100)
     u0[model.translation_dofs, 1] = 0.05 * np.sin(2 * np.pi * s / 100)
     u0[model.rotation_dofs, 1] = 0.1 * np.pi / 100 * np.cos(2 * np.pi * s / 100)
     return model, k, m, u0[f]
@@ -92,9 +107,20 @@ def test_trapezoidal_rule_conserves_energy():
     """rho_inf = 1 (Newmark average acceleration): the discrete energy of undamped linear free
     vibration is an invariant, kept to round-off (1e-9) over 400 steps of T1 / 20."""
     model, k, m, u0 = _free_system()
-    system = SecondOrderSystem(m, 0 * m, k, lambda t, u, v: np.zeros_like(u), model.bandwidth, force_depends_on_state=False)
+    system = SecondOrderSystem(
+        m, 0 * m, k, lambda t, u, v: np.zeros_like(u), model.bandwidth, force_depends_on_state=False
+    )
     energies = []
-    generalized_alpha(system, u0, 0 * u0, 0.0, 0.2, 400, observer=lambda t, u, v: energies.append(_energy(k, m, u, v)), rho_inf=1.0)
+    generalized_alpha(
+        system,
+        u0,
+        0 * u0,
+        0.0,
+        0.2,
+        400,
+        observer=lambda t, u, v: energies.append(_energy(k, m, u, v)),
+        rho_inf=1.0,
+    )
     e = np.array(energies)
     assert np.max(np.abs(e / e[0] - 1)) < 1e-9
 
@@ -110,7 +136,9 @@ def test_numerical_damping_only_takes_energy_out():
     u[model.translation_dofs, 0] = 0.1 * np.sin(np.pi * s / 100)
     u[model.rotation_dofs, 0] = 0.1 * np.pi / 100 * np.cos(np.pi * s / 100)
     u1 = u[f]
-    system = SecondOrderSystem(m, 0 * m, k, lambda t, u, v: np.zeros_like(u), model.bandwidth, force_depends_on_state=False)
+    system = SecondOrderSystem(
+        m, 0 * m, k, lambda t, u, v: np.zeros_like(u), model.bandwidth, force_depends_on_state=False
+    )
     for rho, bound in ((0.9, 2e-3), (0.8, 1e-2)):
         energies: list[float] = []
 
@@ -123,9 +151,19 @@ def test_numerical_damping_only_takes_energy_out():
         assert 1 - bound < e[-1] / e[0] < 1.0
     from riser_cli.physics.dynamic_model import TensionVariation, rk4_stable_time_step
 
-    stable, _ = rk4_stable_time_step(model, TensionVariation("none", np.zeros(s.size)), 0.0, (0.0, 0.0))
+    stable, _ = rk4_stable_time_step(
+        model, TensionVariation("none", np.zeros(s.size)), 0.0, (0.0, 0.0)
+    )
     energies = []
-    runge_kutta4(system, u1, 0 * u1, 0.0, 0.9 * stable, 2000, observer=lambda t, u, v: energies.append(_energy(k, m, u, v)))
+    runge_kutta4(
+        system,
+        u1,
+        0 * u1,
+        0.0,
+        0.9 * stable,
+        2000,
+        observer=lambda t, u, v: energies.append(_energy(k, m, u, v)),
+    )
     e = np.array(energies)
     assert e.max() <= e[0] * (1 + 1e-9) and e[-1] / e[0] > 1 - 1e-4
 
@@ -155,7 +193,20 @@ def test_drag_work_equals_energy_lost():
     system = SecondOrderSystem(m, 0 * m, k, force, model.bandwidth)
     rows = []
     dt = 2 * np.pi / 1.6126 / 100
-    generalized_alpha(system, u0, 0 * u0, 0.0, dt, 600, observer=lambda t, u, v: rows.append((_energy(k, m, u, v), float(np.sum(force(t, u, v) * v)))), rho_inf=1.0, tolerance=1e-10, max_iterations=50)
+    generalized_alpha(
+        system,
+        u0,
+        0 * u0,
+        0.0,
+        dt,
+        600,
+        observer=lambda t, u, v: rows.append(
+            (_energy(k, m, u, v), float(np.sum(force(t, u, v) * v)))
+        ),
+        rho_inf=1.0,
+        tolerance=1e-10,
+        max_iterations=50,
+    )
     e = np.array([r[0] for r in rows])
     power = np.array([r[1] for r in rows])
     work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * dt)])

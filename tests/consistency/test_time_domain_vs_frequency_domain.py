@@ -51,9 +51,14 @@ def steady_amplitudes(case, period, ramp, cycles=10, spectral_radius=0.9):
     nodes = fd.problem.nodes
     td = solve_time_domain(
         case,
-        TimeDomainSettings(mesh=mesh, time_step=period / 100, ramp_duration=ramp,
-                           duration=ramp + cycles * period, history_stations=tuple(nodes[1:-1]),
-                           spectral_radius=spectral_radius),
+        TimeDomainSettings(
+            mesh=mesh,
+            time_step=period / 100,
+            ramp_duration=ramp,
+            duration=ramp + cycles * period,
+            history_stations=tuple(nodes[1:-1]),
+            spectral_radius=spectral_radius,
+        ),
     )
     assert np.array_equal(td.history_nodes, np.arange(nodes.size))
     window = td.history_times >= td.statistics_start
@@ -95,8 +100,9 @@ def test_with_drag_the_steady_state_is_within_10_percent():
     m = fd.methods[0]
     fd_disp = np.abs(m.displacement[:, 0, 0])
     assert np.max(np.abs(disp - fd_disp)) <= 0.10 * fd_disp.max()
-    np.testing.assert_allclose((moment * fd.stress_factor).max(),
-                               m.envelope.dynamic["bending_stress"].max(), rtol=0.10)
+    np.testing.assert_allclose(
+        (moment * fd.stress_factor).max(), m.envelope.dynamic["bending_stress"].max(), rtol=0.10
+    )
 
 
 def test_random_sea_standard_deviations_match_the_frequency_domain():
@@ -108,17 +114,29 @@ def test_random_sea_standard_deviations_match_the_frequency_domain():
     (for a record of T the cross terms of components dw apart average to about 1 / (dw T), a
     few per cent here). Measured: displacement 1.1 %, moment 7.0 % (3.9 % over an hour)."""
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
-    doc["environment"]["waves"] = {"type": "jonswap", "height": 6.0, "period": 10.0,
-                                   "components": 100, "seed": 4}
+    doc["environment"]["waves"] = {
+        "type": "jonswap",
+        "height": 6.0,
+        "period": 10.0,
+        "components": 100,
+        "seed": 4,
+    }
     doc["vessel"].pop("motion")
     case = resolve(doc).case
     mesh = MeshSettings(elements=ELEMENTS)
     fd = solve_frequency_domain(case, FrequencyDomainSettings(mesh=mesh))
     nodes = fd.problem.nodes
-    td = solve_time_domain(case, TimeDomainSettings(mesh=mesh, time_step=0.1, duration=1800.0,
-                                                    history_stations=tuple(nodes[1:-1])))
+    td = solve_time_domain(
+        case,
+        TimeDomainSettings(
+            mesh=mesh, time_step=0.1, duration=1800.0, history_stations=tuple(nodes[1:-1])
+        ),
+    )
     window = td.history_times >= td.statistics_start
     dynamic = fd.methods[0].envelope.dynamic
-    for td_name, fd_name in (("displacement_x", "displacement"), ("bending_moment_x", "bending_moment")):
+    for td_name, fd_name in (
+        ("displacement_x", "displacement"),
+        ("bending_moment_x", "bending_moment"),
+    ):
         sd = td.histories[td_name][window].std(axis=0)
         assert np.max(np.abs(sd - dynamic[fd_name])) <= 0.10 * dynamic[fd_name].max(), td_name

@@ -28,6 +28,7 @@ FT, INCH, LB, LBF = 0.3048, 0.0254, 0.45359237, 4.4482216152605
 #: Shares the bundled runs with the other regression module on one worker.
 pytestmark = pytest.mark.xdist_group("bundled")
 
+
 @pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
 def case_run(request):
     path = request.param
@@ -207,7 +208,10 @@ def test_drillship_fatigue_settings_by_hand():
     assert td["rainflow"]["min_fatigue_life_yr"] == entry["min_fatigue_life_yr"]
     assert entry["min_fatigue_life_yr"] < fd["dirlik"]["min_fatigue_life_yr"]
     # both at the same station, the termination pup below the outer barrel
-    assert td["rainflow"]["min_fatigue_life_arc_length_m"] == fd["dirlik"]["min_fatigue_life_arc_length_m"]
+    assert (
+        td["rainflow"]["min_fatigue_life_arc_length_m"]
+        == fd["dirlik"]["min_fatigue_life_arc_length_m"]
+    )
     # narrow band bounds Dirlik from above on damage (below on life)
     assert fd["narrow_band"]["min_fatigue_life_yr"] < fd["dirlik"]["min_fatigue_life_yr"]
 
@@ -273,12 +277,16 @@ def test_drillship_api_rp_16q_minimum_tension_by_hand():
     tsr = 1.05 * w_s - 0.96 * b_n + mud
     t_min = tsr * 6 / (0.96 * 5)
     ring = 7000e3 - G * (450.0 + rho_m * a_i) * 14.0
-    check = load_baseline(CASES / "expected" / "drillship-1500m" / "summary.json")["checks"]["api_rp_16q"]
+    check = load_baseline(CASES / "expected" / "drillship-1500m" / "summary.json")["checks"][
+        "api_rp_16q"
+    ]
     assert check["submerged_weight_kN"] == pytest.approx(w_s / 1e3, rel=1e-9)
     assert check["buoyancy_lift_kN"] == pytest.approx(b_n / 1e3, rel=1e-9)
     assert check["minimum_slip_ring_tension_kN"] == pytest.approx(tsr / 1e3, rel=1e-9)
     assert check["minimum_top_tension_kN"] == pytest.approx(t_min / 1e3, rel=1e-9)
     assert check["slip_ring_tension_kN"] == pytest.approx(ring / 1e3, rel=1e-9)
+
+
 def _api_eq8_periods(tension_ratio=None, modes=10):
     """Kirk et al. (1979) eq 8 by hand from Table 1: T_m = 2 pi / sqrt((EI k^4 + k^2 T_mid) / mu_t)."""
     d = 520 * FT
@@ -319,7 +327,9 @@ def test_api2j_natural_frequency_against_kirk_1979():
     for ref in ("table2_frobenius", "table2_eq_b9", "table2_eq_8"):
         assert refs[ref]["tension_ratio"] == pytest.approx(1.0, rel=1e-12)
     for method in ("fe", "kirk"):
-        assert refs["resonance_periods"][method]["periods_s"] == pytest.approx([9.13, 4.3], rel=0.01)
+        assert refs["resonance_periods"][method]["periods_s"] == pytest.approx(
+            [9.13, 4.3], rel=0.01
+        )
     assert refs["resonance_periods"]["tension_ratio"] == pytest.approx(1.95, abs=0.005)
     assert nf["kirk"]["periods_s"] == pytest.approx(_api_eq8_periods(), rel=1e-9)
     assert nf["kirk"]["frequencies_hz"] == pytest.approx(
@@ -334,7 +344,11 @@ def test_api2j_natural_frequency_against_kirk_1979():
     for ratio, row in zip(sweep["tension_ratios"], sweep["kirk"]["periods_s"], strict=True):
         assert row == pytest.approx(_api_eq8_periods(ratio), rel=1e-9)
     for method in ("fe", "power_series"):
-        assert sweep[method]["periods_s"][0][:4] == pytest.approx([16.1, 6.5, 3.56, 2.22], rel=0.0035)
+        assert sweep[method]["periods_s"][0][:4] == pytest.approx(
+            [16.1, 6.5, 3.56, 2.22], rel=0.0035
+        )
+
+
 def test_api2j_frequency_domain_sources():
     """Kirk et al. (1979) for T_r = 1.95: first-mode resonance at 9.13 s and second at 4.3 s
     (kirk's uncoupled periods, 2 %); the top moves by the 15 ft offset plus the 2 ft surge;
@@ -349,8 +363,12 @@ def test_api2j_frequency_domain_sources():
         m = fd[method]
         assert m["max_displacement_m"] == pytest.approx(17 * FT, rel=1e-9)
         assert m["max_effective_tension_amplitude_kN"] == 0.0
-        assert m["max_effective_tension_kN"] == pytest.approx(props["top_effective_tension_kN"], rel=1e-12)
-        assert m["min_effective_tension_kN"] == pytest.approx(props["bottom_effective_tension_kN"], rel=1e-12)
+        assert m["max_effective_tension_kN"] == pytest.approx(
+            props["top_effective_tension_kN"], rel=1e-12
+        )
+        assert m["min_effective_tension_kN"] == pytest.approx(
+            props["bottom_effective_tension_kN"], rel=1e-12
+        )
     assert fd["method"] == "fe" and fd["wave_components"] == 1
     assert fd["max_displacement_m"] == fd["fe"]["max_displacement_m"]
 
@@ -361,8 +379,12 @@ def test_random_sea_frequency_domain_sources(stem):
     fd = _baseline(stem)["frequency_domain"]
     props = _baseline(stem)["properties"]
     assert fd["max_effective_tension_amplitude_kN"] == 0.0
-    assert fd["max_effective_tension_kN"] == pytest.approx(props["top_effective_tension_kN"], rel=1e-12)
-    assert fd["min_effective_tension_kN"] == pytest.approx(props["min_effective_tension_kN"], rel=1e-9)
+    assert fd["max_effective_tension_kN"] == pytest.approx(
+        props["top_effective_tension_kN"], rel=1e-12
+    )
+    assert fd["min_effective_tension_kN"] == pytest.approx(
+        props["min_effective_tension_kN"], rel=1e-9
+    )
     assert fd["wave_components"] == 200 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
 
@@ -375,6 +397,8 @@ def test_mining_risk_frequency_domain_settings():
     assert fd["wave_components"] == 40 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
     assert fd["max_effective_tension_kN"] > props["top_effective_tension_kN"]
+
+
 def test_catenary_mooring_closed_form():
     """The chain's static baseline values against the elastic catenary with a grounded length
     (Irvine 1981; Jonkman 2007), from the case data by hand: 0.5 % (issue 8)."""
@@ -403,6 +427,8 @@ def test_lazy_wave_published_statics():
     lm = _baseline("lazy-wave-flexible")["lumped_mass"]
     assert lm["static_top_tension_kN"] == pytest.approx(9.32, rel=5e-3)
     assert lm["static_horizontal_tension_kN"] == pytest.approx(1.33, rel=8e-3)
+
+
 def test_api2j_time_domain_hand_calculation():
     """Time-domain values of the API 2J case that follow from the data and the documented
     defaults (docs/time_domain.md), independent of the solver."""
@@ -410,7 +436,9 @@ def test_api2j_time_domain_hand_calculation():
     props = _baseline("api2j-500-20-1")["properties"]
     # constant tensioner: the effective tension keeps its static extremes
     assert td["max_effective_tension_kN"] == pytest.approx(1.927e5 * LBF / 1e3, rel=1e-9)
-    assert td["min_effective_tension_kN"] == pytest.approx(props["bottom_effective_tension_kN"], rel=1e-12)
+    assert td["min_effective_tension_kN"] == pytest.approx(
+        props["bottom_effective_tension_kN"], rel=1e-12
+    )
     # the top moves to the 15 ft offset plus the 2 ft surge amplitude (sampled every 0.1 s of
     # a 9 s period: the sampled peak is low by at most 2 ft (1 - cos(pi 0.1 / 9)) = 0.4 mm)
     assert td["max_displacement_m"] == pytest.approx(17 * FT, abs=4e-4)
@@ -451,7 +479,9 @@ def test_api2j_lumped_mass_sources():
     assert check["governing_criterion"] == "lower_mean_angle"
     assert check["max_utilisation"] >= lm["static_bottom_angle_deg"] / 2.0 * (1 - 1e-3)
     if check["governing_analysis"] != "time_domain":
-        assert check["max_utilisation"] == pytest.approx(lm["static_bottom_angle_deg"] / 2.0, rel=1e-3)
+        assert check["max_utilisation"] == pytest.approx(
+            lm["static_bottom_angle_deg"] / 2.0, rel=1e-3
+        )
     assert lm["wave_components"] == 1  # a regular wave
     for stem in ("catenary-mooring", "lazy-wave-flexible"):
         assert _baseline(stem)["lumped_mass"]["wave_components"] == 0  # no waves
@@ -476,7 +506,9 @@ def test_drillship_time_domain_hand_calculation():
     props = _baseline("drillship-1500m")["properties"]
     _time_domain_defaults(td, 620.0, 10.0)
     assert td["max_effective_tension_kN"] == pytest.approx(7000.0, rel=1e-9)
-    assert td["min_effective_tension_kN"] == pytest.approx(props["min_effective_tension_kN"], rel=1e-9)
+    assert td["min_effective_tension_kN"] == pytest.approx(
+        props["min_effective_tension_kN"], rel=1e-9
+    )
     assert td["max_displacement_m"] == pytest.approx(5.0, rel=1e-9)
 
 
@@ -487,8 +519,12 @@ def test_mining_time_domain_hand_calculation():
     td = _baseline("mining-riser-5000m")["time_domain"]
     props = _baseline("mining-riser-5000m")["properties"]
     _time_domain_defaults(td, 320.0, 10.0)
-    assert td["max_effective_tension_kN"] == pytest.approx(props["top_effective_tension_kN"], rel=1e-9)
-    assert td["min_effective_tension_kN"] == pytest.approx(props["bottom_effective_tension_kN"], rel=1e-9)
+    assert td["max_effective_tension_kN"] == pytest.approx(
+        props["top_effective_tension_kN"], rel=1e-9
+    )
+    assert td["min_effective_tension_kN"] == pytest.approx(
+        props["bottom_effective_tension_kN"], rel=1e-9
+    )
 
 
 def test_api2j_lumped_mass_and_time_domain_agree_within_10_percent():

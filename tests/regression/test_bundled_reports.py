@@ -29,6 +29,7 @@ PNG = b"\x89PNG\r\n\x1a\n"
 #: Shares the bundled runs with the other regression module on one worker.
 pytestmark = pytest.mark.xdist_group("bundled")
 
+
 @pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
 def results(request):
     return request.param, bundled_run(request.param)

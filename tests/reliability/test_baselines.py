@@ -128,10 +128,16 @@ def test_a_good_baseline_passes_and_a_change_fails(checked):
 
 # --------------------------------------------------------------------------- lists of mappings
 
-CIRCLE = {"analyses": {"operability": {"watch_circle": [
-    {"heading_deg": 0.0, "offset_m": 31.2, "ok": True},
-    {"heading_deg": 90.0, "offset_m": 40.0, "ok": True},
-]}}}
+CIRCLE = {
+    "analyses": {
+        "operability": {
+            "watch_circle": [
+                {"heading_deg": 0.0, "offset_m": 31.2, "ok": True},
+                {"heading_deg": 90.0, "offset_m": 40.0, "ok": True},
+            ]
+        }
+    }
+}
 
 
 def _run_with(offset: float) -> dict:

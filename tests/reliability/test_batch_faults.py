@@ -151,7 +151,11 @@ def test_bad_scheduler_is_refused_in_seconds(batch_case, tmp_path, address, frag
     if address == "refused":
         address = f"tcp://127.0.0.1:{_free_port()}"
     elif address in ("web server", "silent"):
-        reply = b"HTTP/1.1 200 OK\r\nContent-Length: 5\r\n\r\nhello" if address == "web server" else None
+        reply = (
+            b"HTTP/1.1 200 OK\r\nContent-Length: 5\r\n\r\nhello"
+            if address == "web server"
+            else None
+        )
         server = _Server(reply)
         address = server.address
     try:
@@ -205,8 +209,9 @@ def test_a_dask_worker_lost_mid_batch(cluster, batch_case, tmp_path, function):
     out = tmp_path / "out"
     report = run_batch(
         batch_case,
-        RunOptions(out=out, plots=False, scheduler=cluster.scheduler_address,
-                   worker_function=function),
+        RunOptions(
+            out=out, plots=False, scheduler=cluster.scheduler_address, worker_function=function
+        ),
     )
     assert report.executor == "dask" and report.total == 3
     with BatchStore(out / "batch.sqlite") as store:

@@ -132,7 +132,12 @@ def test_read_only_directory_for_another_user():
         env = {**os.environ, "PYTHONPATH": str(ROOT), "MPLCONFIGDIR": str(base / "mpl")}
         done = subprocess.run(
             command + [str(t) for t in targets],
-            capture_output=True, text=True, cwd=ROOT, env=env, timeout=60, check=False,
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            env=env,
+            timeout=60,
+            check=False,
         )
         assert done.returncode == 0, done.stderr
         # the results are staged beside the directory: its parent must be writable too
@@ -251,8 +256,14 @@ def test_xlsx_replaces_an_earlier_workbook(results, tmp_path):
 
 @pytest.mark.parametrize(
     "name",
-    ["existing file", "/proc", "/dev/null", "symlink loop", "path through a file",
-     "directory of other files"],
+    [
+        "existing file",
+        "/proc",
+        "/dev/null",
+        "symlink loop",
+        "path through a file",
+        "directory of other files",
+    ],
 )
 def test_bad_report_out_is_refused(results, tmp_path, name):
     path, fragment = _bad_paths(tmp_path)[name]

@@ -51,7 +51,7 @@ def test_control_characters_cannot_forge_a_csv_header(tmp_path):
         assert lines[0].startswith("# ") and lines[-1] == ""
         assert not any(ch in text for ch in "\r\x1b\x00\u2028"), path.name
         rows = list(csv.reader(io.StringIO("\n".join(lines[1:]))))
-        header, body = rows[0], rows[1:-0 or None]
+        header, body = rows[0], rows[1 : -0 or None]
         assert "variable" not in header and all(not h.startswith("#") for h in header)
         assert all("\n" not in cell for row in body for cell in row)  # one row per line
         frame = pd.read_csv(path, comment="#")
@@ -167,7 +167,9 @@ def test_a_run_killed_while_writing_leaves_the_old_run_whole(tmp_path, two_runs)
             assert leftovers(tmp_path), "the killed run's staging directory is left"
     write_results(new, out, plots=False)
     assert not leftovers(tmp_path)
-    assert sorted(os.listdir(out)) == sorted(json.loads((out / "summary.json").read_text())["files"])
+    assert sorted(os.listdir(out)) == sorted(
+        json.loads((out / "summary.json").read_text())["files"]
+    )
 
 
 def _kill_on(module, name: str, after: int = 0):

@@ -208,4 +208,3 @@ def test_workers_cap_warning_in_the_cli(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     assert "warning: 24 workers asked for but this machine has 1 cores" in result.stderr
     assert "in-process x1" in result.stdout
-

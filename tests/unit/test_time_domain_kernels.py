@@ -158,10 +158,18 @@ def test_highest_frequency_lanczos_matches_a_dense_solve():
     from riser_cli.physics.mesh import build_mesh
     from riser_cli.physics.properties import discretise
 
-    doc = {"name": "x", "environment": {"water_depth": 100.0},
-           "riser": {"top_tension": 5e5, "sections": [{"length": 100.0, "outer_diameter": 0.5, "inner_diameter": 0.45}]}}
+    doc = {
+        "name": "x",
+        "environment": {"water_depth": 100.0},
+        "riser": {
+            "top_tension": 5e5,
+            "sections": [{"length": 100.0, "outer_diameter": 0.5, "inner_diameter": 0.45}],
+        },
+    }
     case = resolve(doc).case
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=60)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=60))
+    )
     for method in ("finite_element", "finite_difference"):
         model = build_spatial_model(case.riser, case.environment, line, method)
         f = model.free
@@ -176,8 +184,10 @@ def test_von_mises_of_both_bending_sides_in_closed_form():
 
     rng = np.random.default_rng(5)
     axial, bending, hoop, radial = (rng.normal(0, 2e8, 1000) for _ in range(4))
-    explicit = np.maximum(von_mises(axial + np.abs(bending), hoop, radial),
-                          von_mises(axial - np.abs(bending), hoop, radial))
+    explicit = np.maximum(
+        von_mises(axial + np.abs(bending), hoop, radial),
+        von_mises(axial - np.abs(bending), hoop, radial),
+    )
     np.testing.assert_allclose(von_mises_bending(axial, bending, hoop, radial), explicit, rtol=1e-9)
 
 
@@ -199,7 +209,9 @@ def test_harmonic_series_recurrence_matches_direct_sums():
     scale = np.abs(amplitudes).sum(axis=1).max()
     assert np.max(np.abs(got - expected)) < 1e-12 * scale
     t = 1234.567
-    np.testing.assert_allclose(series(t), harmonic_sum(amplitudes, omega, [t])[:, 0], atol=1e-12 * scale)
+    np.testing.assert_allclose(
+        series(t), harmonic_sum(amplitudes, omega, [t])[:, 0], atol=1e-12 * scale
+    )
 
 
 def test_running_statistics_blocks_equal_single_updates():

@@ -18,8 +18,13 @@ from tests.conftest import CASES
 def run():
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
     case = resolve(doc).case
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=40), time_step=0.09, duration=60.0,
-                                  ramp_duration=18.0, history_every_station=True)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=40),
+        time_step=0.09,
+        duration=60.0,
+        ramp_duration=18.0,
+        history_every_station=True,
+    )
     return case, settings, solve_time_domain(case, settings)
 
 
@@ -58,16 +63,18 @@ def test_stress_histories_give_the_bending_stress_around_the_wall(run):
     assert h.arc_length.size == result.line.mesh.nodes.size
     assert h.times.min() >= result.statistics_start - 1e-9
     assert h.duration == pytest.approx(result.statistics_end - result.statistics_start, abs=0.2)
-    sigma = circumferential_stress(h.wall_tension, h.moment_x, h.moment_y, h.steel_area,
-                                   h.second_moment, h.outer_diameter, 8)
+    sigma = circumferential_stress(
+        h.wall_tension, h.moment_x, h.moment_y, h.steel_area, h.second_moment, h.outer_diameter, 8
+    )
     axial = h.wall_tension / h.steel_area
     window = result.history_times >= result.statistics_start - 1e-9
     factor = h.outer_diameter / (2 * h.second_moment)
     signed = result.histories["bending_moment_x"][window] * factor
     np.testing.assert_allclose(sigma[..., 0] - axial, signed, atol=1e-9 * np.abs(signed).max())
     magnitude = result.histories["bending_stress"][window]
-    np.testing.assert_allclose((sigma - axial[..., None]).max(axis=-1), magnitude,
-                               atol=1e-6 * magnitude.max())
+    np.testing.assert_allclose(
+        (sigma - axial[..., None]).max(axis=-1), magnitude, atol=1e-6 * magnitude.max()
+    )
     cell = h.sea_state(6.0, 9.0, 0.5)
     assert cell.probability == 0.5 and cell.moment_x is h.moment_x
 
@@ -79,8 +86,12 @@ def test_too_many_history_values_are_refused():
 
     doc = yaml.safe_load((CASES / "mining-riser-5000m.yaml").read_text())
     case = resolve(doc).case
-    settings = TimeDomainSettings(mesh=MeshSettings(element_length=2.5), time_step=0.1,
-                                  duration=10800.0, history_every_station=True)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(element_length=2.5),
+        time_step=0.1,
+        duration=10800.0,
+        history_every_station=True,
+    )
     with pytest.raises(HistoryTooLargeError, match="15.6 GB"):
         solve_time_domain(case, settings)
 

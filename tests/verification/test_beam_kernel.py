@@ -55,7 +55,9 @@ def uniform_case(top="pinned", bottom="pinned", length=L, ei=EI, mass_per_length
 
 
 def system_for(case, elements=200):
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=elements))
+    )
     return build_beam_system(case.riser, case.environment, line)
 
 
@@ -97,10 +99,16 @@ def test_natural_frequencies_pinned_pinned_constant_tension():
     m = 200.0
     case = uniform_case(mass_per_length=m)
     # keep T constant although the riser is now heavy: use the system with a constant tension
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=200)))
-    system = build_beam_system(case.riser, case.environment, line, node_tension=np.full(line.mesh.nodes.size, T))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=200))
+    )
+    system = build_beam_system(
+        case.riser, case.environment, line, node_tension=np.full(line.mesh.nodes.size, T)
+    )
     f = system.free
-    vals = spla.eigsh(system.stiffness[f][:, f], k=10, M=system.mass[f][:, f], sigma=0.0, which="LM")[0]
+    vals = spla.eigsh(
+        system.stiffness[f][:, f], k=10, M=system.mass[f][:, f], sigma=0.0, which="LM"
+    )[0]
     omega = np.sqrt(np.sort(vals))
     n = np.arange(1, 11)
     exact = np.sqrt((n * math.pi / L) ** 4 * EI / m + (n * math.pi / L) ** 2 * T / m)

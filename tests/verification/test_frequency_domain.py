@@ -312,6 +312,7 @@ def test_kirk_outside_its_assumptions_gives_no_numbers(minimal):
 
         check_applicable(result.problem, "pinned", "free")
 
+
 def _heaving(minimal, bottom: dict, tensioner: dict | None = None):
     minimal["environment"]["waves"] = {"type": "regular", "height": 4.0, "period": 8.0}
     minimal["vessel"] = {

@@ -195,7 +195,14 @@ def test_harmonic_top_motion_matches_complex_solve():
     result_fd = solve_time_domain(case, fd)
     model_fd, u_fd = _complex_steady_state(case, fd, 2 * math.pi / period, 1.0)
     env_fd = result_fd.envelopes["displacement_x"]
-    assert np.max(np.abs(0.5 * (env_fd.maximum - env_fd.minimum) - np.abs(u_fd[model_fd.translation_dofs]))) <= 0.02 * np.abs(u_fd).max()
+    assert (
+        np.max(
+            np.abs(
+                0.5 * (env_fd.maximum - env_fd.minimum) - np.abs(u_fd[model_fd.translation_dofs])
+            )
+        )
+        <= 0.02 * np.abs(u_fd).max()
+    )
 
 
 def test_fluid_kinematics_input_matches_complex_solve():
@@ -214,7 +221,13 @@ def test_fluid_kinematics_input_matches_complex_solve():
         duration=150.0,
         ramp_duration=2 * period,
         statistics_start=150.0 - 4 * period,
-        damping=StructuralDamping(ratio=0.03, periods=(2 * math.pi / omega_n(1, mass=2 * MASS), 2 * math.pi / omega_n(4, mass=2 * MASS))),
+        damping=StructuralDamping(
+            ratio=0.03,
+            periods=(
+                2 * math.pi / omega_n(1, mass=2 * MASS),
+                2 * math.pi / omega_n(4, mass=2 * MASS),
+            ),
+        ),
     )
     line = discretise(case.riser, case.environment, build_mesh(case.riser, settings.mesh))
     nodes = np.arange(line.mesh.nodes.size)
@@ -225,7 +238,9 @@ def test_fluid_kinematics_input_matches_complex_solve():
     vel = np.zeros_like(acc)
     vel[:, :, 0] = acc_amp / omega * np.sin(omega * times)[:, None]
     kin = PrecomputedKinematics(times, nodes, vel, acc)
-    result = solve_time_domain(case, settings, TimeDomainInputs(kinematics=lambda _line: kin, periods=(period,)))
+    result = solve_time_domain(
+        case, settings, TimeDomainInputs(kinematics=lambda _line: kin, periods=(period,))
+    )
     model = build_spatial_model(case.riser, case.environment, line)
     loads = MorisonLoads(case.riser, case.environment, line)
     load = loads.inertia_operator(model.load_map) @ np.full(nodes.size, acc_amp)
@@ -292,7 +307,9 @@ def test_compensator_tension_follows_heave_with_the_contract_sign():
         motion={"period": period, "heave": {"amplitude": amplitude}},
         tensioner={"type": "linear", "stiffness": k, "compensator_factor": f},
     )
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=20), time_step=0.05, duration=60.0, ramp_duration=20.0)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=20), time_step=0.05, duration=60.0, ramp_duration=20.0
+    )
     result = solve_time_domain(case, settings)
     env = result.envelopes["effective_tension"]
     assert env.maximum.max() == pytest.approx(T0 + f * k * amplitude, rel=1e-9)
@@ -319,17 +336,28 @@ def test_hanging_string_tension_follows_heave_acceleration():
             "bottom_mass_volume": 1.0,
             "bottom_mass_added_mass_coefficient": 1.0,
             "contents_density": 1025.0,
-            "sections": [{"length": 500.0, "outer_diameter": 0.3, "inner_diameter": 0.25,
-                          "mass_per_length": 150.0, "drag_coefficient": 0.0}],
+            "sections": [
+                {
+                    "length": 500.0,
+                    "outer_diameter": 0.3,
+                    "inner_diameter": 0.25,
+                    "mass_per_length": 150.0,
+                    "drag_coefficient": 0.0,
+                }
+            ],
         },
     }
     case = resolve(doc).case
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=50), time_step=0.05, duration=60.0, ramp_duration=16.0)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=50), time_step=0.05, duration=60.0, ramp_duration=16.0
+    )
     result = solve_time_domain(case, settings)
     total = 500.0 * (150.0 + 1025.0 * math.pi / 4 * 0.25**2) + 5000.0 + 1025.0 * 1.0
     acc = (2 * math.pi / 8.0) ** 2 * 1.5
     top_static = result.line.effective_tension[0]
-    assert result.envelopes["effective_tension"].maximum[0] == pytest.approx(top_static + total * acc, rel=1e-6)
+    assert result.envelopes["effective_tension"].maximum[0] == pytest.approx(
+        top_static + total * acc, rel=1e-6
+    )
     line = result.line
     np.testing.assert_allclose(mass_below(case.riser, case.environment, line)[0], total, rtol=1e-12)
 
@@ -337,8 +365,12 @@ def test_hanging_string_tension_follows_heave_acceleration():
 def test_rk4_refuses_an_unstable_time_step():
     """rk4 with a user step above the stable step stops with a clear message."""
     case = uniform_case()
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=10), scheme="rk4", time_step=0.05, duration=1.0)
-    with pytest.raises(UnstableTimeStepError, match=r"time_step 0.05 s is above the largest stable step"):
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=10), scheme="rk4", time_step=0.05, duration=1.0
+    )
+    with pytest.raises(
+        UnstableTimeStepError, match=r"time_step 0.05 s is above the largest stable step"
+    ):
         solve_time_domain(case, settings)
 
 
@@ -354,7 +386,9 @@ def test_rk4_stable_step_estimate_is_sharp():
     from riser_cli.physics.dynamic_model import TensionVariation, rk4_stable_time_step
 
     case = uniform_case()
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=10)))
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=10))
+    )
     model = build_spatial_model(case.riser, case.environment, line)
     f = model.free
     none = TensionVariation("none", np.zeros(line.mesh.nodes.size))
@@ -364,8 +398,15 @@ def test_rk4_stable_step_estimate_is_sharp():
     rng = np.random.default_rng(1)
     u0 = 1e-3 * rng.standard_normal((f.size, 2))
     peak = []
-    runge_kutta4(system, u0, 0 * u0, 0.0, 0.95 * stable, 2000,
-                 observer=lambda t, u, v: peak.append(np.abs(u).max()))
+    runge_kutta4(
+        system,
+        u0,
+        0 * u0,
+        0.0,
+        0.95 * stable,
+        2000,
+        observer=lambda t, u, v: peak.append(np.abs(u).max()),
+    )
     assert max(peak) < 0.1
     with pytest.raises(IntegrationError, match="diverged"):
         runge_kutta4(system, u0, 0 * u0, 0.0, 1.1 * stable, 20000)
@@ -391,4 +432,7 @@ def test_lift_drives_the_cross_flow_direction_at_the_strouhal_frequency():
     psd_y = result.spectra["displacement_y"][:, 1]
     peak = result.spectrum_frequencies[int(np.argmax(psd_y))]
     assert peak == pytest.approx(f_s, rel=0.05)
-    assert result.envelopes["displacement_y"].std.max() > 10 * result.envelopes["displacement_x"].std.max()
+    assert (
+        result.envelopes["displacement_y"].std.max()
+        > 10 * result.envelopes["displacement_x"].std.max()
+    )

@@ -44,7 +44,13 @@ def _case(bottom="pinned", tensioner=None, seed=3):
         "environment": {
             "water_depth": 300.0,
             "water_density": 1025.0,
-            "waves": {"type": "jonswap", "height": 4.0, "period": 9.0, "components": 60, "seed": seed},
+            "waves": {
+                "type": "jonswap",
+                "height": 4.0,
+                "period": 9.0,
+                "components": 60,
+                "seed": seed,
+            },
         },
         "vessel": {"motion": {"type": "rao", "hang_off": [3.0, 1.0, 10.0], "raos": RAOS}},
         "riser": {
@@ -52,9 +58,17 @@ def _case(bottom="pinned", tensioner=None, seed=3):
             "top": {"connection": "pinned", "elevation": 5.0},
             "bottom": {"connection": bottom},
             "contents_density": 1025.0,
-            "sections": [{"length": 305.0 if bottom != "free" else 250.0, "outer_diameter": 0.5,
-                          "inner_diameter": 0.45, "youngs_modulus": 2.07e11, "mass_per_length": 300.0,
-                          "drag_coefficient": 1.0, "added_mass_coefficient": 1.0}],
+            "sections": [
+                {
+                    "length": 305.0 if bottom != "free" else 250.0,
+                    "outer_diameter": 0.5,
+                    "inner_diameter": 0.45,
+                    "youngs_modulus": 2.07e11,
+                    "mass_per_length": 300.0,
+                    "drag_coefficient": 1.0,
+                    "added_mass_coefficient": 1.0,
+                }
+            ],
         },
     }
     if bottom == "free":
@@ -77,8 +91,12 @@ def test_wave_kinematics_and_top_motion_are_the_frequency_domains_sea():
     problem = fd.problem
     comps = wave_components(case.environment.waves, case.environment)
     np.testing.assert_array_equal(comps.phase, problem.components.phase)
-    line = discretise(case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=61)))
-    kin = WaveKinematics(comps, case.environment.water_depth, line.elevation, (3.0, 1.0), time_step=0.05)
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=61))
+    )
+    kin = WaveKinematics(
+        comps, case.environment.water_depth, line.elevation, (3.0, 1.0), time_step=0.05
+    )
     top = WaveTopMotion(top_motion(case.vessel, comps, comps.omega), comps.omega, time_step=0.05)
     nodes = kin.nodes
     assert 0 < nodes.size < line.mesh.nodes.size
@@ -93,14 +111,25 @@ def test_wave_kinematics_and_top_motion_are_the_frequency_domains_sea():
         np.testing.assert_allclose(a, ref_a, atol=1e-9 * np.abs(acc).sum(axis=1).max())
         d, dv, da = top(t)
         x = problem.top.translation  # (k, 3)
-        np.testing.assert_allclose(d, harmonic_sum(x.T, omega, [t])[:, 0], atol=1e-9 * np.abs(x).sum())
-        np.testing.assert_allclose(dv, harmonic_sum((1j * omega * x.T), omega, [t])[:, 0],
-                                   atol=1e-9 * np.abs(omega[:, None] * x).sum())
-        np.testing.assert_allclose(da, harmonic_sum((-(omega**2) * x.T), omega, [t])[:, 0],
-                                   atol=1e-9 * np.abs(omega[:, None] ** 2 * x).sum())
+        np.testing.assert_allclose(
+            d, harmonic_sum(x.T, omega, [t])[:, 0], atol=1e-9 * np.abs(x).sum()
+        )
+        np.testing.assert_allclose(
+            dv,
+            harmonic_sum((1j * omega * x.T), omega, [t])[:, 0],
+            atol=1e-9 * np.abs(omega[:, None] * x).sum(),
+        )
+        np.testing.assert_allclose(
+            da,
+            harmonic_sum((-(omega**2) * x.T), omega, [t])[:, 0],
+            atol=1e-9 * np.abs(omega[:, None] ** 2 * x).sum(),
+        )
     # below the covered nodes the bound of the kinematics is under the tolerance
-    below = problem.fluid_velocity[nodes[-1] + 1:]
-    assert np.abs(below).sum(axis=(1, 2)).max() <= 1e-4 * np.abs(problem.fluid_velocity).sum(axis=(1, 2)).max()
+    below = problem.fluid_velocity[nodes[-1] + 1 :]
+    assert (
+        np.abs(below).sum(axis=(1, 2)).max()
+        <= 1e-4 * np.abs(problem.fluid_velocity).sum(axis=(1, 2)).max()
+    )
 
 
 def _heave(case, times):
@@ -117,8 +146,9 @@ def test_rao_heave_drives_the_compensator_tension():
     construction; z evaluated independently by the direct sum)."""
     k, f = 2.0e5, 0.8
     case = _case(tensioner={"type": "linear", "stiffness": k, "compensator_factor": f})
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=30), time_step=0.1, duration=120.0,
-                                  ramp_duration=20.0)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=30), time_step=0.1, duration=120.0, ramp_duration=20.0
+    )
     result = solve_time_domain(case, settings)
     t = result.history_times
     after = t >= 20.0
@@ -134,8 +164,9 @@ def test_rao_heave_acceleration_drives_the_hanging_string():
     the heave acceleration of the hang-off point times the mass hanging below
     (``physics.dynamic_model.mass_below``), after the ramp, to 1e-9 of the static top tension."""
     case = _case(bottom="free")
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=25), time_step=0.1, duration=100.0,
-                                  ramp_duration=20.0)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=25), time_step=0.1, duration=100.0, ramp_duration=20.0
+    )
     result = solve_time_domain(case, settings)
     t = result.history_times
     after = t >= 20.0
@@ -155,12 +186,18 @@ def test_waves_without_vessel_motion_move_the_riser_and_keep_the_matrix():
     import dataclasses
 
     case = dataclasses.replace(case, vessel=dataclasses.replace(case.vessel, motion=None))
-    result = solve_time_domain(case, TimeDomainSettings(mesh=MeshSettings(elements=25), time_step=0.1,
-                                                        duration=60.0, ramp_duration=20.0))
+    result = solve_time_domain(
+        case,
+        TimeDomainSettings(
+            mesh=MeshSettings(elements=25), time_step=0.1, duration=60.0, ramp_duration=20.0
+        ),
+    )
     assert result.integration.factorisations == 1
     assert result.envelopes["displacement_x"].std[1] > 1e-3
     tension = result.envelopes["effective_tension"]
-    np.testing.assert_allclose(tension.maximum, tension.minimum, rtol=0, atol=1e-9 * tension.maximum.max())
+    np.testing.assert_allclose(
+        tension.maximum, tension.minimum, rtol=0, atol=1e-9 * tension.maximum.max()
+    )
     assert math.isclose(result.statistics_start, 20.0)
 
 
@@ -180,11 +217,19 @@ def test_convergence_study_in_waves():
     case = resolve(yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())).case
     worst = []
     for elements, dt in ((40, 0.18), (80, 0.09)):
-        settings = TimeDomainSettings(mesh=MeshSettings(elements=elements), time_step=dt,
-                                      duration=162.0, ramp_duration=36.0)
+        settings = TimeDomainSettings(
+            mesh=MeshSettings(elements=elements), time_step=dt, duration=162.0, ramp_duration=36.0
+        )
         study = convergence_study(case, settings, solve_time_domain(case, settings))
-        assert [r.label for r in study.runs] == ["base", "time step halved", "element length halved"]
-        assert study.runs[1].time_step == dt / 2 and study.runs[2].element_length < study.runs[0].element_length
+        assert [r.label for r in study.runs] == [
+            "base",
+            "time step halved",
+            "element length halved",
+        ]
+        assert (
+            study.runs[1].time_step == dt / 2
+            and study.runs[2].element_length < study.runs[0].element_length
+        )
         changes = study.changes()[1:]
         worst.append(max(max(c.values()) for c in changes))
         bending = [c["max_bending_stress"] for c in changes]
@@ -204,16 +249,28 @@ def _pitching(connection: dict):
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
     doc["environment"].pop("current")
     doc["environment"]["waves"] = {"type": "regular", "height": 2.0, "period": 10.0}
-    doc["vessel"] = {"motion": {"type": "rao", "hang_off": [0.0, 0.0, 0.0], "raos": {
-        "headings": [{"heading": 0, "periods": [5, 20], "pitch": {"amplitude": [1.0, 1.0]}}]}}}
+    doc["vessel"] = {
+        "motion": {
+            "type": "rao",
+            "hang_off": [0.0, 0.0, 0.0],
+            "raos": {
+                "headings": [{"heading": 0, "periods": [5, 20], "pitch": {"amplitude": [1.0, 1.0]}}]
+            },
+        }
+    }
     doc["riser"]["top"] = {"elevation": 0.0, **connection}
     doc["analyses"] = {"time_domain": {}}
     return resolve(doc).case
 
 
 def _pitch_run(connection: dict, elements=60):
-    settings = TimeDomainSettings(mesh=MeshSettings(elements=elements), time_step=0.1,
-                                  duration=120.0, ramp_duration=40.0, history_every_station=True)
+    settings = TimeDomainSettings(
+        mesh=MeshSettings(elements=elements),
+        time_step=0.1,
+        duration=120.0,
+        ramp_duration=40.0,
+        history_every_station=True,
+    )
     return solve_time_domain(_pitching(connection), settings)
 
 
@@ -233,12 +290,14 @@ def test_vessel_pitch_turns_a_fixed_top_and_springs_a_flex_joint():
     assert not [w for w in fixed.warnings if w.code == "time-domain-vessel-rotation"]
     stiff = _pitch_run({"connection": "flex_joint", "rotational_stiffness": 1e12})
     assert stiff.key_maxima()["max_bending_stress"] == pytest.approx(
-        fixed.key_maxima()["max_bending_stress"], rel=1e-3)
+        fixed.key_maxima()["max_bending_stress"], rel=1e-3
+    )
     assert stiff.top_joint_angle[1] < 1e-3 * math.radians(1.0)
     soft = _pitch_run({"connection": "flex_joint", "rotational_stiffness": 0.0})
     pinned = _pitch_run({"connection": "pinned"})
     assert soft.key_maxima()["max_bending_stress"] == pytest.approx(
-        pinned.key_maxima()["max_bending_stress"], rel=1e-9)
+        pinned.key_maxima()["max_bending_stress"], rel=1e-9
+    )
     case = _pitching({"connection": "flex_joint", "rotational_stiffness": 0.0})
     env = design_envelope(case, soft)
     # across the soft joint: the riser's slope minus the vessel's (up to 1 deg apart)
@@ -275,9 +334,12 @@ def test_elements_and_finite_differences_agree_in_waves():
     case = resolve(yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())).case
     gaps = []
     for elements in (100, 200):
-        maxima = [solve_time_domain(case, TimeDomainSettings(mesh=MeshSettings(elements=elements),
-                                                             spatial=spatial)).key_maxima()
-                  for spatial in ("finite_element", "finite_difference")]
+        maxima = [
+            solve_time_domain(
+                case, TimeDomainSettings(mesh=MeshSettings(elements=elements), spatial=spatial)
+            ).key_maxima()
+            for spatial in ("finite_element", "finite_difference")
+        ]
         gaps.append(max(abs(maxima[1][k] / maxima[0][k] - 1) for k in maxima[0] if "arc" not in k))
     assert gaps[0] < 2e-3
     assert 3.0 < gaps[0] / gaps[1] < 5.0

@@ -61,7 +61,11 @@ def run(
     outputs."""
     try:
         result = solve_time_domain(case, settings, progress=progress)
-        study = convergence_study(case, settings, result, progress=progress) if settings.convergence_study else None
+        study = (
+            convergence_study(case, settings, result, progress=progress)
+            if settings.convergence_study
+            else None
+        )
         fatigue, fatigue_warnings = None, ()
         if case.fatigue is not None:
             fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
@@ -90,7 +94,13 @@ def run(
     except ValueError as exc:
         if "vessel.motion has no period" in str(exc):
             raise CaseError(
-                [Problem(str(exc), path=("vessel", "motion", "period"), hint="give vessel.motion.period [s]")]
+                [
+                    Problem(
+                        str(exc),
+                        path=("vessel", "motion", "period"),
+                        hint="give vessel.motion.period [s]",
+                    )
+                ]
             ) from None
         raise
     output = present(case, settings, result, study)
@@ -112,8 +122,12 @@ def _summary(result: TimeDomainResult, study: ConvergenceStudy | None) -> dict:
         "max_bending_stress_arc_length_m": k["max_bending_stress_arc_length"],
         "max_bottom_angle_deg": float(to_output(k["max_bottom_angle"], "angle")),
         "max_top_angle_deg": float(to_output(k["max_top_angle"], "angle")),
-        "max_effective_tension_kN": float(to_output(k["max_effective_tension"], "effective_tension")),
-        "min_effective_tension_kN": float(to_output(k["min_effective_tension"], "effective_tension")),
+        "max_effective_tension_kN": float(
+            to_output(k["max_effective_tension"], "effective_tension")
+        ),
+        "min_effective_tension_kN": float(
+            to_output(k["min_effective_tension"], "effective_tension")
+        ),
         "max_von_mises_stress_MPa": float(to_output(k["max_von_mises_stress"], "von_mises_stress")),
         "max_displacement_m": k["max_displacement"],
         "wall_time_s": result.wall_time,
@@ -228,8 +242,12 @@ def _spectrum_table(result: TimeDomainResult) -> Table:
         Column("station", tuple(str(i) for i in np.repeat(nodes, n_f))),
         Column("arc_length", np.repeat(result.line.mesh.nodes[nodes], n_f)),
         Column("angular_frequency", np.tile(2.0 * np.pi * f, n_st)),
-        Column("displacement_spectral_density", per_rad * spec["displacement_x"].T.reshape(-1), "x"),
-        Column("displacement_spectral_density", per_rad * spec["displacement_y"].T.reshape(-1), "y"),
+        Column(
+            "displacement_spectral_density", per_rad * spec["displacement_x"].T.reshape(-1), "x"
+        ),
+        Column(
+            "displacement_spectral_density", per_rad * spec["displacement_y"].T.reshape(-1), "y"
+        ),
         Column("bending_stress_spectral_density", per_rad * spec["bending_stress"].T.reshape(-1)),
     )
     return Table(
@@ -281,7 +299,9 @@ def _convergence_table(study: ConvergenceStudy) -> Table:
     for key, quantity, statistic in keys:
         columns.append(Column(quantity, np.array([r.maxima[key] for r in runs]), statistic))
         columns.append(
-            Column("relative_change", np.array([c[key] for c in changes]), f"{quantity}_{statistic}")
+            Column(
+                "relative_change", np.array([c[key] for c in changes]), f"{quantity}_{statistic}"
+            )
         )
     return Table(
         name=f"{NAME}_convergence",
@@ -403,7 +423,9 @@ def _loading_text(case: Case) -> str:
     waves = env.waves
     if waves is not None:
         if waves.type == "regular":
-            parts.append(f"a regular wave of {waves.height:g} m and {waves.period:g} s (Airy kinematics)")
+            parts.append(
+                f"a regular wave of {waves.height:g} m and {waves.period:g} s (Airy kinematics)"
+            )
         elif waves.type == "record":
             parts.append("the Fourier components of the wave elevation record")
         else:
@@ -415,8 +437,11 @@ def _loading_text(case: Case) -> str:
         parts.append("the current")
     if motion is not None:
         if motion.type == "rao":
-            parts.append("the vessel's RAO motion at the hang-off point in the same sea" if waves is not None
-                         else "no vessel motion (RAOs without waves)")
+            parts.append(
+                "the vessel's RAO motion at the hang-off point in the same sea"
+                if waves is not None
+                else "no vessel motion (RAOs without waves)"
+            )
         else:
             parts.append("the harmonic vessel motion")
     if not parts:
@@ -425,13 +450,22 @@ def _loading_text(case: Case) -> str:
 
 
 def present(
-    case: Case, settings: TimeDomainSettings, result: TimeDomainResult, study: ConvergenceStudy | None = None
+    case: Case,
+    settings: TimeDomainSettings,
+    result: TimeDomainResult,
+    study: ConvergenceStudy | None = None,
 ) -> AnalysisOutput:
     """Tables, figures, summary and report blocks of a time-domain run."""
     k = result.key_maxima()
     envelope = _envelope_table(case, result)
     statistics = _statistics_table(result)
-    tables = [envelope, _history_table(result), _snapshot_table(result), _spectrum_table(result), statistics]
+    tables = [
+        envelope,
+        _history_table(result),
+        _snapshot_table(result),
+        _spectrum_table(result),
+        statistics,
+    ]
     if study is not None:
         tables.append(_convergence_table(study))
     figures = _figures(result)
