@@ -10,7 +10,20 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 from riser_cli.cli.app import app
-from tests.reliability.hostile import REPRO  # noqa: F401 - the base case, re-exported
+
+#: The base case of the audit's reproducers (issue 14), each test changes one thing.
+REPRO = """\
+name: repro
+environment: {water_depth: 520 ft, water_density: 1025}
+riser:
+  top_tension: 850 kN
+  top: {connection: pinned}
+  bottom: {connection: pinned}
+  sections:
+    - {name: joints, length: 520 ft, outer_diameter: 16 in, inner_diameter: 14.75 in, mass_per_length: 256}
+analyses:
+  properties: {elements: 50}
+"""
 
 #: A batch of three variants of a small riser (runs in a fraction of a second).
 BATCH = """\

@@ -10,28 +10,12 @@ import time
 from pathlib import Path
 
 import yaml
-from typer.testing import CliRunner
 
 from riser_cli.cli.app import app
-
-#: The base case of the audit's reproducers (issue 14), each test changes one thing.
-REPRO = """\
-name: repro
-environment: {water_depth: 520 ft, water_density: 1025}
-riser:
-  top_tension: 850 kN
-  top: {connection: pinned}
-  bottom: {connection: pinned}
-  sections:
-    - {name: joints, length: 520 ft, outer_diameter: 16 in, inner_diameter: 14.75 in, mass_per_length: 256}
-analyses:
-  properties: {elements: 50}
-"""
+from tests.reliability.helpers import REPRO, Outcome, runner
 
 #: Longest a refusal may take [s] (the issue asks for under 2 s; in-process it is ~0.1 s).
 MAX_SECONDS = 2.0
-
-runner = CliRunner()
 
 
 def repro() -> dict:
@@ -75,13 +59,9 @@ def refused(
         if command in ("run", "batch"):
             args += ["--out", str(out_dir), *extra]
         result, seconds = invoke(args, env)
-        assert result.exit_code == 2, (command, result.output)
-        assert "Traceback" not in result.output, result.output
-        assert "internal error" not in result.output, result.output
-        assert seconds < MAX_SECONDS, f"{command} took {seconds:.2f} s"
+        outcome = Outcome(result.exit_code, result.stdout, result.stderr, seconds)
+        outcome.refused(where, *words, seconds=MAX_SECONDS)
         assert not out_dir.exists(), "no result files may be written for bad input"
         errors = [line for line in result.stderr.splitlines() if line.startswith("error:")]
-        hits = [line for line in errors if where in line and all(w in line for w in words)]
-        assert hits, f"no error line with {where!r} and {words} in:\n{result.stderr}"
         texts.append("\n".join(errors))
     return "\n".join(texts)
