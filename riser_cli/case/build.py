@@ -19,7 +19,6 @@ from riser_cli.case.criteria import (
     build_outputs,
     complete_criteria_defaults,
 )
-from riser_cli.case.errors import Problem
 from riser_cli.case.sea import build_motion, build_waves
 from riser_cli.model.analyses import (
     Analyses,
@@ -412,16 +411,3 @@ def build_analyses(analyses: dict) -> Analyses:
     return Analyses(
         items=tuple(ANALYSIS_BUILDERS[name](opts or {}) for name, opts in analyses.items())
     )
-
-
-def unknown_analysis_problems(names, filename: str) -> list[Problem]:
-    """Problems for analysis names this version cannot run (used by ``--only``)."""
-    return [
-        Problem(
-            f"unknown analysis {name!r}",
-            hint="available: " + ", ".join(ANALYSIS_BUILDERS),
-            file=filename,
-        )
-        for name in names
-        if name not in ANALYSIS_BUILDERS
-    ]

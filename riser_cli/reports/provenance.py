@@ -21,11 +21,6 @@ def one_line(text: str) -> str:
     return "".join(out)
 
 
-def short_hash(results: CaseResults) -> str:
-    """First 16 hex digits of the resolved-case SHA-256."""
-    return results.case_hash[:16]
-
-
 def provenance_line(results: CaseResults) -> str:
     """``riser_cli 0.1.0 | case sha256 <hash> | <name> | <time>`` on one line."""
     return one_line(
