@@ -472,3 +472,65 @@ class FatigueAssessment:
     def governing(self) -> FatigueMethodResult:
         """The headline method's result."""
         return self.method(self.headline)
+
+
+@dataclass(frozen=True)
+class FatigueCheck:
+    """The fatigue verdict of a run (``checks.fatigue`` of summary.json), typed.
+
+    Attributes
+    ----------
+    assessments : tuple of FatigueAssessment
+        One per analysis that gave stress ranges, with damage, life and utilisation per station.
+    governing : FatigueAssessment or None
+        The one with the shortest life of its headline method; None when nothing was evaluated.
+    summary : dict
+        ``checks.fatigue`` of summary.json (output units).
+    warnings : tuple of Diagnostic
+        ``fatigue-not-assessed`` or ``design-check-failed``.
+    """
+
+    assessments: tuple[FatigueAssessment, ...]
+    governing: FatigueAssessment | None
+    summary: dict
+    warnings: tuple = ()
+
+    @property
+    def passed(self) -> bool | None:
+        """True or False when evaluated, None when not (never a pass by default)."""
+        return self.summary.get("pass")
+
+
+@dataclass(frozen=True)
+class DesignChecks:
+    """Every design check and the fatigue of a run, typed.
+
+    Attributes
+    ----------
+    codes : tuple of CodeCheck
+        One per code of ``criteria:``; each holds per analysis the utilisation per station.
+    fatigue : FatigueCheck or None
+        None without a ``fatigue:`` block.
+    summary : dict
+        ``checks`` of summary.json: one entry per code, and ``fatigue``.
+    warnings : tuple of Diagnostic
+        ``design-check-failed``, ``no-yield-strength`` (the fatigue's are in :attr:`fatigue`).
+    """
+
+    codes: tuple[CodeCheck, ...] = ()
+    fatigue: FatigueCheck | None = None
+    summary: dict = field(default_factory=dict)
+    warnings: tuple = ()
+
+    def code(self, name: str) -> CodeCheck:
+        """The check of one code (``api_rp_2rd``...)."""
+        for check in self.codes:
+            if check.code == name:
+                return check
+        raise KeyError(name)
+
+    def __iter__(self):
+        return iter(self.codes)
+
+    def __len__(self) -> int:
+        return len(self.codes)

@@ -155,10 +155,65 @@ class Figure:
 
 
 @dataclass(frozen=True)
-class Paragraph:
-    """Text in the report (Markdown allowed)."""
+class Strong:
+    """Emphasised words inside a paragraph or a text cell (a verdict, a lead-in)."""
 
     text: str
+
+
+@dataclass(frozen=True)
+class Code:
+    """A name the user types (a case key, a file, an analysis) inside a paragraph or cell."""
+
+    text: str
+
+
+#: A run of text: plain words, emphasised words or a typed name. Only the report writers know
+#: how each is marked up (Markdown ``**...**`` and backticks, say).
+Inline = str | Strong | Code
+#: Text of a paragraph or of a text cell: one plain string or a sequence of runs.
+Text = str | tuple[Inline, ...]
+
+
+def plain_text(text: Text) -> str:
+    """The words of ``text`` without mark-up (for logs and tests)."""
+    if isinstance(text, str):
+        return text
+    return "".join(part if isinstance(part, str) else part.text for part in text)
+
+
+@dataclass(frozen=True)
+class Paragraph:
+    """Text in the report, no mark-up: ``lead`` (shown emphasised) then ``text``.
+
+    ``text`` is a plain string or a tuple of runs (:data:`Inline`) for emphasised words and
+    typed names; the report writer marks them up.
+    """
+
+    text: Text
+    lead: str = ""
+
+
+@dataclass(frozen=True)
+class Notes:
+    """A list of short points (assumptions, notes of the checks)."""
+
+    items: tuple[Text, ...]
+    title: str = "Notes"
+
+
+@dataclass(frozen=True)
+class TextTable:
+    """A small table of text cells shown in the report only (no CSV file): case data, the
+    check verdicts. Numbers are already formatted with their units."""
+
+    headers: tuple[str, ...]
+    rows: tuple[tuple[Text, ...], ...]
+    title: str = ""
+
+    def __post_init__(self) -> None:
+        if any(len(row) != len(self.headers) for row in self.rows):
+            raise ValueError(f"text table {self.title!r}: a row has not {len(self.headers)} cells")
 
 
 @dataclass(frozen=True)
@@ -190,7 +245,7 @@ class FigureRef:
     name: str
 
 
-Block = Paragraph | KeyFigures | TableBlock | FigureRef
+Block = Paragraph | Notes | TextTable | KeyFigures | TableBlock | FigureRef
 
 
 @dataclass(frozen=True)
@@ -218,6 +273,48 @@ class ModeShapeFile:
     slope: np.ndarray
     curvature: np.ndarray
     description: str = ""
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """What an analysis concludes, typed and without layout: the numbers batches keep.
+
+    Attributes
+    ----------
+    summary : dict
+        Values for ``summary.json`` under ``analyses.<name>``, in output units.
+    envelopes : tuple of StationEnvelope
+        Extremes per station that the design checks consume (``criteria:``).
+    fatigue : tuple of FatigueAssessment
+        Long-term fatigue per station (``fatigue:``).
+    warnings : tuple of Diagnostic
+        Physics doubts of the solve and of the assessment.
+    """
+
+    summary: dict
+    envelopes: tuple[StationEnvelope, ...] = ()
+    fatigue: tuple[FatigueAssessment, ...] = ()
+    warnings: tuple[Diagnostic, ...] = ()
+
+
+@dataclass(frozen=True)
+class Presentation:
+    """How an analysis is laid out: files and the report section, no new numbers.
+
+    Attributes
+    ----------
+    tables, figures : tuple
+        Files to write (``<name>.csv``, ``<name>.png``).
+    report : tuple of Block
+        The report section, in order.
+    mode_files : tuple of ModeShapeFile
+        Mode shapes for VIV programs (``.mds`` files).
+    """
+
+    tables: tuple[Table, ...] = ()
+    figures: tuple[Figure, ...] = ()
+    report: tuple[Block, ...] = ()
+    mode_files: tuple[ModeShapeFile, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -258,6 +355,36 @@ class AnalysisOutput:
     envelopes: tuple[StationEnvelope, ...] = ()
     mode_files: tuple[ModeShapeFile, ...] = ()
     fatigue: tuple[FatigueAssessment, ...] = ()
+
+    @classmethod
+    def of(
+        cls,
+        name: str,
+        title: str,
+        assessment: Assessment,
+        presentation: Presentation | None = None,
+        wall_time_s: float = 0.0,
+    ) -> AnalysisOutput:
+        """The output of an assessment and its layout (none: the summary alone)."""
+        shown = presentation or Presentation()
+        return cls(
+            name=name,
+            title=title,
+            summary=assessment.summary,
+            tables=shown.tables,
+            figures=shown.figures,
+            report=shown.report,
+            warnings=assessment.warnings,
+            wall_time_s=wall_time_s,
+            envelopes=assessment.envelopes,
+            mode_files=shown.mode_files,
+            fatigue=assessment.fatigue,
+        )
+
+    @property
+    def assessment(self) -> Assessment:
+        """The typed part of this output."""
+        return Assessment(self.summary, self.envelopes, self.fatigue, self.warnings)
 
 
 @dataclass(frozen=True)

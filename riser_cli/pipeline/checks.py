@@ -21,7 +21,7 @@ import numpy as np
 
 from riser_cli.checks.runner import TITLES, run_checks
 from riser_cli.model.case import Case
-from riser_cli.model.checks import CodeCheck, CriterionResult, StationEnvelope
+from riser_cli.model.checks import CodeCheck, CriterionResult, DesignChecks, StationEnvelope
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
@@ -30,6 +30,7 @@ from riser_cli.model.results import (
     Figure,
     FigureRef,
     Paragraph,
+    Presentation,
     Series,
     Table,
 )
@@ -259,13 +260,39 @@ def single_value_figure(checks: Sequence[CodeCheck]) -> Figure | None:
     )
 
 
-def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
-    """(summary ``checks`` dict, check section) for the case; ({}, None) without criteria."""
+def assess_checks(case: Case, envelopes: Sequence[StationEnvelope]) -> DesignChecks:
+    """The codes of ``criteria:`` run against every envelope, typed (no layout).
+
+    Without criteria the result holds no codes. The fatigue is added by the run
+    (:func:`riser_cli.pipeline.assess_fatigue.assess_fatigue`).
+    """
     if not case.criteria.codes():
-        return {}, None
-    envelopes = [env for output in outputs for env in output.envelopes]
-    checks = run_checks(case, envelopes)
+        return DesignChecks()
+    checks = tuple(run_checks(case, list(envelopes)))
     summary = {check.code: check.summary() for check in checks}
+    warnings = tuple(
+        Diagnostic(
+            "design-check-failed",
+            f"{check.title} fails ({', '.join(summary[check.code].get('failed_criteria', []))})",
+            "This warning appears because a design-code limit of `criteria:` is exceeded; "
+            "see the check table in report.md.",
+            source=NAME,
+        )
+        for check in checks
+        if check.passed is False
+    )
+    no_yield = yield_strength_warning(case)
+    if no_yield is not None:
+        warnings += (no_yield,)
+    return DesignChecks(codes=checks, summary=summary, warnings=warnings)
+
+
+def present_checks(
+    case: Case, envelopes: Sequence[StationEnvelope], assessed: DesignChecks
+) -> Presentation:
+    """The design-check section: ``checks.csv``, the utilisation figures, the check table."""
+    checks = assessed.codes
+    summary = assessed.summary
     # one row per code, analysis and station: analyses on different meshes all fit
     rows_code: list[str] = []
     rows_analysis: list[str] = []
@@ -358,27 +385,4 @@ def present_checks(case: Case, outputs: Sequence[AnalysisOutput]):
         report.append(Paragraph("Notes:\n\n" + "\n".join(f"- {n}" for n in notes)))
     if not envelopes:
         report.append(Paragraph("No analysis gave an envelope; nothing was checked."))
-    warnings = tuple(
-        Diagnostic(
-            "design-check-failed",
-            f"{check.title} fails ({', '.join(summary[check.code].get('failed_criteria', []))})",
-            "This warning appears because a design-code limit of `criteria:` is exceeded; "
-            "see the check table in report.md.",
-            source=NAME,
-        )
-        for check in checks
-        if check.passed is False
-    )
-    no_yield = yield_strength_warning(case)
-    if no_yield is not None:
-        warnings += (no_yield,)
-    output = AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary,
-        tables=tables,
-        figures=figures,
-        report=tuple(report),
-        warnings=warnings,
-    )
-    return summary, output
+    return Presentation(tables=tables, figures=figures, report=tuple(report))

@@ -6,23 +6,30 @@ import datetime as _dt
 import os
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 from riser_cli._version import __version__
 from riser_cli.case import LoadedCase, load_case
-from riser_cli.case.build import ANALYSIS_BUILDERS
 from riser_cli.case.errors import CaseError, Problem
+from riser_cli.model.checks import DesignChecks
 from riser_cli.model.errors import AnalysisError
-from riser_cli.model.results import AnalysisOutput, CaseResults
+from riser_cli.model.results import AnalysisOutput, Assessment, CaseResults
 from riser_cli.pipeline.analyses import ANALYSES
+from riser_cli.pipeline.assess_fatigue import NAME as FATIGUE_NAME
+from riser_cli.pipeline.assess_fatigue import TITLE as FATIGUE_TITLE
+from riser_cli.pipeline.assess_fatigue import assess_fatigue
 from riser_cli.pipeline.case_data import present_case_data
-from riser_cli.pipeline.checks import present_checks, present_overview
+from riser_cli.pipeline.checks import NAME as CHECKS_NAME
+from riser_cli.pipeline.checks import TITLE as CHECKS_TITLE
+from riser_cli.pipeline.checks import assess_checks, present_checks, present_overview
 from riser_cli.pipeline.envelopes import present_envelopes
 from riser_cli.pipeline.failures import is_solver_failure, solver_failure
-from riser_cli.pipeline.fatigue import present_fatigue_section
+from riser_cli.pipeline.fatigue import present_fatigue
 from riser_cli.pipeline.outputs import RESULT_MARKERS
+from riser_cli.pipeline.registry import Analysis
 from riser_cli.reports import write_all
 from riser_cli.reports.atomic import UnsafeOutput
 
@@ -70,9 +77,182 @@ def selected_analyses(loaded: LoadedCase, only: Sequence[str] | None) -> list[tu
     for name in dict.fromkeys(names):
         if name in BATCH_ANALYSES:
             continue  # runs many cases: `riser batch` runs it, not the per-case pipeline
-        settings = case.analyses.get(name) or ANALYSIS_BUILDERS[name]({})
+        settings = case.analyses.get(name) or ANALYSES[name].default_settings()
         chosen.append((name, settings))
     return chosen
+
+
+@dataclass(frozen=True)
+class AnalysisRun:
+    """One analysis of a run: its settings, the solver's typed result and its assessment.
+
+    Attributes
+    ----------
+    entry : Analysis
+        The registry entry.
+    settings : object
+        The analysis' settings class instance.
+    result : object
+        What ``entry.solve`` returned (``StaticAnalysis``, ``NaturalFrequencyResult``...).
+    assessment : Assessment
+        Summary, envelopes, fatigue, warnings.
+    wall_time_s : float
+        Solve and assessment time [s].
+    """
+
+    entry: Analysis
+    settings: Any
+    result: Any
+    assessment: Assessment
+    wall_time_s: float
+
+    @property
+    def name(self) -> str:
+        """Analysis key."""
+        return self.entry.name
+
+
+@dataclass(frozen=True)
+class CaseAssessment:
+    """A run before layout: every analysis' typed result and assessment, and the checks.
+
+    Attributes
+    ----------
+    loaded : LoadedCase
+    runs : tuple of AnalysisRun
+        In the order run.
+    checks : DesignChecks
+        Design codes and fatigue, typed.
+    checks_time_s : float
+        Time the design checks took [s].
+    """
+
+    loaded: LoadedCase
+    runs: tuple[AnalysisRun, ...]
+    checks: DesignChecks
+    checks_time_s: float = 0.0
+
+    def run_of(self, name: str) -> AnalysisRun:
+        """The run of analysis ``name``."""
+        for run in self.runs:
+            if run.name == name:
+                return run
+        raise KeyError(name)
+
+
+def _call(loaded: LoadedCase, name: str, step: Callable[..., Any], *args: Any) -> Any:
+    """``step(*args)``, one step of an analysis; input problems point at the case file, solver
+    failures name the analysis."""
+    try:
+        return step(*args)
+    except CaseError as exc:
+        raise CaseError(replace(p, file=p.file or loaded.source) for p in exc.problems) from None
+    except AnalysisError as exc:
+        raise exc.in_analysis(name, loaded.source) from None
+    except Exception as exc:
+        if not is_solver_failure(exc):
+            raise
+        raise solver_failure(name, exc).in_analysis(name, loaded.source) from exc
+
+
+def assess_loaded(
+    loaded: LoadedCase,
+    only: Sequence[str] | None = None,
+    progress: ProgressHook | None = None,
+    step_progress: StepProgressHook | None = None,
+) -> CaseAssessment:
+    """Solve and assess the analyses of a loaded case, then run its design checks and fatigue.
+
+    Nothing is laid out: this is what batches and Monte Carlo call. ``step_progress`` goes to
+    the analyses that step in time (``reports_progress``).
+    """
+    case = loaded.case
+    runs: list[AnalysisRun] = []
+    chosen = selected_analyses(loaded, only)
+    for index, (name, settings) in enumerate(chosen):
+        if progress:
+            progress(case.name, name, index, len(chosen))
+        entry = ANALYSES[name]
+        hook = (
+            partial(step_progress, name)
+            if step_progress is not None and entry.reports_progress
+            else None
+        )
+        start = time.perf_counter()
+        result = _call(loaded, name, entry.solve, case, settings, hook)
+        assessment = _call(loaded, name, entry.assess, case, settings, result, hook)
+        runs.append(AnalysisRun(entry, settings, result, assessment, time.perf_counter() - start))
+    start = time.perf_counter()
+    checks = assess_checks(case, [env for run in runs for env in run.assessment.envelopes])
+    fatigue = assess_fatigue(
+        case, [f for run in runs for f in run.assessment.fatigue], [run.name for run in runs]
+    )
+    if fatigue is not None:
+        checks = replace(
+            checks, fatigue=fatigue, summary={**checks.summary, "fatigue": fatigue.summary}
+        )
+    return CaseAssessment(loaded, tuple(runs), checks, time.perf_counter() - start)
+
+
+def present_assessment(assessed: CaseAssessment, summary_only: bool = False) -> CaseResults:
+    """Lay out an assessed run for the writers; ``summary_only`` keeps the summaries and
+    warnings alone (no tables, figures or report text)."""
+    loaded = assessed.loaded
+    case = loaded.case
+    full = not summary_only
+    outputs = tuple(
+        AnalysisOutput.of(
+            run.name,
+            run.entry.title,
+            run.assessment,
+            run.entry.present(case, run.settings, run.result, run.assessment) if full else None,
+            run.wall_time_s,
+        )
+        for run in assessed.runs
+    )
+    checks = assessed.checks
+    check_output = None
+    if checks.codes:
+        envelopes = [env for run in assessed.runs for env in run.assessment.envelopes]
+        check_output = AnalysisOutput.of(
+            CHECKS_NAME,
+            CHECKS_TITLE,
+            Assessment(checks.summary, warnings=checks.warnings),
+            present_checks(case, envelopes, checks) if full else None,
+            assessed.checks_time_s,
+        )
+    fatigue_output = None
+    if checks.fatigue is not None:
+        fatigue_output = AnalysisOutput.of(
+            FATIGUE_NAME,
+            FATIGUE_TITLE,
+            Assessment(checks.fatigue.summary, warnings=checks.fatigue.warnings),
+            present_fatigue(case, checks.fatigue) if full else None,
+        )
+    envelope_output = present_envelopes(case, outputs) if full else None
+    n_warnings = len(loaded.warnings) + sum(
+        len(o.warnings)
+        for o in (*outputs, envelope_output, check_output, fatigue_output)
+        if o is not None
+    )
+    return CaseResults(
+        case_name=case.name,
+        description=case.description,
+        source=loaded.source,
+        case_hash=loaded.case_hash,
+        resolved=loaded.resolved,
+        outputs=outputs,
+        version=__version__,
+        created=_dt.datetime.now(_dt.UTC).replace(microsecond=0).isoformat(),
+        warnings=loaded.warnings,
+        checks=checks.summary,
+        check_output=check_output,
+        output_options=case.outputs,
+        case_data=present_case_data(case) if full else None,
+        overview=present_overview(case, outputs, checks.summary, n_warnings) if full else None,
+        envelope_output=envelope_output,
+        fatigue_output=fatigue_output,
+    )
 
 
 def run_loaded(
@@ -82,78 +262,13 @@ def run_loaded(
     step_progress: StepProgressHook | None = None,
     summary_only: bool = False,
 ) -> CaseResults:
-    """Run the analyses of an already loaded case.
+    """Run the analyses of an already loaded case: assess, then lay out.
 
-    ``step_progress`` goes to the analyses that step in time (their module sets
-    ``REPORTS_PROGRESS``); input problems they find are reported against the case file.
-    ``summary_only`` (batches that keep only summary values): an adapter with a
-    ``run_summary(case, settings)`` lays out its summary alone (no tables, figures or report);
-    the design checks still run on the envelopes it gives.
+    ``summary_only`` (batches that keep only summary values): no tables, figures or report;
+    the design checks still run on the envelopes.
     """
-    outputs: list[AnalysisOutput] = []
-    chosen = selected_analyses(loaded, only)
-    for index, (name, settings) in enumerate(chosen):
-        if progress:
-            progress(loaded.case.name, name, index, len(chosen))
-        start = time.perf_counter()
-        module = ANALYSES[name]
-        runner = getattr(module, "run_summary", None) if summary_only else None
-        try:
-            if runner is not None:
-                output = runner(loaded.case, settings)
-            elif step_progress is not None and getattr(module, "REPORTS_PROGRESS", False):
-                output = module.run(loaded.case, settings, progress=partial(step_progress, name))
-            else:
-                output = module.run(loaded.case, settings)
-        except CaseError as exc:
-            raise CaseError(
-                replace(p, file=p.file or loaded.source) for p in exc.problems
-            ) from None
-        except AnalysisError as exc:
-            raise exc.in_analysis(name, loaded.source) from None
-        except Exception as exc:
-            if not is_solver_failure(exc):
-                raise
-            raise solver_failure(name, exc).in_analysis(name, loaded.source) from exc
-        elapsed = time.perf_counter() - start
-        outputs.append(_with_time(output, elapsed))
-    start = time.perf_counter()
-    # batches keep the design-check verdicts of every variant, so they are computed in
-    # summary-only runs too (cheap: the envelopes are already there)
-    checks, check_output = present_checks(loaded.case, outputs)
-    if check_output is not None:
-        check_output = _with_time(check_output, time.perf_counter() - start)
-    fatigue, fatigue_output = present_fatigue_section(loaded.case, outputs)
-    if fatigue_output is not None:
-        checks = {**checks, "fatigue": fatigue}
-    envelope_output = present_envelopes(loaded.case, outputs)
-    n_warnings = len(loaded.warnings) + sum(
-        len(o.warnings)
-        for o in (*outputs, envelope_output, check_output, fatigue_output)
-        if o is not None
-    )
-    return CaseResults(
-        case_name=loaded.case.name,
-        description=loaded.case.description,
-        source=loaded.source,
-        case_hash=loaded.case_hash,
-        resolved=loaded.resolved,
-        outputs=tuple(outputs),
-        version=__version__,
-        created=_dt.datetime.now(_dt.UTC).replace(microsecond=0).isoformat(),
-        warnings=loaded.warnings,
-        checks=checks,
-        check_output=check_output,
-        output_options=loaded.case.outputs,
-        case_data=present_case_data(loaded.case),
-        overview=present_overview(loaded.case, outputs, checks, n_warnings),
-        envelope_output=envelope_output,
-        fatigue_output=fatigue_output,
-    )
-
-
-def _with_time(output: AnalysisOutput, elapsed: float) -> AnalysisOutput:
-    return replace(output, wall_time_s=elapsed)
+    assessed = assess_loaded(loaded, only, progress, step_progress)
+    return present_assessment(assessed, summary_only=summary_only)
 
 
 def run_case(path: str | os.PathLike, only: Sequence[str] | None = None) -> CaseResults:

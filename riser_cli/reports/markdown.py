@@ -10,11 +10,16 @@ from riser_cli.model.quantities import QUANTITIES, to_output, unit_of
 from riser_cli.model.results import (
     AnalysisOutput,
     CaseResults,
+    Code,
     FigureRef,
     KeyFigures,
+    Notes,
     Paragraph,
+    Strong,
     Table,
     TableBlock,
+    Text,
+    TextTable,
 )
 from riser_cli.reports.atomic import OutputDirectory
 from riser_cli.reports.provenance import one_line
@@ -69,6 +74,45 @@ def _text_cell(value) -> str:
     return one_line(str(value)).replace("|", "\\|")
 
 
+def inline_markdown(text: Text) -> str:
+    """Mark-up of a paragraph's runs: emphasis in ``**``, typed names in backticks."""
+    if isinstance(text, str):
+        return text
+    parts = []
+    for part in text:
+        if isinstance(part, Strong):
+            parts.append(f"**{part.text}**")
+        elif isinstance(part, Code):
+            parts.append(f"`{part.text}`")
+        else:
+            parts.append(part)
+    return "".join(parts)
+
+
+def paragraph_markdown(block: Paragraph) -> str:
+    """A paragraph, its lead-in emphasised."""
+    body = inline_markdown(block.text)
+    return f"**{block.lead}** {body}" if block.lead else body
+
+
+def notes_markdown(block: Notes) -> str:
+    """A titled bullet list."""
+    items = "\n".join(f"- {inline_markdown(item)}" for item in block.items)
+    return f"{block.title}:\n\n{items}" if block.title else items
+
+
+def text_table_markdown(block: TextTable) -> str:
+    """A table of text cells (a cell's ``|`` escaped, kept on one line)."""
+
+    def cell(value: Text) -> str:
+        return one_line(inline_markdown(value)).replace("|", "\\|")
+
+    lines = ["| " + " | ".join(block.headers) + " |", "|" + "---|" * len(block.headers)]
+    lines += ["| " + " | ".join(cell(c) for c in row) + " |" for row in block.rows]
+    text = "\n".join(lines)
+    return f"**{block.title}**\n\n{text}" if block.title else text
+
+
 def key_figures_markdown(block: KeyFigures) -> str:
     """Two-column table of named values."""
     lines = ["| quantity | value |", "|---|---|"]
@@ -84,7 +128,11 @@ def section_markdown(output: AnalysisOutput, written: set[str]) -> str:
     parts = [f"## {output.title}", ""]
     for block in output.report:
         if isinstance(block, Paragraph):
-            parts += [block.text, ""]
+            parts += [paragraph_markdown(block), ""]
+        elif isinstance(block, Notes):
+            parts += [notes_markdown(block), ""]
+        elif isinstance(block, TextTable):
+            parts += [text_table_markdown(block), ""]
         elif isinstance(block, KeyFigures):
             parts += [f"**{block.title}**", "", key_figures_markdown(block), ""]
         elif isinstance(block, TableBlock):

@@ -42,7 +42,7 @@ from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.checks.sn_curves import sn_curve
 from riser_cli.model.analyses import FrequencyDomainSettings, MeshSettings, TimeDomainSettings
 from riser_cli.pipeline import run_loaded
-from riser_cli.pipeline.fatigue import frequency_domain_fatigue, time_domain_fatigue
+from riser_cli.pipeline.assess_fatigue import frequency_domain_fatigue, time_domain_fatigue
 from riser_cli.solvers.frequency_domain import solve_frequency_domain
 from riser_cli.solvers.time_domain import solve_time_domain
 from tests.conftest import CASES

@@ -173,12 +173,15 @@ def test_large_but_possible_offset_is_warned_about(tmp_path):
 
 def test_solver_failure_on_a_valid_case_exits_2_with_advice(tmp_path, monkeypatch):
     """A numerical failure (here a singular matrix) names the analysis and what to change."""
+    from dataclasses import replace
+
     from riser_cli.pipeline import analyses
 
-    def singular(case, settings, **_):
+    def singular(case, settings, progress=None):
         raise np.linalg.LinAlgError("Singular matrix")
 
-    monkeypatch.setattr(analyses.ANALYSES["properties"], "run", singular)
+    entry = replace(analyses.ANALYSES["properties"], solve=singular)
+    monkeypatch.setitem(analyses.ANALYSES, "properties", entry)
     path = write(tmp_path, REPRO)
     out_dir = tmp_path / "results"
     result, seconds = invoke(["run", str(path), "--out", str(out_dir)])

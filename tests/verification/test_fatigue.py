@@ -220,8 +220,8 @@ def test_fatigue_from_histories_and_the_fatigue_table(minimal):
     from riser_cli.checks.fatigue import SeaStateHistories, fatigue_from_histories
     from riser_cli.model.checks import FatigueSeaState
     from riser_cli.model.criteria import FatigueSettings
-    from riser_cli.model.results import AnalysisOutput
-    from riser_cli.pipeline.fatigue import assessment_from_lives, present_fatigue_section
+    from riser_cli.pipeline.assess_fatigue import assess_fatigue, assessment_from_lives
+    from riser_cli.pipeline.fatigue import present_fatigue
 
     t = np.arange(0.0, 1000.0 + 0.125, 0.25)
     area, inertia, diameter = 0.01, 1e-4, 0.5
@@ -243,8 +243,8 @@ def test_fatigue_from_histories_and_the_fatigue_table(minimal):
     )
     minimal["fatigue"] = {"sn_curve": "D", "design_fatigue_factor": 3, "design_life": 20}
     case = resolve(minimal).case
-    output = AnalysisOutput(name="time_domain", title="", summary={}, fatigue=(assessment,))
-    summary, section = present_fatigue_section(case, [output])
+    check = assess_fatigue(case, [assessment], ["time_domain"])
+    summary, section = check.summary, present_fatigue(case, check)
     table = section.tables[0]
     assert table.name == "fatigue"
     assert [c.header for c in table.columns] == [

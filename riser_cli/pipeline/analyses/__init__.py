@@ -1,13 +1,13 @@
-"""One adapter module per analysis: run its solver and lay out tables, summary and report.
+"""The analyses of the registry, one module per analysis, in the order they run.
 
-Each module exports ``NAME``, ``TITLE`` and ``run(case, settings) -> AnalysisOutput``.
-:data:`ANALYSES` lists them in the order they run when a case asks for several.
+Each module defines ``ANALYSIS``, its :class:`~riser_cli.pipeline.registry.Analysis` entry
+(settings class, solve, assess, present). :data:`ANALYSES` lists them in the order they run
+when a case asks for several. DEVELOPERS.md has the recipe for adding one.
 """
 
 from __future__ import annotations
 
-from types import ModuleType
-
+from riser_cli.model import analyses as settings
 from riser_cli.pipeline.analyses import (
     frequency_domain,
     lumped_mass,
@@ -17,16 +17,36 @@ from riser_cli.pipeline.analyses import (
     static,
     time_domain,
 )
+from riser_cli.pipeline.registry import Analysis, legacy_entry
 
-ANALYSES: dict[str, ModuleType] = {
-    module.NAME: module
-    for module in (
-        properties,
-        natural_frequency,
-        static,
-        frequency_domain,
-        time_domain,
-        lumped_mass,
-        operability,
+_SETTINGS = {
+    "properties": settings.PropertiesSettings,
+    "natural_frequency": settings.NaturalFrequencySettings,
+    "static": settings.StaticSettings,
+    "frequency_domain": settings.FrequencyDomainSettings,
+    "time_domain": settings.TimeDomainSettings,
+    "lumped_mass": settings.LumpedMassSettings,
+    "operability": settings.OperabilitySettings,
+}
+
+
+def _entry(module) -> Analysis:
+    entry = getattr(module, "ANALYSIS", None)
+    return entry if entry is not None else legacy_entry(module, _SETTINGS[module.NAME])
+
+
+ANALYSES: dict[str, Analysis] = {
+    entry.name: entry
+    for entry in map(
+        _entry,
+        (
+            properties,
+            natural_frequency,
+            static,
+            frequency_domain,
+            time_domain,
+            lumped_mass,
+            operability,
+        ),
     )
 }

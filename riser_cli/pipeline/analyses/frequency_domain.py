@@ -26,7 +26,7 @@ from riser_cli.model.results import (
 )
 from riser_cli.model.vessel import RAO_DOFS, HarmonicMotion, RaoMotion
 from riser_cli.physics.vessel_motion import interpolate_raos
-from riser_cli.pipeline.fatigue import frequency_domain_fatigue
+from riser_cli.pipeline.assess_fatigue import frequency_domain_fatigue
 from riser_cli.solvers.frequency_domain import (
     FrequencyDomainError,
     FrequencyDomainResult,

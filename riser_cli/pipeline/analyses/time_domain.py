@@ -24,7 +24,7 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
-from riser_cli.pipeline.fatigue import stress_histories, time_domain_fatigue  # noqa: F401
+from riser_cli.pipeline.assess_fatigue import stress_histories, time_domain_fatigue  # noqa: F401
 from riser_cli.solvers.time_domain import (
     ENVELOPE_QUANTITIES,
     HISTORY_QUANTITIES,

@@ -1,0 +1,667 @@
+"""Fatigue assessment of a run: the sea-state runs and the verdict, typed, no layout.
+
+- :func:`frequency_domain_fatigue`: one frequency-domain solve per sea state of the case's
+  ``fatigue:`` scatter diagram (the solver of the analysis, the same mesh, settings and static
+  mean state), the complex wall-tension and bending-moment amplitudes of each solve turned into
+  stress spectra at points around the wall and into narrow-band and Dirlik damage rates
+  (:func:`riser_cli.checks.fatigue.fatigue_from_spectra`), summed over the diagram.
+- :func:`time_domain_fatigue`: one time-domain simulation per sea state, the stress histories
+  at every node rainflow-counted around the wall
+  (:func:`riser_cli.checks.fatigue.fatigue_from_histories`).
+- :func:`assess_fatigue`: gathers the :class:`~riser_cli.model.checks.FatigueAssessment` of
+  every analysis of the run, names the governing one (shortest life of its headline method)
+  and gives ``checks.fatigue`` of summary.json (``max_utilisation``,
+  ``governing_arc_length_m``, ``governing_analysis``, ``pass``, ``min_fatigue_life_yr``...).
+
+The layout (``fatigue.csv``, plots, report section) is :mod:`riser_cli.pipeline.fatigue`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+
+from riser_cli.case.errors import CaseError, Problem
+from riser_cli.checks.envelope import governing_elements
+from riser_cli.checks.fatigue import (
+    HISTORY_BLOCK_VALUES,
+    SECONDS_PER_YEAR,
+    FatigueLife,
+    SeaStateHistories,
+    SeaStateSpectra,
+    circumferential_stress,
+    fatigue_from_histories,
+    fatigue_from_spectra,
+)
+from riser_cli.model.case import Case
+from riser_cli.model.checks import (
+    NOT_EVALUATED,
+    FatigueAssessment,
+    FatigueCheck,
+    FatigueMethodResult,
+    FatigueSeaState,
+    status_of,
+)
+from riser_cli.model.criteria import FatigueSettings, SeaState
+from riser_cli.model.diagnostics import Diagnostic
+from riser_cli.model.environment import Waves
+from riser_cli.solvers.frequency_domain import FrequencyDomainError, solve_frequency_domain
+from riser_cli.solvers.time_domain import TimeDomainResult, solve_time_domain
+
+NAME = "fatigue"
+TITLE = "Fatigue"
+
+#: S-N environments in the report.
+ENVIRONMENT_LABELS = {
+    "air": "in air",
+    "seawater_cp": "seawater with cathodic protection",
+    "free_corrosion": "free corrosion",
+}
+
+#: Method labels in the report.
+METHOD_LABELS = {
+    "narrow_band": "narrow band (Rayleigh)",
+    "dirlik": "Dirlik (1985)",
+    "rainflow": "rainflow (ASTM E1049)",
+}
+
+
+def fatigue_sea_states(case: Case) -> tuple[SeaState, ...]:
+    """The sea states of the fatigue assessment: the scatter diagram, or the case's sea state.
+
+    Without a ``scatter_diagram`` the case's own waves count as one sea state of probability 1
+    (an empty tuple when the case has no waves).
+    """
+    settings = case.fatigue
+    if settings is not None and settings.scatter_diagram:
+        return settings.scatter_diagram
+    waves = case.environment.waves
+    if waves is None:
+        return ()
+    return (SeaState(waves.height, waves.period, 1.0, waves.heading),)
+
+
+def cell_waves(case: Case, cell: SeaState) -> Waves:
+    """The waves of one scatter-diagram cell.
+
+    The case's spectrum type (JONSWAP or Pierson-Moskowitz) with the cell's Hs, Tp and heading;
+    JONSWAP when the case's waves are regular, a table or absent. Components, seed,
+    discretisation and period range are the case's (JONSWAP gamma too when the case gives one;
+    otherwise DNV-RP-C205 3.5.5.5 from each cell's Hs and Tp).
+    """
+    waves = case.environment.waves
+    heading = cell.heading
+    if heading is None:
+        heading = waves.heading if waves is not None else 0.0
+    if waves is not None and waves.type in ("jonswap", "pierson_moskowitz"):
+        return replace(waves, height=cell.hs, period=cell.tp, heading=heading)
+    template = waves or Waves(type="jonswap", height=cell.hs, period=cell.tp)
+    return Waves(
+        type="jonswap",
+        height=cell.hs,
+        period=cell.tp,
+        heading=heading,
+        components=template.components if template.type != "regular" else 200,
+        seed=template.seed,
+        discretisation=template.discretisation,
+    )
+
+
+def headline_method(settings: FatigueSettings, available: tuple[str, ...]) -> tuple[str, str]:
+    """The method the summary uses, and a note on the choice.
+
+    ``fatigue.method: rainflow`` (the default) names the counting of time histories; a
+    frequency-domain assessment has none, and Dirlik's distribution of rainflow ranges
+    stands for it.
+    """
+    if settings.method in available:
+        return settings.method, ""
+    if settings.method == "rainflow" and "dirlik" in available:
+        return "dirlik", (
+            "fatigue.method is rainflow (time histories); in the frequency domain Dirlik's "
+            "rainflow-range distribution stands for it"
+        )
+    return available[0], f"fatigue.method {settings.method} is not available here"
+
+
+def _section_arrays(line):
+    """A_s, I, D_o and wall thickness per node, of the element that governs the stress."""
+    el = governing_elements(line)
+    d_o, d_i = line.outer_diameter[el], line.inner_diameter[el]
+    return line.steel_area[el], line.second_moment[el], d_o, 0.5 * (d_o - d_i)
+
+
+def assessment_from_lives(
+    analysis: str,
+    arc_length,
+    elevation,
+    lives: dict[str, FatigueLife],
+    settings: FatigueSettings,
+    sea_states: tuple[FatigueSeaState, ...],
+    notes: tuple[str, ...] = (),
+) -> FatigueAssessment:
+    """A :class:`FatigueAssessment` from the :class:`FatigueLife` of each method (SI inside).
+
+    The hook the time-domain analysis calls with ``{"rainflow": fatigue_from_histories(...)}``.
+    """
+    methods = []
+    for name, life in lives.items():
+        cells = life.sea_state_damage_per_year
+        methods.append(
+            FatigueMethodResult(
+                method=name,
+                damage_rate=np.asarray(life.damage_per_year, float) / SECONDS_PER_YEAR,
+                life=np.asarray(life.life, float) * SECONDS_PER_YEAR,
+                utilisation=np.asarray(life.utilisation, float),
+                worst_angle=life.worst_angle,
+                sea_state_damage_rate=None if cells is None else cells / SECONDS_PER_YEAR,
+            )
+        )
+    headline, note = headline_method(settings, tuple(lives))
+    return FatigueAssessment(
+        analysis=analysis,
+        arc_length=np.asarray(arc_length, float),
+        elevation=np.asarray(elevation, float),
+        methods=tuple(methods),
+        headline=headline,
+        sea_states=tuple(sea_states),
+        design_fatigue_factor=float(settings.design_fatigue_factor),
+        design_life_years=float(settings.design_life),
+        notes=tuple(notes) + ((note,) if note else ()),
+    )
+
+
+def frequency_domain_fatigue(case: Case, settings, result):
+    """Spectral fatigue of the frequency-domain analysis over the case's sea states.
+
+    Parameters
+    ----------
+    case : Case
+        With ``case.fatigue`` set.
+    settings : FrequencyDomainSettings
+        The analysis settings; every sea state is solved with them (first method that ran).
+    result : FrequencyDomainResult
+        The analysis of the case's own sea state (also the answer for a cell equal to it).
+
+    Returns
+    -------
+    assessment : FatigueAssessment or None
+        None when fatigue cannot be assessed (a regular wave and no scatter diagram, or no
+        method ran).
+    warnings : tuple of Diagnostic
+    """
+    fatigue = case.fatigue
+    if fatigue is None:
+        raise ValueError("the fatigue assessment needs case.fatigue")
+    waves = case.environment.waves
+    if not result.methods:
+        return None, ()
+    if not fatigue.scatter_diagram and (waves is None or waves.is_regular):
+        return None, (
+            Diagnostic(
+                "fatigue-needs-random-sea",
+                "fatigue is not assessed by the frequency domain: the case's sea is "
+                + ("still water" if waves is None else "a regular wave")
+                + " and fatigue: has no scatter_diagram",
+                "This warning appears because spectral fatigue (narrow band, Dirlik) needs a "
+                "random sea; give fatigue.scatter_diagram (Hs, Tp, probability) or an "
+                "irregular environment.waves.",
+                source=NAME,
+            ),
+        )
+    method = result.methods[0].method
+    cell_settings = replace(settings, methods=(method,), spectrum_stations=())
+    cells = fatigue_sea_states(case)
+    problem = result.problem
+    spectra = []
+    stats = []
+    seen = {(w.code, w.message) for w in result.warnings}
+    warnings: list[Diagnostic] = []
+    for index, cell in enumerate(cells):
+        cell_case_waves = cell_waves(case, cell) if fatigue.scatter_diagram else waves
+        if cell_case_waves is None:  # still water without a scatter diagram returned above
+            raise ValueError("a fatigue sea state needs waves")
+        if cell_case_waves == waves:
+            solved = result
+        else:
+            cell_case = replace(case, environment=replace(case.environment, waves=cell_case_waves))
+            try:
+                solved = solve_frequency_domain(cell_case, cell_settings)
+            except FrequencyDomainError as exc:
+                path = ("fatigue", "scatter_diagram", index)
+                raise CaseError(
+                    [
+                        Problem(
+                            f"fatigue sea state {index + 1} (Hs {cell.hs:g} m, Tp {cell.tp:g} s): "
+                            f"{exc}",
+                            path=path,
+                            hint=exc.hint,
+                        )
+                    ]
+                ) from None
+            for w in solved.warnings:
+                if (w.code, w.message) not in seen:
+                    seen.add((w.code, w.message))
+                    warnings.append(
+                        replace(w, message=f"fatigue sea state {index + 1}: {w.message}")
+                    )
+        m = solved.method(method)
+        spectra.append(
+            SeaStateSpectra(
+                hs=cell.hs,
+                tp=cell.tp,
+                probability=cell.probability,
+                frequency=solved.problem.omega / (2.0 * math.pi),
+                wall_tension=m.tension,
+                moment=m.moment,
+            )
+        )
+        stats.append(float(cell_case_waves.heading))
+    area, inertia, d_o, wall = _section_arrays(problem.line)
+    lives, rates = fatigue_from_spectra(fatigue, spectra, area, inertia, d_o, wall)
+    sea_states = []
+    for cell, heading, r in zip(cells, stats, rates, strict=True):
+        worst = np.argmax(r.stress_std, axis=1)
+        stations = np.arange(worst.size)
+        sea_states.append(
+            FatigueSeaState(
+                hs=cell.hs,
+                tp=cell.tp,
+                probability=cell.probability,
+                heading=heading,
+                stress_std=r.stress_std[stations, worst],
+                zero_crossing_period=r.zero_crossing_period[stations, worst],
+            )
+        )
+    gamma_note = (
+        "the case's JONSWAP gamma"
+        if waves is not None and waves.type == "jonswap" and waves.gamma is not None
+        else "gamma from DNV-RP-C205 3.5.5.5 per cell"
+    )
+    kind = (
+        "Pierson-Moskowitz"
+        if waves is not None and waves.type == "pierson_moskowitz"
+        else f"JONSWAP ({gamma_note})"
+    )
+    notes = [
+        f"One frequency-domain solve ({method}) per sea state about the static mean state, with "
+        "the drag linearised for that sea state; current, offset and vessel motion as in the case.",
+        "Stress at each point around the wall: dynamic wall tension / A_s plus the bending "
+        "stress of the two planes' moments, (M^x cos theta + M^y sin theta) D_o / (2 I), with "
+        "the section that carries the larger bending stress at a change of section; spectral "
+        "moments summed over the wave components.",
+    ]
+    if fatigue.scatter_diagram:
+        notes.append(
+            f"Scatter-diagram sea states: {kind} spectra with each cell's Hs, Tp (and heading), "
+            "the case's components, seed and discretisation."
+        )
+    else:
+        notes.append("No scatter diagram: the case's sea state with probability 1.")
+    assessment = assessment_from_lives(
+        "frequency_domain",
+        problem.nodes,
+        problem.line.elevation,
+        lives,
+        fatigue,
+        tuple(sea_states),
+        tuple(notes),
+    )
+    return assessment, tuple(warnings)
+
+
+#: Samples per peak period of the stress histories a fatigue simulation records by default: a
+#: sine sampled 40 times a cycle keeps its range within 0.3 % (cos(pi / 40)), its damage
+#: within 1 % for S-N slopes up to 5.
+FATIGUE_SAMPLES_PER_PERIOD = 40
+
+
+def _fatigue_settings(settings, period: float):
+    """The time-domain settings of a fatigue simulation: stress histories at every node
+    (``history_every_station``), sampled ``history_interval`` or Tp / 40 (at most 0.1 s), no
+    convergence study."""
+    interval = settings.history_interval
+    if interval is None and math.isfinite(period) and period > 0.0:
+        interval = min(0.1, period / FATIGUE_SAMPLES_PER_PERIOD)
+    return replace(
+        settings,
+        history_every_station=True,
+        history_stations=(),
+        history_interval=interval,
+        convergence_study=False,
+    )
+
+
+def _case_period(case: Case) -> float:
+    """Peak (or wave / motion) period of the case's own loading [s]; nan without one."""
+    waves = case.environment.waves
+    if waves is not None and math.isfinite(waves.period):
+        return float(waves.period)
+    period = getattr(case.vessel.motion, "period", None)
+    return float(period) if period else math.nan
+
+
+def _history_statistics(states, area, inertia, d_o, n_points):
+    """Per cell, the largest standard deviation of the stress around the wall at each station
+    and its zero-up-crossing period (counted about the mean) [Pa], [s]."""
+    out = []
+    for state in states:
+        n_t, n_s = np.shape(state.wall_tension)
+        std = np.zeros(n_s)
+        period = np.full(n_s, np.nan)
+        block = max(1, HISTORY_BLOCK_VALUES // max(1, n_t))
+        for j0 in range(0, n_s, block):
+            j = slice(j0, min(n_s, j0 + block))
+            stress = circumferential_stress(
+                state.wall_tension[:, j],
+                state.moment_x[:, j],
+                state.moment_y[:, j],
+                area[j],
+                inertia[j],
+                d_o[j],
+                n_points,
+            )
+            deviation = stress - stress.mean(axis=0)
+            sigma = deviation.std(axis=0)
+            worst = np.argmax(sigma, axis=1)
+            rows = np.arange(worst.size)
+            std[j] = sigma[rows, worst]
+            x = deviation[:, rows, worst]
+            crossings = np.count_nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0), axis=0)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                period[j] = np.where(crossings > 0, state.duration / crossings, np.nan)
+        out.append((std, period))
+    return out
+
+
+def time_domain_fatigue(case: Case, settings, result, progress=None):
+    """Rainflow fatigue of the time-domain analysis over the case's sea states.
+
+    One simulation per sea state of :func:`fatigue_sea_states` (the analysis's settings, with
+    the stress histories recorded at every node, see :func:`_fatigue_settings`); the case's own
+    run stands for a cell equal to its sea state when it recorded every node. Per cell, the
+    statistics window's wall tension and the moments of the two planes become the axial stress
+    at ``fatigue.circumferential_points`` around the wall, rainflow-counted (ASTM E1049) and
+    summed with Miner's rule on the S-N curve (DNV-RP-C203), then weighted by the cells'
+    probabilities (:func:`riser_cli.checks.fatigue.fatigue_from_histories`). Without a scatter
+    diagram the case's own loading (waves, vessel motion, vortex lift) is one state of
+    probability 1, so a regular wave or a harmonic vessel motion also gives a fatigue life.
+
+    Parameters
+    ----------
+    case : Case
+        With ``case.fatigue`` set.
+    settings : TimeDomainSettings
+    result : TimeDomainResult
+        The analysis of the case's own loading.
+    progress : callable or None
+        ``progress(t, t_end)`` of each simulation.
+
+    Returns
+    -------
+    assessment : FatigueAssessment or None
+    warnings : tuple of Diagnostic
+        Of the fatigue simulations (their sea state named), not already in ``result``.
+    """
+    fatigue = case.fatigue
+    if fatigue is None:
+        raise ValueError("the fatigue assessment needs case.fatigue")
+    waves = case.environment.waves
+    seen = {(w.code, w.message) for w in result.warnings}
+    warnings: list[Diagnostic] = []
+    if fatigue.scatter_diagram:
+        cells = fatigue.scatter_diagram
+        cell_cases = [
+            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
+            for c in cells
+        ]
+        periods = [c.tp for c in cells]
+    else:
+        hs = waves.height if waves is not None else 0.0
+        period = _case_period(case)
+        cells = (SeaState(hs, period, 1.0, waves.heading if waves is not None else None),)
+        cell_cases = [case]
+        periods = [period]
+    states, headings = [], []
+    for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
+        own = cell_case.environment.waves == waves
+        if own and settings.history_every_station:
+            solved = result
+        else:
+            solved = solve_time_domain(
+                cell_case, _fatigue_settings(settings, period), progress=progress
+            )
+            for w in solved.warnings:
+                if (w.code, w.message) not in seen:
+                    seen.add((w.code, w.message))
+                    label = (
+                        f"fatigue sea state {index + 1}"
+                        if fatigue.scatter_diagram
+                        else "fatigue run"
+                    )
+                    warnings.append(replace(w, message=f"{label}: {w.message}"))
+        histories = stress_histories(solved)
+        states.append(histories.sea_state(cell.hs, cell.tp, cell.probability))
+        cell_waves_ = cell_case.environment.waves
+        headings.append(float(cell_waves_.heading) if cell_waves_ is not None else 0.0)
+    line = result.line
+    area, inertia, d_o = histories.steel_area, histories.second_moment, histories.outer_diameter
+    wall = histories.wall_thickness
+    life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall)
+    statistics = _history_statistics(states, area, inertia, d_o, fatigue.circumferential_points)
+    sea_states = tuple(
+        FatigueSeaState(
+            hs=cell.hs,
+            tp=cell.tp,
+            probability=cell.probability,
+            heading=heading,
+            stress_std=std,
+            zero_crossing_period=tz,
+        )
+        for cell, heading, (std, tz) in zip(cells, headings, statistics, strict=True)
+    )
+    window = states[0].duration
+    notes = [
+        "One time-domain simulation per sea state (the analysis's scheme, time step, mesh, "
+        "duration and ramp), the stress histories of the statistics window at every node: "
+        f"{window:.0f} s per sea state"
+        + (" (the case's own run)." if len(cells) == 1 and settings.history_every_station else "."),
+        "Stress at each point around the wall: wall tension / A_s plus the bending stress of the "
+        "two planes' moments, (M^x cos theta + M^y sin theta) D_o / (2 I), with the section that "
+        "carries the larger bending stress at a change of section; rainflow counting (ASTM "
+        "E1049) of each point's history, Miner's sum on the S-N curve.",
+    ]
+    if fatigue.scatter_diagram:
+        notes.append(
+            "Scatter-diagram sea states: each cell's Hs, Tp (and heading) with the case's "
+            "spectrum type, components, seed and discretisation; current, offset and vessel "
+            "motion as in the case. A short window under-counts the rare large cycles: compare "
+            "the damage of two durations (or seeds) before relying on it."
+        )
+    else:
+        notes.append("No scatter diagram: the case's own loading with probability 1.")
+    assessment = assessment_from_lives(
+        "time_domain",
+        line.mesh.nodes,
+        line.elevation,
+        {"rainflow": life},
+        fatigue,
+        sea_states,
+        tuple(notes),
+    )
+    return assessment, tuple(warnings)
+
+
+@dataclass(frozen=True)
+class StressHistories:
+    """Stress resultants of a time-domain run at its history stations, for fatigue.
+
+    :func:`time_domain_fatigue` runs one simulation per scatter-diagram cell, then
+    ``stress_histories(result).sea_state(hs, tp, probability)`` gives its
+    :class:`~riser_cli.checks.fatigue.SeaStateHistories` for
+    :func:`riser_cli.checks.fatigue.fatigue_from_histories`. Over the statistics window only (the ramp left out), every
+    ``history_interval`` (default every step, at most 0.1 s apart), at the history stations
+    (the top, ``history_stations``, the bottom; every node with ``history_every_station:
+    true``).
+
+    Attributes
+    ----------
+    arc_length : ndarray (n_s,)
+        Stations [m].
+    times : ndarray (n_t,)
+        [s].
+    wall_tension : ndarray (n_t, n_s)
+        True wall tension [N] (static plus the heave-driven change).
+    moment_x, moment_y : ndarray (n_t, n_s)
+        Bending moments about the x and y axes [N*m], as ``fatigue.circumferential_stress``
+        takes them: about x = the moment of the deflection in y (EI v_y''), about y = minus
+        that of the deflection in x (-EI v_x''), so that the stress at the angle theta from x
+        is ``T / A + (EI v_x'' cos(theta) + EI v_y'' sin(theta)) r_o / I``.
+    duration : float
+        Time the window covers [s] (samples times the interval).
+    steel_area, second_moment, outer_diameter, wall_thickness : ndarray (n_s,)
+        Section of each station [m^2], [m^4], [m], [m]: at a change of section the one that
+        carries the larger bending stress, as in the frequency-domain fatigue.
+    """
+
+    arc_length: np.ndarray
+    times: np.ndarray
+    wall_tension: np.ndarray
+    moment_x: np.ndarray
+    moment_y: np.ndarray
+    duration: float
+    steel_area: np.ndarray
+    second_moment: np.ndarray
+    outer_diameter: np.ndarray
+    wall_thickness: np.ndarray
+
+    def sea_state(self, hs: float, tp: float, probability: float) -> SeaStateHistories:
+        """The histories as one scatter-diagram cell (Hs [m], Tp [s], probability [-])."""
+        return SeaStateHistories(
+            hs, tp, probability, self.wall_tension, self.moment_x, self.moment_y, self.duration
+        )
+
+
+def stress_histories(result: TimeDomainResult) -> StressHistories:
+    """The per-station stress resultants of ``result`` for fatigue (see :class:`StressHistories`)."""
+    nodes = result.history_nodes
+    times = result.history_times
+    window = times >= result.statistics_start - 1e-9
+    t = times[window]
+    interval = float(np.median(np.diff(times))) if times.size > 1 else result.time_step
+    line = result.line
+    area, inertia, d_o, wall = (a[nodes] for a in _section_arrays(line))
+    h = result.histories
+    return StressHistories(
+        arc_length=line.mesh.nodes[nodes],
+        times=t,
+        wall_tension=h["wall_tension"][window],
+        moment_x=h["bending_moment_y"][window],
+        moment_y=-h["bending_moment_x"][window],
+        duration=float(t.size * interval),
+        steel_area=area,
+        second_moment=inertia,
+        outer_diameter=d_o,
+        wall_thickness=wall,
+    )
+
+
+# --- the section of the run ----------------------------------------------------------------
+
+
+def _life_years(seconds: float) -> float | None:
+    return None if not math.isfinite(seconds) else float(seconds / SECONDS_PER_YEAR)
+
+
+def _entry(a: FatigueAssessment, m: FatigueMethodResult) -> dict:
+    i = m.governing_index
+    return {
+        "min_fatigue_life_yr": _life_years(float(m.life[i])),
+        "min_fatigue_life_arc_length_m": float(a.arc_length[i]),
+        "max_utilisation": float(m.utilisation[i]),
+    }
+
+
+def assess_fatigue(
+    case: Case, assessments: Sequence[FatigueAssessment], ran: Sequence[str]
+) -> FatigueCheck | None:
+    """The fatigue verdict of a run from the analyses' ``assessments`` (``ran``: the names of
+    the analyses run); None without a ``fatigue:`` block."""
+    settings = case.fatigue
+    if settings is None:
+        return None
+    assessments = tuple(assessments)
+    if not assessments:
+        # nothing was computed: not a pass (pass null, status "not evaluated")
+        if set(ran) & {"frequency_domain", "time_domain"}:
+            reason = (
+                "the frequency_domain or time_domain analysis of this case gives no stress "
+                "ranges for fatigue (see its warnings)"
+            )
+        else:
+            reason = (
+                "no analysis of this case gives stress ranges for fatigue: add "
+                "frequency_domain or time_domain"
+            )
+        summary: dict[str, Any] = {
+            "max_utilisation": None,
+            "pass": None,
+            "status": NOT_EVALUATED,
+            "reason": reason,
+        }
+        warning = Diagnostic(
+            "fatigue-not-assessed",
+            f"the case has a fatigue: block but fatigue is not evaluated: {reason}",
+            "This warning appears because fatigue needs the stress spectra of "
+            "analyses.frequency_domain in a random sea (or with a scatter diagram) or the "
+            "stress histories of analyses.time_domain; lumped_mass, static and the other "
+            "analyses give none.",
+            source=NAME,
+        )
+        return FatigueCheck(assessments, None, summary, (warning,))
+
+    def shortest(a: FatigueAssessment) -> float:
+        g = a.governing
+        return float(g.life[g.governing_index])
+
+    governing = min(assessments, key=shortest)
+    head = governing.governing
+    i = head.governing_index
+    required_years = governing.design_fatigue_factor * governing.design_life_years
+    passed = bool(all(float(np.max(a.governing.utilisation)) <= 1.0 for a in assessments))
+    summary = {
+        "max_utilisation": float(head.utilisation[i]),
+        "governing_arc_length_m": float(governing.arc_length[i]),
+        "governing_analysis": governing.analysis,
+        "pass": passed,
+        "status": status_of(passed),
+        "method": governing.headline,
+        "min_fatigue_life_yr": _life_years(float(head.life[i])),
+        "min_fatigue_life_arc_length_m": float(governing.arc_length[i]),
+        "required_life_yr": required_years,
+        "design_fatigue_factor": governing.design_fatigue_factor,
+        "design_life_yr": governing.design_life_years,
+        "sea_states": len(governing.sea_states),
+    }
+    for a in assessments:
+        target = summary if len(assessments) == 1 else summary.setdefault(a.analysis, {})
+        for m in a.methods:
+            target[m.method] = _entry(a, m)
+
+    warnings: tuple[Diagnostic, ...] = ()
+    if not passed:
+        warnings = (
+            Diagnostic(
+                "design-check-failed",
+                f"fatigue fails: the shortest life {summary['min_fatigue_life_yr']:.3g} years "
+                f"is below DFF x design life = {required_years:g} years",
+                "This warning appears because the fatigue utilisation exceeds 1; see the "
+                "fatigue section of report.md.",
+                source=NAME,
+            ),
+        )
+    return FatigueCheck(assessments, governing, summary, warnings)
