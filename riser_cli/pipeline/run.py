@@ -14,6 +14,7 @@ from typing import Any
 from riser_cli._version import __version__
 from riser_cli.case import LoadedCase, load_case
 from riser_cli.case.errors import CaseError, Problem
+from riser_cli.model.case import Case
 from riser_cli.model.checks import DesignChecks
 from riser_cli.model.errors import AnalysisError
 from riser_cli.model.results import AnalysisOutput, Assessment, CaseResults
@@ -153,6 +154,27 @@ def _call(loaded: LoadedCase, name: str, step: Callable[..., Any], *args: Any) -
         if not is_solver_failure(exc):
             raise
         raise solver_failure(name, exc).in_analysis(name, loaded.source) from exc
+
+
+def run_analysis(
+    case: Case,
+    name: str,
+    settings: Any = None,
+    present: bool = True,
+    progress: Callable[[float, float], None] | None = None,
+) -> AnalysisOutput:
+    """Solve, assess and (with ``present``) lay out one analysis of ``case``, outside a run.
+
+    ``settings`` default to the case's own for ``name`` (or the analysis' defaults). For tests,
+    benchmarks and scripts that study one analysis; a run also does the design checks.
+    """
+    entry = ANALYSES[name]
+    chosen = settings or case.analyses.get(name) or entry.default_settings()
+    start = time.perf_counter()
+    result = entry.solve(case, chosen, progress)
+    assessment = entry.assess(case, chosen, result, progress)
+    shown = entry.present(case, chosen, result, assessment) if present else None
+    return AnalysisOutput.of(name, entry.title, assessment, shown, time.perf_counter() - start)
 
 
 def assess_loaded(
