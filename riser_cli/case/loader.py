@@ -10,7 +10,7 @@ import hashlib
 import json
 import os
 import stat
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from riser_cli.case import build, checks, sea
 from riser_cli.case.batch import batch_problems
@@ -43,6 +43,11 @@ class LoadedCase:
         The file it came from.
     warnings : tuple of Diagnostic
         Doubts found while loading.
+    raw : dict
+        The case as written (unit strings kept): what :func:`riser_cli.vary` changes and loads
+        again. Not to be changed in place.
+    marks : Marks or None
+        Line numbers of ``raw`` in the file, for the messages of a varied case.
     """
 
     case: Case
@@ -50,6 +55,8 @@ class LoadedCase:
     case_hash: str
     source: str
     warnings: tuple[Diagnostic, ...] = ()
+    raw: dict = field(default_factory=dict, repr=False, compare=False)
+    marks: Marks | None = field(default=None, repr=False, compare=False)
 
 
 def case_hash(resolved: dict) -> str:
@@ -178,5 +185,11 @@ def resolve(
         raise CaseError(problems)
     warnings = tuple(checks.load_warnings(doc, raw)) + tuple(sea.consistency_warnings(case, doc))
     return LoadedCase(
-        case=case, resolved=doc, case_hash=case_hash(doc), source=filename, warnings=warnings
+        case=case,
+        resolved=doc,
+        case_hash=case_hash(doc),
+        source=filename,
+        warnings=warnings,
+        raw=raw,
+        marks=marks,
     )
