@@ -263,3 +263,53 @@ def test_run_batch_gives_the_monte_carlo_statistics():
 def test_run_batch_of_a_case_without_batch_is_a_case_error(api2j):
     with pytest.raises(riser.CaseError):
         riser.run_batch(api2j, workers=1)
+
+
+def _python_blocks(text: str) -> list[str]:
+    blocks, inside, lines = [], False, []
+    for line in text.splitlines():
+        if line.startswith("```python"):
+            inside, lines = True, []
+        elif line.startswith("```") and inside:
+            inside = False
+            blocks.append("\n".join(lines))
+        elif inside:
+            lines.append(line)
+    return blocks
+
+
+def test_the_examples_of_the_python_api_page_run(tmp_path, monkeypatch, capsys):
+    """docs/python-api.md and the README: every example on the bundled cases runs as printed
+    (the batch examples name files of the reader's)."""
+    from tests.conftest import ROOT
+
+    (tmp_path / "cases").symlink_to(CASES, target_is_directory=True)
+    monkeypatch.chdir(tmp_path)
+    blocks = _python_blocks((ROOT / "docs" / "python-api.md").read_text())
+    readme = [b for b in _python_blocks((ROOT / "README.md").read_text()) if "riser_cli" in b]
+    assert readme
+    # the README's example without its batch line (a file of the reader's)
+    blocks += ["\n".join(line for line in readme[0].splitlines() if "run_batch" not in line)]
+    runnable = [b for b in blocks if "run_batch" not in b]
+    assert len(runnable) >= 4
+    for block in runnable:
+        exec(compile(block, "docs/python-api.md", "exec"), {})
+    assert (tmp_path / "results" / "offset-30" / "summary.json").exists()
+    printed = capsys.readouterr().out.splitlines()
+    assert len(printed) == 4  # the loop: one line per offset
+
+
+def test_results_are_the_solvers_typed_results(api2j):
+    """``results[name]`` is what the solver returns (SI arrays), and its numbers are the
+    summary's in output units."""
+    from riser_cli.solvers.natural_frequency import NaturalFrequencyResult
+    from riser_cli.solvers.static import StaticAnalysis, StaticResult
+
+    res = riser.run(api2j, only=["static", "natural_frequency"])
+    static = res.results["static"]
+    assert isinstance(static, StaticAnalysis) and isinstance(static.first, StaticResult)
+    peak = float(np.max(static.first.stresses.bending))
+    assert res.summary["analyses"]["static"]["max_bending_stress_MPa"] == pytest.approx(peak / 1e6)
+    assert isinstance(res.results["natural_frequency"], NaturalFrequencyResult)
+    assert set(res.assessments) == {"properties", "static", "natural_frequency"}
+    assert res.assessments["static"].envelopes  # what the design checks consumed
