@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from riser_cli.checks.sn_curves import SNCurve, thickness_factor
+from riser_cli.numerics.sn_damage import SNCurve, sn_curve, thickness_factor
 from riser_cli.numerics.rainflow import rainflow
 from riser_cli.numerics.spectral_fatigue import (
     component_moments,
@@ -374,7 +374,6 @@ def fatigue_from_histories(
     steel_area, second_moment, outer_diameter, wall_thickness : array_like
         Per station [m^2], [m^4], [m], [m]; ``settings.thickness`` overrides the wall.
     """
-    from riser_cli.checks.sn_curves import sn_curve
 
     curve = sn_curve(settings.sn_curve, settings.environment)
     n_s = np.asarray(sea_states[0].wall_tension).shape[-1] if sea_states else 0
@@ -581,7 +580,6 @@ def fatigue_from_spectra(
     rates : list of SpectralRates
         Per sea state (stress statistics for the report).
     """
-    from riser_cli.checks.sn_curves import sn_curve
 
     curve = sn_curve(settings.sn_curve, settings.environment)
     thickness = wall_thickness if settings.thickness is None else settings.thickness

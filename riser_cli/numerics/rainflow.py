@@ -57,6 +57,14 @@ def turning_points(series) -> np.ndarray:
     -------
     ndarray
         The reversals, shape (m,), m <= n; alternately up and down.
+
+    Examples
+    --------
+    The plateau 2, 2 lies on the rise from 0 to 3 and the plateau 1, 1 on the fall to 0: the
+    reversals are 0, 3, 0 and the last point.
+
+    >>> turning_points([0, 1, 2, 2, 3, 1, 1, 0, 4]).tolist()
+    [0.0, 3.0, 0.0, 4.0]
     """
     x = np.asarray(series, dtype=float).ravel()
     if x.size < 2:
@@ -146,23 +154,43 @@ def _astm_three_point(points) -> tuple[list, list, list]:
 def rainflow(series) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Rainflow count of a history, ASTM E1049-85 section 5.4.4 (residue as half cycles).
 
+    Public as ``riser_cli.numerics.rainflow_cycles``. The history is first reduced to its
+    peaks and valleys (:func:`turning_points`); the ranges left when no more full cycles can
+    be extracted (the residue) count as half cycles.
+
     Parameters
     ----------
     series : array_like
-        Load or stress history, shape (n,). Any unit; ranges come out in the same unit.
+        Load or stress history, shape (n,). Any unit [stress]; ranges come out in the same
+        unit.
 
     Returns
     -------
     ranges : ndarray
-        Cycle ranges (peak to valley), shape (k,).
+        Cycle ranges (peak to valley) [stress], shape (k,).
     means : ndarray
-        Cycle means, shape (k,).
+        Cycle means [stress], shape (k,).
     counts : ndarray
-        1.0 for a full cycle, 0.5 for a half cycle, shape (k,).
+        1.0 for a full cycle, 0.5 for a half cycle [-], shape (k,).
 
     Notes
     -----
     The cycles are in no particular order; :func:`cycle_histogram` sums equal ranges.
+
+    Examples
+    --------
+    The worked example of ASTM E1049-85 (section 5.4.4, Fig. 6), counted by hand with the
+    standard's three-point rule: the only full cycle is -1 -> 3 (range 4, mean 1); the residue
+    -2, 1, -3, 5, -4, 4, -2 gives the half cycles 3, 4, 8, 9, 8, 6. So range 4 occurs 1.5
+    times, range 8 once (two halves) and 3, 6, 9 half a time each, four cycles in all.
+
+    >>> ranges, means, counts = rainflow([-2, 1, -3, 5, -1, 3, -4, 4, -2])
+    >>> [(float(r), float(c)) for r, c in zip(*cycle_histogram(ranges, counts))]
+    [(3.0, 0.5), (4.0, 1.5), (6.0, 0.5), (8.0, 1.0), (9.0, 0.5)]
+    >>> float(counts.sum())
+    4.0
+    >>> [(float(r), float(m)) for r, m, c in zip(ranges, means, counts) if c == 1.0]
+    [(4.0, 1.0)]
     """
     tp = turning_points(series)
     if tp.size < 2:
@@ -189,7 +217,30 @@ def rainflow_astm_reference(series) -> tuple[np.ndarray, np.ndarray, np.ndarray]
 
 
 def cycle_histogram(ranges, counts, decimals: int = 12) -> tuple[np.ndarray, np.ndarray]:
-    """Sum the counts of equal ranges (rounded to ``decimals``): sorted (range, count) pairs."""
+    """Sum the counts of equal ranges (rounded to ``decimals``): sorted (range, count) pairs.
+
+    Parameters
+    ----------
+    ranges, counts : array_like
+        Cycle ranges [stress] and their counts [-], shape (k,) (as :func:`rainflow` gives).
+    decimals : int
+        Ranges equal after rounding to this many decimals are one bin.
+
+    Returns
+    -------
+    ranges : ndarray
+        The distinct ranges, increasing [stress].
+    counts : ndarray
+        Total count of each [-].
+
+    Examples
+    --------
+    Two half cycles of range 2 make one cycle:
+
+    >>> r, c = cycle_histogram([2.0, 1.0, 2.0], [0.5, 1.0, 0.5])
+    >>> r.tolist(), c.tolist()
+    ([1.0, 2.0], [1.0, 1.0])
+    """
     rounded = np.round(np.asarray(ranges, dtype=float), decimals)
     unique, inverse = np.unique(rounded, return_inverse=True)
     total = np.zeros(unique.size)

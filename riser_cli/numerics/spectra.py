@@ -5,7 +5,8 @@ the surface elevation ``m0 = integral S dw`` and ``Hs = 4 sqrt(m0)``.
 
 - Pierson-Moskowitz (DNV-RP-C205 (2010) eq 3.5.5.1):
   ``S_PM(w) = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w / wp)^-4)``, ``wp = 2 pi / Tp``;
-- JONSWAP (DNV-RP-C205 eq 3.5.5.4): ``S_J = A_gamma S_PM gamma^exp(-1/2 ((w - wp) / (sigma wp))^2)``
+- JONSWAP (Hasselmann et al. 1973, Dtsch. Hydrogr. Z. A8(12); in the form of DNV-RP-C205
+  eq 3.5.5.4): ``S_J = A_gamma S_PM gamma^exp(-1/2 ((w - wp) / (sigma wp))^2)``
   with ``A_gamma = 1 - 0.287 ln(gamma)``, sigma = 0.07 (w <= wp) or 0.09 (w > wp);
 - default gamma from Tp / sqrt(Hs) (DNV-RP-C205 3.5.5.5): 5 below 3.6, 1 above 5,
   ``exp(5.75 - 1.15 Tp / sqrt(Hs))`` between.
@@ -30,7 +31,33 @@ import numpy as np
 
 
 def dnv_gamma(hs: float, tp: float) -> float:
-    """JONSWAP peak enhancement gamma from Tp / sqrt(Hs) (DNV-RP-C205 (2010) 3.5.5.5) [-]."""
+    """JONSWAP peak enhancement gamma from Tp / sqrt(Hs) (DNV-RP-C205 (2010) 3.5.5.5) [-].
+
+    ``gamma = 5`` for ``Tp / sqrt(Hs) <= 3.6``, ``exp(5.75 - 1.15 Tp / sqrt(Hs))`` up to 5, and
+    1 (Pierson-Moskowitz) beyond, with Tp in s and Hs in m.
+
+    Parameters
+    ----------
+    hs : float
+        Significant wave height [m].
+    tp : float
+        Peak period [s].
+
+    Returns
+    -------
+    float
+        gamma [-].
+
+    Examples
+    --------
+    Hs = 4 m: Tp = 6 s gives Tp / sqrt(Hs) = 3 (steep sea, gamma = 5), Tp = 10 s gives 5
+    (gamma = 1) and Tp = 8 s gives 4, so ``gamma = exp(5.75 - 4.6) = exp(1.15)``:
+
+    >>> dnv_gamma(4.0, 6.0), dnv_gamma(4.0, 10.0)
+    (5.0, 1.0)
+    >>> round(dnv_gamma(4.0, 8.0), 4), round(math.exp(1.15), 4)
+    (3.1582, 3.1582)
+    """
     ratio = tp / math.sqrt(hs)
     if ratio <= 3.6:
         return 5.0
@@ -40,7 +67,34 @@ def dnv_gamma(hs: float, tp: float) -> float:
 
 
 def pierson_moskowitz(omega, hs: float, tp: float) -> np.ndarray:
-    """Pierson-Moskowitz spectrum S(w) [m^2 s/rad] (DNV-RP-C205 eq 3.5.5.1)."""
+    """Pierson-Moskowitz spectrum S(w) [m^2 s/rad] (DNV-RP-C205 eq 3.5.5.1).
+
+    ``S_PM(w) = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w / wp)^-4)`` with ``wp = 2 pi / Tp``: a fully
+    developed sea; its variance is exactly ``Hs^2 / 16``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies [rad/s]; 0 where omega <= 0.
+    hs : float
+        Significant wave height [m].
+    tp : float
+        Peak period [s].
+
+    Returns
+    -------
+    ndarray
+        S(w) [m^2 s/rad], the shape of ``omega``.
+
+    Examples
+    --------
+    The variance m0 of a sea of Hs = 4 m is ``Hs^2 / 16 = 1 m^2``, whatever Tp:
+
+    >>> import numpy as np
+    >>> w = np.linspace(0.01, 10.0, 20000)
+    >>> round(spectral_moment(w, pierson_moskowitz(w, 4.0, 10.0), 0), 3)
+    1.0
+    """
     w = np.asarray(omega, dtype=float)
     wp = 2.0 * math.pi / tp
     out = np.zeros_like(w)
@@ -59,14 +113,38 @@ def pierson_moskowitz(omega, hs: float, tp: float) -> np.ndarray:
 def jonswap(omega, hs: float, tp: float, gamma: float | None = None) -> np.ndarray:
     """JONSWAP spectrum S(w) [m^2 s/rad] in the DNV-RP-C205 form (eq 3.5.5.4).
 
+    The spectrum of a fetch-limited sea (Hasselmann et al. 1973): the Pierson-Moskowitz
+    spectrum times the peak enhancement ``gamma^exp(-1/2 ((w - wp) / (sigma wp))^2)``, scaled
+    by ``1 - 0.287 ln(gamma)`` so that its variance stays close to ``Hs^2 / 16``.
+
     Parameters
     ----------
     omega : array_like
-        [rad/s].
+        Angular frequencies [rad/s].
     hs, tp : float
         Significant wave height [m] and peak period [s].
     gamma : float, optional
-        Peak enhancement [-]; default :func:`dnv_gamma`.
+        Peak enhancement [-]; default :func:`dnv_gamma`. 1 gives Pierson-Moskowitz.
+
+    Returns
+    -------
+    ndarray
+        S(w) [m^2 s/rad], the shape of ``omega``.
+
+    Examples
+    --------
+    Hs = 4 m, Tp = 10 s, gamma = 3.3: the variance is ``Hs^2 / 16 = 1 m^2`` within the
+    0.3 % of DNV's normalising factor, and the peak is at ``wp = 2 pi / Tp``:
+
+    >>> import numpy as np
+    >>> w = np.linspace(0.01, 10.0, 20000)
+    >>> s = jonswap(w, 4.0, 10.0, gamma=3.3)
+    >>> round(spectral_moment(w, s, 0) / (4.0**2 / 16.0), 2)
+    1.0
+    >>> round(float(w[np.argmax(s)]), 3), round(2 * math.pi / 10.0, 3)
+    (0.628, 0.628)
+    >>> bool(np.allclose(jonswap(w, 4.0, 10.0, gamma=1.0), pierson_moskowitz(w, 4.0, 10.0)))
+    True
     """
     g = dnv_gamma(hs, tp) if gamma is None else gamma
     w = np.asarray(omega, dtype=float)
@@ -85,7 +163,33 @@ def table_spectrum(omega, frequencies, densities) -> np.ndarray:
 
 
 def spectral_moment(omega, density, order: int) -> float:
-    """``m_n = integral w^n S(w) dw`` by the trapezoidal rule on the given grid."""
+    """``m_n = integral w^n S(w) dw`` by the trapezoidal rule on the given grid.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies [rad/s], increasing, shape (m,).
+    density : array_like
+        S(w) on them [m^2 s/rad] (or any one-sided density per rad/s), shape (m,).
+    order : int
+        n.
+
+    Returns
+    -------
+    float
+        m_n [m^2 (rad/s)^n] (m0 is the variance; ``Hs = 4 sqrt(m0)``, the mean zero
+        up-crossing period ``Tz = 2 pi sqrt(m0 / m2)``).
+
+    Examples
+    --------
+    A flat density of 1 m^2 s/rad over 0-2 rad/s: ``m0 = 2`` and ``m1 = 2^2 / 2 = 2`` (the
+    trapezoidal rule is exact for both):
+
+    >>> spectral_moment([0.0, 1.0, 2.0], [1.0, 1.0, 1.0], 0)
+    2.0
+    >>> spectral_moment([0.0, 1.0, 2.0], [1.0, 1.0, 1.0], 1)
+    2.0
+    """
     w = np.asarray(omega, dtype=float)
     return float(cumulative_energy(w, w**order * np.asarray(density, dtype=float))[-1])
 
@@ -127,6 +231,23 @@ def discretise(omega, density, n: int, method: str = "equal_energy"):
         Component amplitudes [m], ``sum a^2 / 2`` = energy of the range.
     edges : ndarray, shape (n + 1,)
         Bin edges [rad/s] (``numpy.diff(edges)`` are the bin widths, for response spectra).
+
+    Examples
+    --------
+    The components of a JONSWAP sea carry its variance, ``sum a^2 / 2 = m0``; with equal
+    energy bins every amplitude is ``sqrt(2 m0 / n)``:
+
+    >>> import numpy as np
+    >>> w = np.linspace(0.01, 10.0, 20000)
+    >>> s = jonswap(w, 4.0, 10.0)
+    >>> f, a, edges = discretise(w, s, 50)
+    >>> m0 = spectral_moment(w, s, 0)
+    >>> round(float(np.sum(a**2 / 2)), 6) == round(m0, 6)
+    True
+    >>> bool(np.allclose(a, math.sqrt(2.0 * m0 / 50)))
+    True
+    >>> bool(np.all((f > edges[:-1]) & (f < edges[1:])))
+    True
     """
     w = np.asarray(omega, dtype=float)
     c = cumulative_energy(w, density)
@@ -157,6 +278,29 @@ def random_phases(n: int, seed: int) -> np.ndarray:
     The top 53 bits of the raw 64-bit PCG64 stream (seeded through ``SeedSequence(seed)``) give
     doubles on [0, 1) exactly as ``numpy.random.Generator.random`` does, without depending on a
     distribution method (see the module docstring).
+
+    Parameters
+    ----------
+    n : int
+        Number of phases.
+    seed : int
+        Seed (the case's ``seed``).
+
+    Returns
+    -------
+    ndarray
+        Phases [rad], shape (n,).
+
+    Examples
+    --------
+    The same as ``numpy.random.default_rng(seed).random(n)`` scaled by 2 pi:
+
+    >>> import numpy as np
+    >>> phases = random_phases(1000, seed=7)
+    >>> bool(np.all((phases >= 0.0) & (phases < 2 * math.pi)))
+    True
+    >>> bool(np.allclose(phases, 2 * math.pi * np.random.default_rng(7).random(1000)))
+    True
     """
     raw = np.random.PCG64(np.random.SeedSequence(seed)).random_raw(n)
     unit = (np.asarray(raw, dtype=np.uint64) >> np.uint64(11)).astype(float) * 2.0**-53

@@ -66,6 +66,25 @@ def wave_number(omega, depth, gravity: float = 9.80665) -> np.ndarray:
     -------
     ndarray
         k [rad/m], 0 where ``omega`` is 0.
+
+    Notes
+    -----
+    The dispersion relation of linear (Airy) wave theory, DNV-RP-C205 (2010) sec. 3.2.2.
+
+    Examples
+    --------
+    In deep water the relation is ``w^2 = g k``: 1 rad/s gives ``k = 1 / g``. In 20 m of water
+    the wave number of 0.5 rad/s satisfies ``g k tanh(k h) = w^2 = 0.25`` to round-off, and in
+    very shallow water k tends to ``w / sqrt(g h)``:
+
+    >>> import numpy as np
+    >>> round(float(wave_number(1.0, np.inf)), 6), round(1.0 / 9.80665, 6)
+    (0.101972, 0.101972)
+    >>> k = float(wave_number(0.5, 20.0))
+    >>> round(9.80665 * k * math.tanh(k * 20.0), 12)
+    0.25
+    >>> round(float(wave_number(0.1, 1.0)), 4), round(0.1 / math.sqrt(9.80665), 4)
+    (0.0319, 0.0319)
     """
     w = np.asarray(omega, dtype=float)
     h = np.broadcast_to(np.asarray(depth, dtype=float), w.shape)
@@ -86,7 +105,28 @@ def wave_number(omega, depth, gravity: float = 9.80665) -> np.ndarray:
 
 
 def deep_water_wave_number(omega, gravity: float = 9.80665) -> np.ndarray:
-    """Deep-water limit ``k = w^2 / g`` [rad/m] (k h -> infinity)."""
+    """Deep-water limit ``k = w^2 / g`` [rad/m] (k h -> infinity).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies [rad/s].
+    gravity : float
+        g [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        k [rad/m].
+
+    Examples
+    --------
+    A 10 s wave in deep water is ``L = g T^2 / (2 pi) = 156.1 m`` long:
+
+    >>> k = float(deep_water_wave_number(2 * math.pi / 10.0))
+    >>> round(2 * math.pi / k, 1), round(9.80665 * 10.0**2 / (2 * math.pi), 1)
+    (156.1, 156.1)
+    """
     return np.asarray(omega, dtype=float) ** 2 / gravity
 
 
@@ -151,6 +191,35 @@ def airy_kinematics(amplitude, omega, k, phase, heading, depth, x, y, z):
     -------
     velocity, acceleration : ndarray, complex, shape (n_points, n_components, 3)
         Components (x, y, z) [m/s] and [m/s^2]; ``v(t) = Re[V exp(i w t)]``.
+
+    Notes
+    -----
+    Linear (Airy) wave theory, DNV-RP-C205 (2010) sec. 3.2.2 and table 3-1; the sign
+    conventions are those of the module docstring.
+
+    Examples
+    --------
+    One deep-water component of 1 m and 1 rad/s travelling along +x, at the origin on the
+    mean water level: under the crest (t = 0) the particle moves forward at ``u = w a = 1 m/s``
+    and accelerates downward at ``w^2 a = 1 m/s^2``; half a wavelength down the velocity has
+    decayed by ``exp(-k L / 2) = exp(-pi)``:
+
+    >>> import numpy as np
+    >>> k = wave_number([1.0], np.inf)
+    >>> v, acc = airy_kinematics([1.0], [1.0], k, [0.0], [0.0], np.inf, [0.0], [0.0], [0.0])
+    >>> float(v[0, 0, 0].real), float(acc[0, 0, 2].real)
+    (1.0, -1.0)
+    >>> half_wavelength = [-math.pi / float(k[0])]
+    >>> v, _ = airy_kinematics([1.0], [1.0], k, [0.0], [0.0], np.inf, [0.0], [0.0], half_wavelength)
+    >>> round(float(abs(v[0, 0, 0])), 6), round(math.exp(-math.pi), 6)
+    (0.043214, 0.043214)
+
+    In 20 m of water the horizontal velocity at the sea bed is ``w a / sinh(k h)``:
+
+    >>> k = wave_number([0.5], 20.0)
+    >>> v, _ = airy_kinematics([1.0], [0.5], k, [0.0], [0.0], 20.0, [0.0], [0.0], [-20.0])
+    >>> round(float(v[0, 0, 0].real), 6), round(0.5 / math.sinh(float(k[0]) * 20.0), 6)
+    (0.579758, 0.579758)
     """
     a = np.asarray(amplitude, dtype=float)
     w = np.asarray(omega, dtype=float)
@@ -185,6 +254,17 @@ def harmonic_sum(amplitudes, omega, t) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., n_times)
+
+    Examples
+    --------
+    ``cos(t) - 0.5 sin(2 t)`` (amplitudes 1 and 0.5i at 1 and 2 rad/s) at t = 0 and pi / 4:
+
+    >>> import numpy as np
+    >>> eta = harmonic_sum([1.0, 0.5j], [1.0, 2.0], [0.0, math.pi / 4])
+    >>> [round(float(v), 6) for v in eta]
+    [1.0, 0.207107]
+    >>> round(math.cos(math.pi / 4) - 0.5, 6)
+    0.207107
     """
     phasor = np.exp(1j * np.outer(np.asarray(omega, dtype=float), np.asarray(t, dtype=float)))
     return np.real(np.asarray(amplitudes) @ phasor)
@@ -236,6 +316,24 @@ class AiryField:
         Horizontal position of the wave reference point [m] (where eta = sum a cos(w t + eps)).
     stretching : {"none", "vertical", "wheeler"}
         Kinematics above MWL (see above).
+
+    Examples
+    --------
+    One deep-water component of 1 m and 1 rad/s along +x: at t = pi / 3 the surface at the
+    origin is ``cos(pi / 3) = 0.5 m``; at t = 0, 10 m below MWL, the horizontal velocity is
+    ``w a exp(k z) = exp(-10 / g)``, the value of :func:`airy_kinematics`:
+
+    >>> import numpy as np
+    >>> k = wave_number([1.0], np.inf)
+    >>> field = AiryField([1.0], [1.0], k, [0.0], [0.0], np.inf, stretching="none")
+    >>> points = np.array([[0.0, 0.0, -10.0]])
+    >>> round(float(field.elevation(points, math.pi / 3)[0]), 6)
+    0.5
+    >>> velocity, acceleration, eta = field.evaluate(points, 0.0)
+    >>> round(float(velocity[0, 0]), 6), round(math.exp(-10.0 / 9.80665), 6)
+    (0.360697, 0.360697)
+    >>> round(float(acceleration[0, 2]), 6)
+    -0.360697
     """
 
     amplitude: np.ndarray
