@@ -260,6 +260,7 @@ def sn_curve(name: str, environment: str = "seawater_cp") -> SNCurve:
     Returns
     -------
     SNCurve
+        The curve, stress ranges in [MPa].
 
     Raises
     ------

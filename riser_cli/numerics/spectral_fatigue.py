@@ -39,6 +39,20 @@ def spectral_moments(frequency, spectrum, orders=(0, 1, 2, 4)) -> dict[int, floa
         One-sided spectral density S(f) [stress^2/Hz].
     orders : tuple of int
         The n wanted.
+
+    Returns
+    -------
+    dict of int -> float
+        m_n [stress^2 Hz^n] by order.
+
+    Examples
+    --------
+    A flat spectrum of 100 MPa^2/Hz over 0-1 Hz: ``m0 = 100 MPa^2`` and ``m1 = 100 / 2 =
+    50 MPa^2 Hz`` (the trapezoidal rule is exact for both):
+
+    >>> moments = spectral_moments([0.0, 0.5, 1.0], [100.0, 100.0, 100.0], orders=(0, 1))
+    >>> moments
+    {0: 100.0, 1: 50.0}
     """
     f = np.asarray(frequency, dtype=float)
     s = np.asarray(spectrum, dtype=float)
@@ -48,14 +62,32 @@ def spectral_moments(frequency, spectrum, orders=(0, 1, 2, 4)) -> dict[int, floa
 def narrow_band_damage(m0: float, m2: float, duration: float, log_a: float, m: float) -> float:
     """Narrow-band damage for one slope: ``nu_0 T / a Gamma(1 + m/2) (2 sqrt(2 m0))^m``.
 
+    Rayleigh-distributed amplitudes, one cycle per mean up-crossing (``nu_0 = sqrt(m2 / m0)``,
+    f in Hz); DNV-RP-C203 2016 eq D.2.
+
     Parameters
     ----------
     m0, m2 : float
-        Spectral moments [stress^2], [stress^2/s^2].
+        Spectral moments [stress^2], [stress^2 Hz^2].
     duration : float
         Exposure T [s].
     log_a, m : float
-        S-N curve ``N = a S^-m``, S in the stress unit.
+        S-N curve ``N = a S^-m``: log10 a [-] with S in the stress unit, slope m [-].
+
+    Returns
+    -------
+    float
+        Damage D [-] over T.
+
+    Examples
+    --------
+    With m = 2 the damage is the number of cycles times the mean square range over a, and the
+    mean square of Rayleigh ranges is ``8 m0`` (amplitudes: ``2 m0``). m0 = 100 MPa^2 and
+    m2 = 25 MPa^2 Hz^2 give 0.5 cycles per second, 500 in 1000 s, so
+    ``D = 500 * 800 / 10^6 = 0.4``:
+
+    >>> round(narrow_band_damage(100.0, 25.0, 1000.0, 6.0, 2.0), 12)
+    0.4
     """
     nu0 = math.sqrt(m2 / m0)
     return (
@@ -81,7 +113,38 @@ def narrow_band_damage_two_slope(
 
     With ``x = (s_knee / (2 sqrt(2 m0)))^2`` the Rayleigh integral splits into
     ``(2 sqrt(2 m0))^m1 Gamma(1 + m1/2, x) / a1 + (2 sqrt(2 m0))^m2 gamma(1 + m2/2, x) / a2``
-    (upper and lower incomplete gamma functions), times ``nu_0 T``.
+    (upper and lower incomplete gamma functions), times ``nu_0 T`` (DNV-RP-C203 2016 app. D).
+
+    Parameters
+    ----------
+    m0, m2 : float
+        Spectral moments [stress^2], [stress^2 Hz^2].
+    duration : float
+        Exposure T [s].
+    log_a1, m1 : float
+        Curve for ranges above ``s_knee``: ``N = a1 S^-m1`` (log10 a1, slope) [-].
+    log_a2, m2_slope : float
+        Curve below ``s_knee`` [-].
+    s_knee : float
+        Stress range at the change of slope [stress] (``SNCurve.s_knee``).
+
+    Returns
+    -------
+    float
+        Damage D [-] over T.
+
+    Examples
+    --------
+    A knee at 0 puts every range on the upper branch, a knee far above the ranges every range
+    on the lower one: both give the one-slope damage of that branch.
+
+    >>> args = (100.0, 25.0, 1000.0)
+    >>> one = narrow_band_damage(*args, 12.0, 3.0)
+    >>> round(narrow_band_damage_two_slope(*args, 12.0, 3.0, 15.0, 5.0, 0.0) / one, 12)
+    1.0
+    >>> five = narrow_band_damage(*args, 15.0, 5.0)
+    >>> round(narrow_band_damage_two_slope(*args, 12.0, 3.0, 15.0, 5.0, 1e6) / five, 12)
+    1.0
     """
     nu0 = math.sqrt(m2 / m0)
     scale = 2.0 * math.sqrt(2.0 * m0)
@@ -90,17 +153,34 @@ def narrow_band_damage_two_slope(
     g2 = 1.0 + m2_slope / 2.0
     upper = special.gammaincc(g1, x) * special.gamma(g1) * scale**m1 * 10.0 ** (-log_a1)
     lower = special.gammainc(g2, x) * special.gamma(g2) * scale**m2_slope * 10.0 ** (-log_a2)
-    return nu0 * duration * (upper + lower)
+    return float(nu0 * duration * (upper + lower))
 
 
 def rayleigh_range_pdf(ranges, m0: float) -> np.ndarray:
-    """Density of stress ranges S = 2A of a narrow-band process: ``S/(4 m0) exp(-S^2/(8 m0))``."""
+    """Density of stress ranges S = 2A of a narrow-band process: ``S/(4 m0) exp(-S^2/(8 m0))``.
+
+    Parameters
+    ----------
+    ranges : array_like
+        Stress ranges S [stress].
+    m0 : float
+        Variance of the stress [stress^2].
+
+    Returns
+    -------
+    ndarray
+        p(S) [1/stress].
+    """
     s = np.asarray(ranges, dtype=float)
     return s / (4.0 * m0) * np.exp(-(s**2) / (8.0 * m0))
 
 
 def dirlik_parameters(m0: float, m1: float, m2: float, m4: float) -> dict[str, float]:
-    """Dirlik's constants D1, D2, D3, Q, R from the spectral moments (Dirlik 1985)."""
+    """Dirlik's constants D1, D2, D3, Q, R from the spectral moments (Dirlik 1985).
+
+    Also the irregularity factor ``gamma = m2 / sqrt(m0 m4)`` and the mean frequency ratio
+    ``xm = m1 / m0 sqrt(m2 / m4)`` [-]. D1 + D2 + D3 = 1 (the density integrates to 1).
+    """
     xm = m1 / m0 * math.sqrt(m2 / m4)
     gamma = m2 / math.sqrt(m0 * m4)  # irregularity factor, 1 for a narrow band
     d1 = 2.0 * (xm - gamma**2) / (1.0 + gamma**2)
@@ -115,7 +195,32 @@ def dirlik_range_pdf(ranges, m0: float, m1: float, m2: float, m4: float) -> np.n
     """Dirlik (1985) density of rainflow stress ranges S.
 
     ``p(S) = [D1/Q e^{-Z/Q} + D2 Z/R^2 e^{-Z^2/(2R^2)} + D3 Z e^{-Z^2/2}] / (2 sqrt(m0))``
-    with the normalised range ``Z = S / (2 sqrt(m0))``.
+    with the normalised range ``Z = S / (2 sqrt(m0))`` (Dirlik 1985, constants from
+    :func:`dirlik_parameters`).
+
+    Parameters
+    ----------
+    ranges : array_like
+        Stress ranges S [stress].
+    m0, m1, m2, m4 : float
+        Spectral moments of the stress, f in Hz [stress^2 Hz^n].
+
+    Returns
+    -------
+    ndarray
+        p(S) [1/stress].
+
+    Examples
+    --------
+    A broad band (flat 0.05-1 Hz, m0 = 100 MPa^2): the density integrates to 1:
+
+    >>> import numpy as np
+    >>> f = np.linspace(0.05, 1.0, 2001)
+    >>> m = spectral_moments(f, np.full(f.size, 100.0 / 0.95))
+    >>> s = np.linspace(0.0, 200.0, 200001)
+    >>> p = dirlik_range_pdf(s, m[0], m[1], m[2], m[4])
+    >>> round(float(np.sum(p) * (s[1] - s[0])), 4)
+    1.0
     """
     p = dirlik_parameters(m0, m1, m2, m4)
     z = np.asarray(ranges, dtype=float) / (2.0 * math.sqrt(m0))
@@ -162,7 +267,35 @@ def dirlik_damage(
     duration : float
         Exposure [s].
     cycles_to_failure : callable
-        N(S) of the S-N curve, S in the stress unit of the spectrum.
+        N(S) of the S-N curve, S in the stress unit of the spectrum (e.g.
+        :meth:`SNCurve.cycles <riser_cli.numerics.sn_damage.SNCurve.cycles>` with MPa).
+
+    Returns
+    -------
+    float
+        Damage D [-] over ``duration``.
+
+    Notes
+    -----
+    Dirlik (1985), *Application of computers in fatigue analysis*, PhD thesis, University of
+    Warwick; the density is :func:`dirlik_range_pdf`, integrated numerically on a grid of
+    ranges (the two-slope closed form is :func:`dirlik_damage_rate`).
+
+    Examples
+    --------
+    For a narrow band (flat 0.45-0.55 Hz) Dirlik tends to the narrow-band (Rayleigh) damage;
+    for a broad band (flat 0.05-1 Hz) it is lower, the narrow-band result being conservative:
+
+    >>> import numpy as np
+    >>> def cycles(s):
+    ...     return 1e12 / s**3
+    >>> for lo, hi in [(0.45, 0.55), (0.05, 1.0)]:
+    ...     f = np.linspace(lo, hi, 2001)
+    ...     m = spectral_moments(f, np.full(f.size, 100.0 / (hi - lo)))
+    ...     narrow = narrow_band_damage(m[0], m[2], 1000.0, 12.0, 3.0)
+    ...     print(round(dirlik_damage(m, 1000.0, cycles) / narrow, 2))
+    1.0
+    0.83
     """
     m0, m1, m2, m4 = moments[0], moments[1], moments[2], moments[4]
     p = dirlik_parameters(m0, m1, m2, m4)
@@ -176,7 +309,33 @@ def rayleigh_damage(
     duration: float,
     cycles_to_failure: Callable[[np.ndarray], np.ndarray],
 ) -> float:
-    """Narrow-band damage for any S-N curve by integrating the Rayleigh range density."""
+    """Narrow-band damage for any S-N curve by integrating the Rayleigh range density.
+
+    ``D = nu_0 T integral p(S) / N(S) dS`` with the Rayleigh density of ranges
+    (:func:`rayleigh_range_pdf`) and ``nu_0 = sqrt(m2 / m0)`` cycles per second (f in Hz).
+
+    Parameters
+    ----------
+    moments : dict
+        m0 and m2 (keys 0 and 2) of the stress spectrum [stress^2], [stress^2 Hz^2].
+    duration : float
+        Exposure [s].
+    cycles_to_failure : callable
+        N(S) of the S-N curve, S in the stress unit of the spectrum.
+
+    Returns
+    -------
+    float
+        Damage D [-] over ``duration``.
+
+    Examples
+    --------
+    With ``N = 10^6 / S^2`` the damage is ``nu_0 T 8 m0 / 10^6`` (mean square Rayleigh range
+    ``8 m0``): 0.4 for m0 = 100, m2 = 25 over 1000 s, as :func:`narrow_band_damage`:
+
+    >>> round(rayleigh_damage({0: 100.0, 2: 25.0}, 1000.0, lambda s: 1e6 / s**2), 9)
+    0.4
+    """
     m0, m2 = moments[0], moments[2]
     grid = _range_grid(m0)
     pdf = rayleigh_range_pdf(grid, m0)
