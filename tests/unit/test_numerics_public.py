@@ -11,6 +11,7 @@ import doctest
 import importlib
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -141,3 +142,36 @@ print(json.dumps([after_package, after_light, "scipy" in sys.modules]))
         [sys.executable, "-c", script], capture_output=True, text=True, env=env, check=True
     )
     assert json.loads(out.stdout) == [False, False, True]
+
+
+DOCS = ROOT / "docs" / "numerics.md"
+_FENCED_PYTHON = re.compile(r"^```python\n(.*?)^```", re.MULTILINE | re.DOTALL)
+
+
+def _doc_examples() -> str:
+    """The fenced Python blocks of docs/numerics.md, one after the other."""
+    return "\n".join(_FENCED_PYTHON.findall(DOCS.read_text(encoding="utf-8")))
+
+
+def test_docs_examples_pass():
+    """The examples of docs/numerics.md run (in order, as one session) as documented."""
+    text = _doc_examples()
+    test = doctest.DocTestParser().get_doctest(text, {}, "docs/numerics.md", str(DOCS), 0)
+    out: list[str] = []
+    runner = doctest.DocTestRunner(
+        optionflags=doctest.NORMALIZE_WHITESPACE | doctest.ELLIPSIS, verbose=False
+    )
+    result = runner.run(test, out=out.append)
+    assert result.failed == 0, "".join(out)
+    assert result.attempted > 0
+
+
+@pytest.mark.parametrize("name", PUBLIC)
+def test_docs_show_every_public_kernel(name):
+    """docs/numerics.md describes each public kernel and uses it in an example."""
+    text = DOCS.read_text(encoding="utf-8")
+    assert f"`{name}" in text
+    examples = [
+        line for line in _doc_examples().splitlines() if line.lstrip()[:4] in (">>> ", "... ")
+    ]
+    assert any(re.search(rf"\bnumerics\.{name}\b", line) for line in examples), name
