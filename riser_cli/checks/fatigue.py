@@ -36,8 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from riser_cli.numerics.sn_damage import SNCurve, sn_curve, thickness_factor
 from riser_cli.numerics.rainflow import rainflow
+from riser_cli.numerics.sn_damage import SNCurve, sn_curve, thickness_factor
 from riser_cli.numerics.spectral_fatigue import (
     component_moments,
     dirlik_damage,

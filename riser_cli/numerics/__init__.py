@@ -81,7 +81,33 @@ _EXPORTS: dict[str, tuple[str, str]] = {
     "dirlik_range_pdf": ("spectral_fatigue", "dirlik_range_pdf"),
 }
 
-__all__ = list(_EXPORTS)
+#: The public kernels, in the order of the docs (every one a key of _EXPORTS).
+__all__ = [
+    "rainflow_cycles",
+    "turning_points",
+    "cycle_histogram",
+    "jonswap",
+    "pierson_moskowitz",
+    "dnv_gamma",
+    "spectral_moment",
+    "discretise",
+    "random_phases",
+    "wave_number",
+    "deep_water_wave_number",
+    "airy_kinematics",
+    "harmonic_sum",
+    "AiryField",
+    "SNCurve",
+    "sn_curve",
+    "miner_damage",
+    "thickness_factor",
+    "spectral_moments",
+    "narrow_band_damage",
+    "narrow_band_damage_two_slope",
+    "rayleigh_damage",
+    "dirlik_damage",
+    "dirlik_range_pdf",
+]
 
 if TYPE_CHECKING:  # the names for type checkers and editors; at run time, __getattr__
     from riser_cli.numerics.rainflow import cycle_histogram, turning_points
