@@ -14,7 +14,7 @@ from typing import overload
 
 import numpy as np
 
-from riser_cli.case.batch import get_path, parse_path
+from riser_cli.case.paths import get_path, parse_path
 from riser_cli.model.batch import BatchSettings, LoadCase, MonteCarloSettings, RandomVariable
 from riser_cli.numerics import sensitivity
 from riser_cli.numerics.expressions import ExpressionError, parse

@@ -10,9 +10,7 @@ resolved case (the case-format convention) and become radians in the model.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
-from riser_cli.case.batch import build_monte_carlo
 from riser_cli.case.criteria import (
     build_criteria,
     build_fatigue,
@@ -20,22 +18,7 @@ from riser_cli.case.criteria import (
     complete_criteria_defaults,
 )
 from riser_cli.case.sea import build_motion, build_waves
-from riser_cli.model.analyses import (
-    Analyses,
-    FrequencyDomainSettings,
-    LiftSettings,
-    LumpedMassSettings,
-    MeshRefinement,
-    MeshSettings,
-    NaturalFrequencySettings,
-    OperabilitySettings,
-    PeriodReference,
-    PropertiesSettings,
-    StaticSettings,
-    StructuralDamping,
-    TensionSweep,
-    TimeDomainSettings,
-)
+from riser_cli.model.analyses import SETTINGS_CLASSES, Analyses
 from riser_cli.model.case import Case
 from riser_cli.model.environment import Current, CurrentProfile, Environment, Seabed
 from riser_cli.model.riser import Attachment, BottomMass, EndConnection, Riser, Section
@@ -242,172 +225,10 @@ def _attachment(a: dict, index: int) -> Attachment:
     )
 
 
-def mesh_settings(options: dict) -> MeshSettings:
-    """Mesh options shared by every analysis."""
-    elements = options.get("elements")
-    refinements = tuple(
-        MeshRefinement(
-            start=float(r["from"]), end=float(r["to"]), element_length=float(r["element_length"])
-        )
-        for r in options.get("refine") or ()
-    )
-    return MeshSettings(
-        elements=int(elements) if elements is not None else None,
-        element_length=options.get("element_length"),
-        refinements=refinements,
-        growth=float(options.get("growth", 1.3)),
-    )
-
-
-def _properties_settings(options: dict) -> PropertiesSettings:
-    return PropertiesSettings(mesh=mesh_settings(options))
-
-
-def _static_settings(options: dict) -> StaticSettings:
-    return StaticSettings(
-        mesh=mesh_settings(options),
-        methods=tuple(options.get("methods", ("fe",))),
-        kirk_terms=int(options.get("kirk_terms", 4)),
-        kirk_e_terms=bool(options.get("kirk_e_terms", False)),
-        tolerance=float(options.get("tolerance", 1.0e-10)),
-        max_iterations=int(options.get("max_iterations", 50)),
-    )
-
-
-def _natural_frequency_settings(options: dict) -> NaturalFrequencySettings:
-    defaults = NaturalFrequencySettings()
-    sweep = None
-    if options.get("sweep"):
-        sweep = TensionSweep(
-            tension_ratios=tuple(options["sweep"].get("tension_ratios", ())),
-            top_tensions=tuple(options["sweep"].get("top_tensions", ())),
-        )
-    references = tuple(
-        PeriodReference(
-            name=ref.get("name") or f"reference_{index + 1}",
-            source=ref["source"],
-            methods=tuple(ref["methods"]),
-            periods=tuple(ref["periods"]),
-            tension_ratio=ref.get("tension_ratio"),
-            top_tension=ref.get("top_tension"),
-            note=ref.get("note", ""),
-        )
-        for index, ref in enumerate(options.get("references", []))
-    )
-    return NaturalFrequencySettings(
-        mesh=mesh_settings(options),
-        methods=tuple(options.get("methods", defaults.methods)),
-        modes=int(options.get("modes", defaults.modes)),
-        galerkin_terms=int(options.get("galerkin_terms", defaults.galerkin_terms)),
-        galerkin_coupling=options.get("galerkin_coupling", defaults.galerkin_coupling),
-        sweep=sweep,
-        references=references,
-        mds=bool(options.get("mds", defaults.mds)),
-        mds_segments=int(options.get("mds_segments", defaults.mds_segments)),
-        mds_origin=options.get("mds_origin", defaults.mds_origin),
-    )
-
-
-def _frequency_domain_settings(options: dict) -> FrequencyDomainSettings:
-    return FrequencyDomainSettings(
-        mesh=mesh_settings(options),
-        methods=tuple(options.get("methods", ("fe",))),
-        modes=int(options.get("modes", 4)),
-        kirk_drag=options.get("kirk_drag", "mean"),
-        drag=bool(options.get("drag", True)),
-        max_iterations=int(options.get("max_iterations", 100)),
-        tolerance=float(options.get("tolerance", 1.0e-4)),
-        relaxation=float(options.get("relaxation", 0.7)),
-        storm_duration=float(options.get("storm_duration", 10800.0)),
-        spectrum_stations=tuple(float(s) for s in options.get("spectrum_stations", ())),
-    )
-
-
-def _lumped_mass_settings(options: dict) -> LumpedMassSettings:
-    mesh = mesh_settings(options)
-    if options.get("segments") is not None:
-        mesh = MeshSettings(elements=int(options["segments"]))
-    history = options.get("history_arc_lengths")
-    return LumpedMassSettings(
-        mesh=mesh,
-        duration=options.get("duration", 600.0),
-        time_step=options.get("time_step", 0.1),
-        ramp_duration=options.get("ramp_duration"),
-        scheme=options.get("scheme", "generalized_alpha"),
-        spectral_radius=options.get("spectral_radius", 0.8),
-        history_arc_lengths=tuple(history) if history else None,
-        output_interval=options.get("output_interval"),
-        static_tolerance=options.get("static_tolerance", 1.0e-8),
-        max_iterations=int(options.get("max_iterations", 25)),
-        stretching=options.get("stretching", "wheeler"),
-    )
-
-
-def _time_domain_settings(options: dict) -> TimeDomainSettings:
-    damping = options.get("damping", {})
-    lift = options.get("lift", {})
-    return TimeDomainSettings(
-        mesh=mesh_settings(options),
-        duration=options.get("duration"),
-        time_step=options.get("time_step"),
-        scheme=options.get("scheme", "implicit"),
-        spatial=options.get("spatial", "finite_element"),
-        initial_state=options.get("initial_state", "static"),
-        ramp_duration=options.get("ramp_duration"),
-        statistics_start=options.get("statistics_start"),
-        spectral_radius=float(options.get("spectral_radius", 0.9)),
-        iteration_tolerance=float(options.get("iteration_tolerance", 1.0e-3)),
-        max_iterations=int(options.get("max_iterations", 0)),
-        relative_tolerance=float(options.get("relative_tolerance", 1.0e-6)),
-        damping=StructuralDamping(
-            mass_coefficient=damping.get("mass_coefficient", 0.0),
-            stiffness_coefficient=damping.get("stiffness_coefficient", 0.0),
-            ratio=damping.get("ratio", 0.0),
-            periods=tuple(damping.get("periods", ())),
-        ),
-        lift=LiftSettings(
-            coefficient=lift.get("coefficient", 0.0),
-            strouhal_number=lift.get("strouhal_number", 0.2),
-            frequency=lift.get("frequency"),
-        ),
-        history_stations=tuple(options.get("history_stations", ())),
-        history_interval=options.get("history_interval"),
-        snapshot_times=tuple(options.get("snapshot_times", ())),
-        convergence_study=bool(options.get("convergence_study", False)),
-        history_every_station=bool(options.get("history_every_station", False)),
-    )
-
-
-#: Settings builder per analysis key; each analysis adds its own.
-def _operability_settings(options: dict) -> OperabilitySettings:
-    speeds = options.get("current_speeds")
-    return OperabilitySettings(
-        mesh=mesh_settings(options),
-        max_offset=float(options.get("max_offset", 6.0)) / 100.0,
-        offset_points=int(options.get("offset_points", 25)),
-        current_speeds=tuple(float(v) for v in speeds) if speeds else None,
-        dynamics=bool(options.get("dynamics", True)),
-        iso_angles=tuple(
-            math.radians(float(a)) for a in options.get("iso_angles", (1.0, 2.0, 3.0, 4.0))
-        ),
-        method=options.get("method", "auto"),
-    )
-
-
-ANALYSIS_BUILDERS: dict[str, Callable[[dict], object]] = {
-    "properties": _properties_settings,
-    "static": _static_settings,
-    "natural_frequency": _natural_frequency_settings,
-    "monte_carlo": build_monte_carlo,
-    "frequency_domain": _frequency_domain_settings,
-    "lumped_mass": _lumped_mass_settings,
-    "time_domain": _time_domain_settings,
-    "operability": _operability_settings,
-}
-
-
 def build_analyses(analyses: dict) -> Analyses:
-    """Settings of every analysis listed, in order."""
+    """Settings of every analysis listed, in order (each class builds itself from its block)."""
     return Analyses(
-        items=tuple(ANALYSIS_BUILDERS[name](opts or {}) for name, opts in analyses.items())
+        items=tuple(
+            SETTINGS_CLASSES[name].from_options(opts or {}) for name, opts in analyses.items()
+        )
     )

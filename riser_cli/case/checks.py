@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import math
 
-from riser_cli.case.build import mesh_settings
 from riser_cli.case.errors import Problem
 from riser_cli.case.yamlio import Marks
+from riser_cli.model.analyses import MeshSettings
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError, element_count
@@ -263,7 +263,9 @@ def mesh_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Pr
     for name, options in doc.get("analyses", {}).items():
         options = options or {}
         try:
-            counts = element_count(case.riser, mesh_settings(options), default_elements=100)
+            counts = element_count(
+                case.riser, MeshSettings.from_options(options), default_elements=100
+            )
         except MeshTooLargeError as exc:
             key = "element_length" if "element_length" in options else "elements"
             path = ("analyses", name, key)

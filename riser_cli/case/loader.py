@@ -12,11 +12,28 @@ import os
 import stat
 from dataclasses import dataclass
 
-from riser_cli.case import build, checks, sea
-from riser_cli.case.batch import batch_problems
+from riser_cli.case.batch_checks import batch_problems
+from riser_cli.case.build import (
+    build_case,
+    complete_defaults,
+    set_free_hanging_tension,
+    set_line_top_tension,
+)
+from riser_cli.case.checks import (
+    load_warnings,
+    mesh_problems,
+    structural_problems,
+    tension_problems,
+)
 from riser_cli.case.criteria import criteria_problems
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.case.schema import normalise, range_problems, schema_problems
+from riser_cli.case.sea import (
+    consistency_warnings,
+    expand_rao_file,
+    expand_wave_record,
+    sea_problems,
+)
 from riser_cli.case.yamlio import Marks, load_yaml, number_problems
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
@@ -158,25 +175,25 @@ def resolve(
     problems += range_problems(raw, doc, marks, filename)
     if problems:
         raise CaseError(problems)
-    problems = sea.expand_rao_file(doc, marks, filename)
-    problems += sea.expand_wave_record(doc, marks, filename)
-    problems += sea.sea_problems(doc, marks, filename)
+    problems = expand_rao_file(doc, marks, filename)
+    problems += expand_wave_record(doc, marks, filename)
+    problems += sea_problems(doc, marks, filename)
     if problems:
         raise CaseError(problems)
-    build.complete_defaults(doc)
-    problems = checks.structural_problems(doc, marks, filename)
+    complete_defaults(doc)
+    problems = structural_problems(doc, marks, filename)
     problems += criteria_problems(doc, marks, filename)
     problems += batch_problems(doc, raw, marks, filename)
     if problems:
         raise CaseError(problems)
-    build.set_free_hanging_tension(doc)
-    build.set_line_top_tension(doc)
-    case = build.build_case(doc)
-    problems = checks.mesh_problems(case, doc, marks, filename)
-    problems += checks.tension_problems(case, doc, marks, filename)
+    set_free_hanging_tension(doc)
+    set_line_top_tension(doc)
+    case = build_case(doc)
+    problems = mesh_problems(case, doc, marks, filename)
+    problems += tension_problems(case, doc, marks, filename)
     if problems:
         raise CaseError(problems)
-    warnings = tuple(checks.load_warnings(doc, raw)) + tuple(sea.consistency_warnings(case, doc))
+    warnings = tuple(load_warnings(doc, raw)) + tuple(consistency_warnings(case, doc))
     return LoadedCase(
         case=case, resolved=doc, case_hash=case_hash(doc), source=filename, warnings=warnings
     )

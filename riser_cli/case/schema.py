@@ -60,13 +60,14 @@ def _validator() -> jsonschema.protocols.Validator:
     return _Validator(case_schema(), registry=_registry())
 
 
-#: id(schema) -> (schema, merged): memo of :func:`_resolve` (the schema dicts never change;
+#: id(schema) -> (schema, merged): memo of :func:`resolve_refs` (the schema dicts never change;
 #: keeping ``schema`` alive keeps its id from being reused).
 _RESOLVED: dict[int, tuple[dict, dict]] = {}
 
 
-def _resolve(schema: dict) -> dict:
-    """Merge ``$ref`` targets into ``schema`` (keywords beside ``$ref`` win)."""
+def resolve_refs(schema: dict) -> dict:
+    """``schema`` (a part of the case schema) with its ``$ref`` targets merged in (keywords
+    beside ``$ref`` win); the same dict when it has no ``$ref``."""
     if "$ref" not in schema:
         return schema
     hit = _RESOLVED.get(id(schema))
@@ -89,22 +90,60 @@ def _properties(schema: dict) -> dict:
 
 def subschema_at(path: Path) -> dict | None:
     """Resolved schema of the value at instance ``path``, or None if the schema has none."""
-    schema = _resolve(case_schema())
+    schema = resolve_refs(case_schema())
     for part in path:
         if isinstance(part, int):
             prefix = schema.get("prefixItems")
             if prefix is not None and part < len(prefix):
-                schema = _resolve(prefix[part])
+                schema = resolve_refs(prefix[part])
             elif isinstance(schema.get("items"), dict):
-                schema = _resolve(schema["items"])
+                schema = resolve_refs(schema["items"])
             else:
                 return None
         else:
             props = _properties(schema)
             if part not in props:
                 return None
-            schema = _resolve(props[part])
+            schema = resolve_refs(props[part])
     return schema
+
+
+@functools.lru_cache(maxsize=4096)
+def validator_at(path: Path) -> jsonschema.protocols.Validator | None:
+    """A validator of the value at instance ``path`` alone (its part of the schema, with the
+    case's ``x-unit`` keyword), or None when the schema has no key there.
+
+    Cheaper than validating a whole case after setting one value: a batch checks thousands of
+    matrix values or Monte Carlo samples of one key with it.
+    """
+    schema = subschema_at(path)
+    return None if schema is None else _validator().evolve(schema=schema)
+
+
+@functools.cache
+def _key_paths() -> tuple[str, ...]:
+    found: list[str] = []
+
+    def walk(schema: dict, prefix: str, depth: int) -> None:
+        schema = resolve_refs(schema)
+        if depth > 6:
+            return
+        for key, sub in _properties(schema).items():
+            path = f"{prefix}.{key}" if prefix else key
+            found.append(path)
+            walk(sub, path, depth + 1)
+        items = schema.get("items")
+        if isinstance(items, dict):
+            walk(items, f"{prefix}[0]", depth + 1)
+
+    walk(case_schema(), "", 0)
+    return tuple(found)
+
+
+def key_paths() -> tuple[str, ...]:
+    """Dotted paths of the keys of the case schema, list items as ``[0]``
+    (``riser.sections[0].length``), seven levels deep at most (for did-you-mean hints)."""
+    return _key_paths()
 
 
 def schema_problems(instance: object, marks, filename: str) -> list[Problem]:
@@ -299,11 +338,22 @@ def normalise(instance: object) -> object:
     Best effort: values of the wrong type are left as they are (validation reports them).
     Analysis blocks given as null become mappings so that their defaults fill in.
     """
-    return _normalise(copy.deepcopy(instance), _resolve(case_schema()))
+    return _normalise(copy.deepcopy(instance), resolve_refs(case_schema()), defaults=True)
 
 
-def _normalise(value: object, schema: dict) -> object:
-    schema = _resolve(schema)
+@overload
+def convert_units(instance: dict) -> dict[str, Any]: ...
+@overload
+def convert_units(instance: object) -> object: ...
+def convert_units(instance: object) -> object:
+    """Copy of ``instance`` with every unit string at a quantity converted to its ``x-unit``;
+    nothing else changes (no defaults are filled in, nulls stay)."""
+    return _normalise(copy.deepcopy(instance), resolve_refs(case_schema()), defaults=False)
+
+
+def _normalise(value: object, schema: dict, defaults: bool) -> object:
+    """:func:`normalise` (``defaults``) or :func:`convert_units`, in place."""
+    schema = resolve_refs(schema)
     if "x-unit" in schema:
         if isinstance(value, str):
             try:
@@ -313,25 +363,26 @@ def _normalise(value: object, schema: dict) -> object:
         return value
     types = schema.get("type")
     types = types if isinstance(types, list) else [types]
-    if value is None and "object" in types and "null" in types:
+    if defaults and value is None and "object" in types and "null" in types:
         value = {}
     if isinstance(value, dict):
         props = _properties(schema)
         for key in list(value):
             if key in props:
-                value[key] = _normalise(value[key], props[key])
-        for key, sub in props.items():
-            sub = _resolve(sub)
-            if key not in value and "default" in sub:
-                value[key] = copy.deepcopy(sub["default"])
+                value[key] = _normalise(value[key], props[key], defaults)
+        if defaults:
+            for key, sub in props.items():
+                sub = resolve_refs(sub)
+                if key not in value and "default" in sub:
+                    value[key] = copy.deepcopy(sub["default"])
         return value
     if isinstance(value, list):
         prefix = schema.get("prefixItems", [])
         items = schema.get("items")
         for index, item in enumerate(value):
             if index < len(prefix):
-                value[index] = _normalise(item, prefix[index])
+                value[index] = _normalise(item, prefix[index], defaults)
             elif isinstance(items, dict):
-                value[index] = _normalise(item, items)
+                value[index] = _normalise(item, items, defaults)
         return value
     return value

@@ -1,13 +1,52 @@
 """Settings of the analyses a case asks for (frozen).
 
 Each analysis has one settings class with a ``name`` class attribute equal to its key under
-``analyses:`` in the case file. :class:`Analyses` keeps them in the order of the case file.
+``analyses:`` in the case file, and a ``from_options`` class method that builds it from the
+analysis' block of the normalised case (units converted to SI, schema defaults filled in; angles
+and percentages in the case-file convention, converted here). A key the block does not give
+takes the dataclass default: the defaults are written once, on the fields, and
+``tests/unit/test_settings_defaults.py`` shows that the case schema's defaults equal them.
+:data:`SETTINGS_CLASSES` maps each analysis key to its class; :class:`Analyses` keeps the
+settings in the order of the case file.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import ClassVar, Literal, TypeVar
+from typing import Any, ClassVar, Literal, Protocol, Self, TypeVar
+
+from riser_cli.model.batch import MonteCarloSettings
+
+#: The block of one analysis in the normalised case (``analyses.<name>``).
+Options = Mapping[str, Any]
+
+
+def option(
+    options: Options, key: str, default: Any, convert: Callable[[Any], Any] | None = None
+) -> Any:
+    """``options[key]`` (through ``convert``), or ``default`` when the block does not give it."""
+    if key not in options:
+        return default
+    value = options[key]
+    return value if convert is None else convert(value)
+
+
+def _floats(values: Any) -> tuple[float, ...]:
+    return tuple(float(v) for v in values)
+
+
+class AnalysisSettings(Protocol):
+    """What the settings class of every analysis provides."""
+
+    #: Key of the analysis under ``analyses:`` (and in ``summary.json``).
+    name: ClassVar[str]
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """The settings of a normalised ``analyses.<name>`` block."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -54,6 +93,27 @@ class MeshSettings:
     refinements: tuple[MeshRefinement, ...] = ()
     growth: float = 1.3
 
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """The mesh keys shared by every analysis block (``elements``, ``element_length``
+        [m], ``refine`` [m], ``growth`` [-])."""
+        d = cls()
+        refinements = tuple(
+            MeshRefinement(
+                start=float(r["from"]),
+                end=float(r["to"]),
+                element_length=float(r["element_length"]),
+            )
+            for r in options.get("refine") or ()
+        )
+        elements = options.get("elements")
+        return cls(
+            elements=int(elements) if elements is not None else d.elements,
+            element_length=option(options, "element_length", d.element_length),
+            refinements=refinements or d.refinements,
+            growth=option(options, "growth", d.growth, float),
+        )
+
 
 @dataclass(frozen=True)
 class PropertiesSettings:
@@ -61,6 +121,11 @@ class PropertiesSettings:
 
     name: ClassVar[str] = "properties"
     mesh: MeshSettings = MeshSettings()
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.properties`` block."""
+        return cls(mesh=MeshSettings.from_options(options))
 
 
 @dataclass(frozen=True)
@@ -110,6 +175,28 @@ class LumpedMassSettings:
     static_tolerance: float = 1.0e-8
     max_iterations: int = 25
     stretching: Literal["none", "vertical", "wheeler"] = "wheeler"
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.lumped_mass`` block (``segments`` = elements)."""
+        d = cls()
+        mesh = MeshSettings.from_options(options)
+        if options.get("segments") is not None:
+            mesh = MeshSettings(elements=int(options["segments"]))
+        history = options.get("history_arc_lengths")
+        return cls(
+            mesh=mesh,
+            duration=option(options, "duration", d.duration),
+            time_step=option(options, "time_step", d.time_step),
+            ramp_duration=option(options, "ramp_duration", d.ramp_duration),
+            scheme=option(options, "scheme", d.scheme),
+            spectral_radius=option(options, "spectral_radius", d.spectral_radius),
+            history_arc_lengths=tuple(history) if history else d.history_arc_lengths,
+            output_interval=option(options, "output_interval", d.output_interval),
+            static_tolerance=option(options, "static_tolerance", d.static_tolerance),
+            max_iterations=option(options, "max_iterations", d.max_iterations, int),
+            stretching=option(options, "stretching", d.stretching),
+        )
 
 
 _SettingsT = TypeVar("_SettingsT")
@@ -171,6 +258,19 @@ class StaticSettings:
     tolerance: float = 1.0e-10
     max_iterations: int = 50
 
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.static`` block."""
+        d = cls()
+        return cls(
+            mesh=MeshSettings.from_options(options),
+            methods=option(options, "methods", d.methods, tuple),
+            kirk_terms=option(options, "kirk_terms", d.kirk_terms, int),
+            kirk_e_terms=option(options, "kirk_e_terms", d.kirk_e_terms, bool),
+            tolerance=option(options, "tolerance", d.tolerance, float),
+            max_iterations=option(options, "max_iterations", d.max_iterations, int),
+        )
+
 
 #: Methods of the natural-frequency analysis, in the order the report lists them.
 NATURAL_FREQUENCY_METHODS = ("fe", "kirk", "galerkin", "rayleigh_ritz", "power_series")
@@ -192,6 +292,15 @@ class TensionSweep:
 
     tension_ratios: tuple[float, ...] = ()
     top_tensions: tuple[float, ...] = ()
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """The ``sweep`` block of ``analyses.natural_frequency``."""
+        d = cls()
+        return cls(
+            tension_ratios=option(options, "tension_ratios", d.tension_ratios, tuple),
+            top_tensions=option(options, "top_tensions", d.top_tensions, tuple),
+        )
 
 
 @dataclass(frozen=True)
@@ -223,6 +332,19 @@ class PeriodReference:
     tension_ratio: float | None = None
     top_tension: float | None = None
     note: str = ""
+
+    @classmethod
+    def from_options(cls, options: Options, index: int = 0) -> Self:
+        """Item ``index`` (0-based) of the ``references`` list; unnamed = ``reference_<i+1>``."""
+        return cls(
+            name=options.get("name") or f"reference_{index + 1}",
+            source=options["source"],
+            methods=tuple(options["methods"]),
+            periods=tuple(options["periods"]),
+            tension_ratio=option(options, "tension_ratio", cls.tension_ratio),
+            top_tension=option(options, "top_tension", cls.top_tension),
+            note=option(options, "note", cls.note),
+        )
 
 
 @dataclass(frozen=True)
@@ -265,6 +387,25 @@ class NaturalFrequencySettings:
     mds: bool = False
     mds_segments: int = 200
     mds_origin: str = "bottom"
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.natural_frequency`` block."""
+        d = cls()
+        sweep = options.get("sweep")
+        references = options.get("references", ())
+        return cls(
+            mesh=MeshSettings.from_options(options),
+            methods=option(options, "methods", d.methods, tuple),
+            modes=option(options, "modes", d.modes, int),
+            galerkin_terms=option(options, "galerkin_terms", d.galerkin_terms, int),
+            galerkin_coupling=option(options, "galerkin_coupling", d.galerkin_coupling),
+            sweep=TensionSweep.from_options(sweep) if sweep else d.sweep,
+            references=tuple(PeriodReference.from_options(r, i) for i, r in enumerate(references)),
+            mds=option(options, "mds", d.mds, bool),
+            mds_segments=option(options, "mds_segments", d.mds_segments, int),
+            mds_origin=option(options, "mds_origin", d.mds_origin),
+        )
 
 
 @dataclass(frozen=True)
@@ -309,6 +450,23 @@ class FrequencyDomainSettings:
     storm_duration: float = 10800.0
     spectrum_stations: tuple[float, ...] = ()
 
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.frequency_domain`` block."""
+        d = cls()
+        return cls(
+            mesh=MeshSettings.from_options(options),
+            methods=option(options, "methods", d.methods, tuple),
+            modes=option(options, "modes", d.modes, int),
+            kirk_drag=option(options, "kirk_drag", d.kirk_drag),
+            drag=option(options, "drag", d.drag, bool),
+            max_iterations=option(options, "max_iterations", d.max_iterations, int),
+            tolerance=option(options, "tolerance", d.tolerance, float),
+            relaxation=option(options, "relaxation", d.relaxation, float),
+            storm_duration=option(options, "storm_duration", d.storm_duration, float),
+            spectrum_stations=option(options, "spectrum_stations", d.spectrum_stations, _floats),
+        )
+
 
 @dataclass(frozen=True)
 class StructuralDamping:
@@ -334,6 +492,17 @@ class StructuralDamping:
     ratio: float = 0.0
     periods: tuple[float, ...] = ()
 
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """The ``damping`` block of ``analyses.time_domain``."""
+        d = cls()
+        return cls(
+            mass_coefficient=option(options, "mass_coefficient", d.mass_coefficient),
+            stiffness_coefficient=option(options, "stiffness_coefficient", d.stiffness_coefficient),
+            ratio=option(options, "ratio", d.ratio),
+            periods=option(options, "periods", d.periods, tuple),
+        )
+
 
 @dataclass(frozen=True)
 class LiftSettings:
@@ -352,6 +521,16 @@ class LiftSettings:
     coefficient: float = 0.0
     strouhal_number: float = 0.2
     frequency: float | None = None
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """The ``lift`` block of ``analyses.time_domain``."""
+        d = cls()
+        return cls(
+            coefficient=option(options, "coefficient", d.coefficient),
+            strouhal_number=option(options, "strouhal_number", d.strouhal_number),
+            frequency=option(options, "frequency", d.frequency),
+        )
 
 
 @dataclass(frozen=True)
@@ -430,6 +609,36 @@ class TimeDomainSettings:
     convergence_study: bool = False
     history_every_station: bool = False
 
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.time_domain`` block."""
+        d = cls()
+        return cls(
+            mesh=MeshSettings.from_options(options),
+            duration=option(options, "duration", d.duration),
+            time_step=option(options, "time_step", d.time_step),
+            scheme=option(options, "scheme", d.scheme),
+            spatial=option(options, "spatial", d.spatial),
+            initial_state=option(options, "initial_state", d.initial_state),
+            ramp_duration=option(options, "ramp_duration", d.ramp_duration),
+            statistics_start=option(options, "statistics_start", d.statistics_start),
+            spectral_radius=option(options, "spectral_radius", d.spectral_radius, float),
+            iteration_tolerance=option(
+                options, "iteration_tolerance", d.iteration_tolerance, float
+            ),
+            max_iterations=option(options, "max_iterations", d.max_iterations, int),
+            relative_tolerance=option(options, "relative_tolerance", d.relative_tolerance, float),
+            damping=StructuralDamping.from_options(options.get("damping", {})),
+            lift=LiftSettings.from_options(options.get("lift", {})),
+            history_stations=option(options, "history_stations", d.history_stations, tuple),
+            history_interval=option(options, "history_interval", d.history_interval),
+            snapshot_times=option(options, "snapshot_times", d.snapshot_times, tuple),
+            convergence_study=option(options, "convergence_study", d.convergence_study, bool),
+            history_every_station=option(
+                options, "history_every_station", d.history_every_station, bool
+            ),
+        )
+
 
 @dataclass(frozen=True)
 class OperabilitySettings:
@@ -464,10 +673,43 @@ class OperabilitySettings:
     offset_points: int = 25
     current_speeds: tuple[float, ...] | None = None
     dynamics: bool = True
-    iso_angles: tuple[float, ...] = (
-        0.017453292519943295,
-        0.03490658503988659,
-        0.05235987755982989,
-        0.06981317007977318,
-    )
+    iso_angles: tuple[float, ...] = tuple(math.radians(a) for a in (1.0, 2.0, 3.0, 4.0))
     method: Literal["auto", "superposition", "direct"] = "auto"
+
+    @classmethod
+    def from_options(cls, options: Options) -> Self:
+        """Settings of a normalised ``analyses.operability`` block: ``max_offset`` in percent
+        of the water depth, ``iso_angles`` in degrees (the case-file conventions)."""
+        d = cls()
+        speeds = options.get("current_speeds")
+        return cls(
+            mesh=MeshSettings.from_options(options),
+            max_offset=option(options, "max_offset", d.max_offset, lambda v: float(v) / 100.0),
+            offset_points=option(options, "offset_points", d.offset_points, int),
+            current_speeds=_floats(speeds) if speeds else d.current_speeds,
+            dynamics=option(options, "dynamics", d.dynamics, bool),
+            iso_angles=option(
+                options,
+                "iso_angles",
+                d.iso_angles,
+                lambda v: tuple(math.radians(float(a)) for a in v),
+            ),
+            method=option(options, "method", d.method),
+        )
+
+
+#: The settings class of every analysis a case can list, by its key under ``analyses:``
+#: (the order of the case schema; ``monte_carlo`` is the batch analysis).
+SETTINGS_CLASSES: dict[str, type[AnalysisSettings]] = {
+    cls.name: cls
+    for cls in (
+        PropertiesSettings,
+        StaticSettings,
+        NaturalFrequencySettings,
+        MonteCarloSettings,
+        FrequencyDomainSettings,
+        LumpedMassSettings,
+        TimeDomainSettings,
+        OperabilitySettings,
+    )
+}

@@ -3,12 +3,37 @@
 A batch runs one case many times with case keys varied. Keys are dotted case paths
 (``vessel.offset``, ``riser.sections[2].drag_coefficient``); values are in the case-file units
 (SI numbers, angles in degrees) or, for matrix and case-list values, strings with a unit.
+
+Each settings class builds itself from its block of the normalised case (``from_options``); a
+key the block does not give takes the dataclass default (``tests/unit/test_settings_defaults.py``
+shows that the case schema's defaults equal them).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import Any, ClassVar, Self
+
+#: Parameter keys of the distributions of the case format (which ones a distribution takes:
+#: :data:`riser_cli.numerics.sampling.DISTRIBUTION_PARAMETERS`).
+DISTRIBUTION_PARAMETER_NAMES = (
+    "scale",
+    "shape",
+    "mean",
+    "std",
+    "mu",
+    "sigma",
+    "low",
+    "high",
+    "mode",
+    "loc",
+)
+
+
+def response_key(key: str, analysis: str) -> str:
+    """Full summary key: ``analyses.<analysis>.<key>`` unless ``key`` starts with ``analyses.``."""
+    return key if key.startswith("analyses.") else f"analyses.{analysis}.{key}"
 
 
 @dataclass(frozen=True)
@@ -25,6 +50,15 @@ class Execution:
 
     workers: int | None = None
     scheduler: str | None = None
+
+    @classmethod
+    def from_workers(cls, value: object) -> Self:
+        """From the case key ``workers``: a count, ``auto`` (or absent), or a scheduler address."""
+        if isinstance(value, int) and not isinstance(value, bool):
+            return cls(workers=value)
+        if isinstance(value, str) and "://" in value:
+            return cls(scheduler=value)
+        return cls()
 
 
 @dataclass(frozen=True)
@@ -80,6 +114,28 @@ class BatchSettings:
     keep_results: bool = False
     execution: Execution = Execution()
 
+    @classmethod
+    def from_options(cls, block: Mapping[str, Any]) -> Self:
+        """Settings of the normalised ``batch:`` block."""
+        d = cls()
+        cases = tuple(
+            LoadCase(
+                values=tuple((k, v) for k, v in entry.items() if k != "label"),
+                label=str(entry.get("label", "")),
+            )
+            for entry in block.get("cases") or []
+        )
+        return cls(
+            analyses=tuple(block["analyses"]) if block.get("analyses") else d.analyses,
+            matrix=tuple((k, tuple(v)) for k, v in (block.get("matrix") or {}).items()),
+            cases=cases,
+            outputs=tuple(block.get("outputs") or d.outputs),
+            seed=int(block.get("seed", d.seed)),
+            wave_seed=block.get("wave_seed", d.wave_seed),
+            keep_results=bool(block.get("keep_results", d.keep_results)),
+            execution=Execution.from_workers(block.get("workers")),
+        )
+
 
 @dataclass(frozen=True)
 class Distribution:
@@ -100,6 +156,13 @@ class Distribution:
     def as_dict(self) -> dict[str, float]:
         """Parameters by name."""
         return dict(self.parameters)
+
+    @classmethod
+    def from_options(cls, spec: Mapping[str, Any]) -> Self:
+        """From a variable of ``analyses.monte_carlo.variables`` (``distribution`` and its
+        parameters; the case checks refuse parameters the distribution does not take)."""
+        parameters = tuple((p, float(spec[p])) for p in DISTRIBUTION_PARAMETER_NAMES if p in spec)
+        return cls(spec["distribution"], parameters)
 
 
 @dataclass(frozen=True)
@@ -141,6 +204,20 @@ class RandomVariable:
         """Label, or the path when there is none."""
         return self.label or self.path
 
+    @classmethod
+    def from_options(cls, path: str, spec: Mapping[str, Any]) -> Self:
+        """The variable of key ``path`` of ``analyses.monte_carlo.variables``."""
+        bounds = spec.get("bounds")
+        return cls(
+            path=path,
+            distribution=Distribution.from_options(spec) if "distribution" in spec else None,
+            expression=spec.get("expression", cls.expression),
+            bounds=(float(bounds[0]), float(bounds[1])) if bounds else cls.bounds,
+            direction=bool(spec.get("direction", cls.direction)),
+            label=spec.get("label", cls.label),
+            sensitivity=bool(spec.get("sensitivity", cls.sensitivity)),
+        )
+
 
 @dataclass(frozen=True)
 class Response:
@@ -166,6 +243,22 @@ class Response:
     limit: float | None = None
     lower_limit: float | None = None
     limit_from: str | None = None
+
+    @classmethod
+    def from_options(cls, item: str | Mapping[str, Any], analysis: str) -> Self:
+        """An item of ``analyses.monte_carlo.responses`` (a key, or a mapping with ``key``,
+        ``name``, ``limit`` (a number or ``criteria``) and ``lower_limit``)."""
+        if isinstance(item, str):
+            item = {"key": item}
+        limit = item.get("limit")
+        lower = item.get("lower_limit")
+        return cls(
+            key=response_key(item["key"], analysis),
+            name=item.get("name", item["key"]),
+            limit=float(limit) if isinstance(limit, int | float) else cls.limit,
+            lower_limit=float(lower) if lower is not None else cls.lower_limit,
+            limit_from="criteria" if limit == "criteria" else cls.limit_from,
+        )
 
 
 @dataclass(frozen=True)
@@ -211,3 +304,26 @@ class MonteCarloSettings:
     wave_seed: str = "per_variant"
     keep_results: bool = False
     execution: Execution = Execution()
+
+    @classmethod
+    def from_options(cls, options: Mapping[str, Any]) -> Self:
+        """Settings of a normalised ``analyses.monte_carlo`` block (``workers`` gives
+        :attr:`execution`)."""
+        d = cls()
+        analysis = options.get("analysis", d.analysis)
+        variables = options.get("variables") or {}
+        return cls(
+            samples=int(options.get("samples", d.samples)),
+            seed=int(options.get("seed", d.seed)),
+            sampler=options.get("sampler", d.sampler),
+            analysis=analysis,
+            variables=tuple(RandomVariable.from_options(k, v) for k, v in variables.items()),
+            responses=tuple(
+                Response.from_options(item, analysis) for item in options.get("responses") or []
+            ),
+            fits=tuple(options.get("fits") or d.fits),
+            confidence=float(options.get("confidence", d.confidence)),
+            wave_seed=options.get("wave_seed", d.wave_seed),
+            keep_results=bool(options.get("keep_results", d.keep_results)),
+            execution=Execution.from_workers(options.get("workers")),
+        )

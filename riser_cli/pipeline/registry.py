@@ -22,8 +22,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, TypeVar, cast
 
+from riser_cli.model.analyses import AnalysisSettings
 from riser_cli.model.case import Case
 from riser_cli.model.results import Assessment, Presentation
 
@@ -61,12 +62,8 @@ class Analysis(Generic[S, R]):
 
     def default_settings(self) -> S:
         """The settings of a case that lists the analysis without options."""
-        build = getattr(self.settings, "from_options", None)
-        if build is None:  # pragma: no cover - until every settings class builds itself
-            from riser_cli.case.build import ANALYSIS_BUILDERS
-
-            return ANALYSIS_BUILDERS[self.name]({})  # type: ignore[return-value]
-        return build({})
+        settings = cast("type[AnalysisSettings]", self.settings)
+        return cast(S, settings.from_options({}))
 
 
 def legacy_entry(module: Any, settings: type) -> Analysis:

@@ -11,7 +11,7 @@ import yaml
 from jsonschema import Draft202012Validator
 
 from riser_cli.case import CaseError, load_case, resolve
-from riser_cli.case.schema import _resolve, case_schema
+from riser_cli.case.schema import case_schema, resolve_refs
 from tests.conftest import BUNDLED, ROOT
 
 
@@ -26,7 +26,7 @@ def test_top_level_file_is_the_shipped_one():
 
 
 def _walk(raw, path=""):
-    schema = _resolve(raw)
+    schema = resolve_refs(raw)
     yield path, raw, schema
     for key, sub in schema.get("properties", {}).items():
         yield from _walk(sub, f"{path}.{key}")
@@ -58,7 +58,7 @@ def test_bundled_cases_validate(case_file):
 
 def _required_paths(schema, instance, path=()):
     """(path, key) of every required key present in ``instance``."""
-    schema = _resolve(schema)
+    schema = resolve_refs(schema)
     if isinstance(instance, dict):
         for key in schema.get("required", []):
             if key in instance:

@@ -10,7 +10,8 @@ from scipy.special import ndtri
 from riser_cli.batch.spec import plan_batch
 from riser_cli.batch.variants import variant_seed
 from riser_cli.case import CaseError, load_case_text
-from riser_cli.case.batch import load_batch_case, parse_path, resolve_variant, variant_template
+from riser_cli.case.batch import load_batch_case, resolve_variant, variant_template
+from riser_cli.case.paths import parse_path
 from riser_cli.pipeline import run_loaded
 from tests.batch_cases import matrix_case, monte_carlo_case
 

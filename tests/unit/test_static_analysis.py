@@ -11,7 +11,6 @@ import pytest
 from typer.testing import CliRunner
 
 from riser_cli.case import CaseError, resolve
-from riser_cli.case.build import ANALYSIS_BUILDERS
 from riser_cli.cli.app import app
 from riser_cli.model.analyses import StaticSettings
 from riser_cli.solvers.static import MomentAngleLaw
@@ -47,7 +46,7 @@ runner = CliRunner()
 
 def test_builder_defaults_match_the_schema(minimal):
     """``--only static`` builds the settings from {}; the case loader from schema defaults."""
-    assert ANALYSIS_BUILDERS["static"]({}) == StaticSettings()
+    assert StaticSettings.from_options({}) == StaticSettings()
     minimal["analyses"] = {"static": None}
     loaded = resolve(minimal)
     assert loaded.case.analyses.get("static") == StaticSettings()

@@ -7,7 +7,7 @@ when a case asks for several. DEVELOPERS.md has the recipe for adding one.
 
 from __future__ import annotations
 
-from riser_cli.model import analyses as settings
+from riser_cli.model.analyses import SETTINGS_CLASSES
 from riser_cli.pipeline.analyses import (
     frequency_domain,
     lumped_mass,
@@ -19,20 +19,10 @@ from riser_cli.pipeline.analyses import (
 )
 from riser_cli.pipeline.registry import Analysis, legacy_entry
 
-_SETTINGS = {
-    "properties": settings.PropertiesSettings,
-    "natural_frequency": settings.NaturalFrequencySettings,
-    "static": settings.StaticSettings,
-    "frequency_domain": settings.FrequencyDomainSettings,
-    "time_domain": settings.TimeDomainSettings,
-    "lumped_mass": settings.LumpedMassSettings,
-    "operability": settings.OperabilitySettings,
-}
-
 
 def _entry(module) -> Analysis:
     entry = getattr(module, "ANALYSIS", None)
-    return entry if entry is not None else legacy_entry(module, _SETTINGS[module.NAME])
+    return entry if entry is not None else legacy_entry(module, SETTINGS_CLASSES[module.NAME])
 
 
 ANALYSES: dict[str, Analysis] = {
