@@ -23,7 +23,7 @@ from riser_cli.model.batch import MonteCarloSettings
 Options = Mapping[str, Any]
 
 
-def option(
+def _option(
     options: Options, key: str, default: Any, convert: Callable[[Any], Any] | None = None
 ) -> Any:
     """``options[key]`` (through ``convert``), or ``default`` when the block does not give it."""
@@ -109,9 +109,9 @@ class MeshSettings:
         elements = options.get("elements")
         return cls(
             elements=int(elements) if elements is not None else d.elements,
-            element_length=option(options, "element_length", d.element_length),
+            element_length=_option(options, "element_length", d.element_length),
             refinements=refinements or d.refinements,
-            growth=option(options, "growth", d.growth, float),
+            growth=_option(options, "growth", d.growth, float),
         )
 
 
@@ -186,16 +186,16 @@ class LumpedMassSettings:
         history = options.get("history_arc_lengths")
         return cls(
             mesh=mesh,
-            duration=option(options, "duration", d.duration),
-            time_step=option(options, "time_step", d.time_step),
-            ramp_duration=option(options, "ramp_duration", d.ramp_duration),
-            scheme=option(options, "scheme", d.scheme),
-            spectral_radius=option(options, "spectral_radius", d.spectral_radius),
+            duration=_option(options, "duration", d.duration),
+            time_step=_option(options, "time_step", d.time_step),
+            ramp_duration=_option(options, "ramp_duration", d.ramp_duration),
+            scheme=_option(options, "scheme", d.scheme),
+            spectral_radius=_option(options, "spectral_radius", d.spectral_radius),
             history_arc_lengths=tuple(history) if history else d.history_arc_lengths,
-            output_interval=option(options, "output_interval", d.output_interval),
-            static_tolerance=option(options, "static_tolerance", d.static_tolerance),
-            max_iterations=option(options, "max_iterations", d.max_iterations, int),
-            stretching=option(options, "stretching", d.stretching),
+            output_interval=_option(options, "output_interval", d.output_interval),
+            static_tolerance=_option(options, "static_tolerance", d.static_tolerance),
+            max_iterations=_option(options, "max_iterations", d.max_iterations, int),
+            stretching=_option(options, "stretching", d.stretching),
         )
 
 
@@ -264,11 +264,11 @@ class StaticSettings:
         d = cls()
         return cls(
             mesh=MeshSettings.from_options(options),
-            methods=option(options, "methods", d.methods, tuple),
-            kirk_terms=option(options, "kirk_terms", d.kirk_terms, int),
-            kirk_e_terms=option(options, "kirk_e_terms", d.kirk_e_terms, bool),
-            tolerance=option(options, "tolerance", d.tolerance, float),
-            max_iterations=option(options, "max_iterations", d.max_iterations, int),
+            methods=_option(options, "methods", d.methods, tuple),
+            kirk_terms=_option(options, "kirk_terms", d.kirk_terms, int),
+            kirk_e_terms=_option(options, "kirk_e_terms", d.kirk_e_terms, bool),
+            tolerance=_option(options, "tolerance", d.tolerance, float),
+            max_iterations=_option(options, "max_iterations", d.max_iterations, int),
         )
 
 
@@ -298,8 +298,8 @@ class TensionSweep:
         """The ``sweep`` block of ``analyses.natural_frequency``."""
         d = cls()
         return cls(
-            tension_ratios=option(options, "tension_ratios", d.tension_ratios, tuple),
-            top_tensions=option(options, "top_tensions", d.top_tensions, tuple),
+            tension_ratios=_option(options, "tension_ratios", d.tension_ratios, tuple),
+            top_tensions=_option(options, "top_tensions", d.top_tensions, tuple),
         )
 
 
@@ -341,9 +341,9 @@ class PeriodReference:
             source=options["source"],
             methods=tuple(options["methods"]),
             periods=tuple(options["periods"]),
-            tension_ratio=option(options, "tension_ratio", cls.tension_ratio),
-            top_tension=option(options, "top_tension", cls.top_tension),
-            note=option(options, "note", cls.note),
+            tension_ratio=_option(options, "tension_ratio", cls.tension_ratio),
+            top_tension=_option(options, "top_tension", cls.top_tension),
+            note=_option(options, "note", cls.note),
         )
 
 
@@ -396,15 +396,15 @@ class NaturalFrequencySettings:
         references = options.get("references", ())
         return cls(
             mesh=MeshSettings.from_options(options),
-            methods=option(options, "methods", d.methods, tuple),
-            modes=option(options, "modes", d.modes, int),
-            galerkin_terms=option(options, "galerkin_terms", d.galerkin_terms, int),
-            galerkin_coupling=option(options, "galerkin_coupling", d.galerkin_coupling),
+            methods=_option(options, "methods", d.methods, tuple),
+            modes=_option(options, "modes", d.modes, int),
+            galerkin_terms=_option(options, "galerkin_terms", d.galerkin_terms, int),
+            galerkin_coupling=_option(options, "galerkin_coupling", d.galerkin_coupling),
             sweep=TensionSweep.from_options(sweep) if sweep else d.sweep,
             references=tuple(PeriodReference.from_options(r, i) for i, r in enumerate(references)),
-            mds=option(options, "mds", d.mds, bool),
-            mds_segments=option(options, "mds_segments", d.mds_segments, int),
-            mds_origin=option(options, "mds_origin", d.mds_origin),
+            mds=_option(options, "mds", d.mds, bool),
+            mds_segments=_option(options, "mds_segments", d.mds_segments, int),
+            mds_origin=_option(options, "mds_origin", d.mds_origin),
         )
 
 
@@ -456,15 +456,15 @@ class FrequencyDomainSettings:
         d = cls()
         return cls(
             mesh=MeshSettings.from_options(options),
-            methods=option(options, "methods", d.methods, tuple),
-            modes=option(options, "modes", d.modes, int),
-            kirk_drag=option(options, "kirk_drag", d.kirk_drag),
-            drag=option(options, "drag", d.drag, bool),
-            max_iterations=option(options, "max_iterations", d.max_iterations, int),
-            tolerance=option(options, "tolerance", d.tolerance, float),
-            relaxation=option(options, "relaxation", d.relaxation, float),
-            storm_duration=option(options, "storm_duration", d.storm_duration, float),
-            spectrum_stations=option(options, "spectrum_stations", d.spectrum_stations, _floats),
+            methods=_option(options, "methods", d.methods, tuple),
+            modes=_option(options, "modes", d.modes, int),
+            kirk_drag=_option(options, "kirk_drag", d.kirk_drag),
+            drag=_option(options, "drag", d.drag, bool),
+            max_iterations=_option(options, "max_iterations", d.max_iterations, int),
+            tolerance=_option(options, "tolerance", d.tolerance, float),
+            relaxation=_option(options, "relaxation", d.relaxation, float),
+            storm_duration=_option(options, "storm_duration", d.storm_duration, float),
+            spectrum_stations=_option(options, "spectrum_stations", d.spectrum_stations, _floats),
         )
 
 
@@ -497,10 +497,12 @@ class StructuralDamping:
         """The ``damping`` block of ``analyses.time_domain``."""
         d = cls()
         return cls(
-            mass_coefficient=option(options, "mass_coefficient", d.mass_coefficient),
-            stiffness_coefficient=option(options, "stiffness_coefficient", d.stiffness_coefficient),
-            ratio=option(options, "ratio", d.ratio),
-            periods=option(options, "periods", d.periods, tuple),
+            mass_coefficient=_option(options, "mass_coefficient", d.mass_coefficient),
+            stiffness_coefficient=_option(
+                options, "stiffness_coefficient", d.stiffness_coefficient
+            ),
+            ratio=_option(options, "ratio", d.ratio),
+            periods=_option(options, "periods", d.periods, tuple),
         )
 
 
@@ -527,9 +529,9 @@ class LiftSettings:
         """The ``lift`` block of ``analyses.time_domain``."""
         d = cls()
         return cls(
-            coefficient=option(options, "coefficient", d.coefficient),
-            strouhal_number=option(options, "strouhal_number", d.strouhal_number),
-            frequency=option(options, "frequency", d.frequency),
+            coefficient=_option(options, "coefficient", d.coefficient),
+            strouhal_number=_option(options, "strouhal_number", d.strouhal_number),
+            frequency=_option(options, "frequency", d.frequency),
         )
 
 
@@ -615,26 +617,26 @@ class TimeDomainSettings:
         d = cls()
         return cls(
             mesh=MeshSettings.from_options(options),
-            duration=option(options, "duration", d.duration),
-            time_step=option(options, "time_step", d.time_step),
-            scheme=option(options, "scheme", d.scheme),
-            spatial=option(options, "spatial", d.spatial),
-            initial_state=option(options, "initial_state", d.initial_state),
-            ramp_duration=option(options, "ramp_duration", d.ramp_duration),
-            statistics_start=option(options, "statistics_start", d.statistics_start),
-            spectral_radius=option(options, "spectral_radius", d.spectral_radius, float),
-            iteration_tolerance=option(
+            duration=_option(options, "duration", d.duration),
+            time_step=_option(options, "time_step", d.time_step),
+            scheme=_option(options, "scheme", d.scheme),
+            spatial=_option(options, "spatial", d.spatial),
+            initial_state=_option(options, "initial_state", d.initial_state),
+            ramp_duration=_option(options, "ramp_duration", d.ramp_duration),
+            statistics_start=_option(options, "statistics_start", d.statistics_start),
+            spectral_radius=_option(options, "spectral_radius", d.spectral_radius, float),
+            iteration_tolerance=_option(
                 options, "iteration_tolerance", d.iteration_tolerance, float
             ),
-            max_iterations=option(options, "max_iterations", d.max_iterations, int),
-            relative_tolerance=option(options, "relative_tolerance", d.relative_tolerance, float),
+            max_iterations=_option(options, "max_iterations", d.max_iterations, int),
+            relative_tolerance=_option(options, "relative_tolerance", d.relative_tolerance, float),
             damping=StructuralDamping.from_options(options.get("damping", {})),
             lift=LiftSettings.from_options(options.get("lift", {})),
-            history_stations=option(options, "history_stations", d.history_stations, tuple),
-            history_interval=option(options, "history_interval", d.history_interval),
-            snapshot_times=option(options, "snapshot_times", d.snapshot_times, tuple),
-            convergence_study=option(options, "convergence_study", d.convergence_study, bool),
-            history_every_station=option(
+            history_stations=_option(options, "history_stations", d.history_stations, tuple),
+            history_interval=_option(options, "history_interval", d.history_interval),
+            snapshot_times=_option(options, "snapshot_times", d.snapshot_times, tuple),
+            convergence_study=_option(options, "convergence_study", d.convergence_study, bool),
+            history_every_station=_option(
                 options, "history_every_station", d.history_every_station, bool
             ),
         )
@@ -684,17 +686,17 @@ class OperabilitySettings:
         speeds = options.get("current_speeds")
         return cls(
             mesh=MeshSettings.from_options(options),
-            max_offset=option(options, "max_offset", d.max_offset, lambda v: float(v) / 100.0),
-            offset_points=option(options, "offset_points", d.offset_points, int),
+            max_offset=_option(options, "max_offset", d.max_offset, lambda v: float(v) / 100.0),
+            offset_points=_option(options, "offset_points", d.offset_points, int),
             current_speeds=_floats(speeds) if speeds else d.current_speeds,
-            dynamics=option(options, "dynamics", d.dynamics, bool),
-            iso_angles=option(
+            dynamics=_option(options, "dynamics", d.dynamics, bool),
+            iso_angles=_option(
                 options,
                 "iso_angles",
                 d.iso_angles,
                 lambda v: tuple(math.radians(float(a)) for a in v),
             ),
-            method=option(options, "method", d.method),
+            method=_option(options, "method", d.method),
         )
 
 
