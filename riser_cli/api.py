@@ -110,30 +110,21 @@ def vary(case: LoadedCase, changes: Mapping[str, Any]) -> LoadedCase:
         A path that is not a dotted case path or that runs through a missing list item, or a
         value the case file would refuse (the message names the path and what is allowed).
     """
-    from riser_cli.case.batch import PathError, parse_path, set_path
+    from dataclasses import replace
+
+    from riser_cli.case.paths import PathError, parse_path, set_path
 
     if not case.raw:
         raise CaseError(
             [Problem("this case holds no case-file data to vary", hint="load it with load_case")]
         )
     raw = copy.deepcopy(case.raw)
-    problems = []
+    problems: list[Problem] = []
     for key, value in changes.items():
         try:
-            path = parse_path(key)
-            set_path(raw, path, copy.deepcopy(value))
+            set_path(raw, parse_path(key), copy.deepcopy(value))
         except PathError as exc:
-            problems.append(Problem(str(exc), file=case.source, hint="e.g. riser.top_tension"))
-        except KeyError:
-            problems.append(
-                Problem(
-                    "no such item in the case: the path runs through a missing list item or "
-                    "a value that is not a mapping",
-                    path=path,
-                    file=case.source,
-                    hint="check the path and the list indices against the case file",
-                )
-            )
+            problems += [replace(p, file=p.file or case.source) for p in exc.problems]
     if problems:
         raise CaseError(problems)
     return resolve(raw, case.marks, case.source)

@@ -132,7 +132,7 @@ def test_vary_of_a_dict_case_equals_the_file_with_that_value(api2j):
     [
         ({"riser.top_tension": "-3 N"}, ["riser.top_tension", "must be > 0"]),
         ({"riser.top_tensio": 1e6}, ["unknown key 'top_tensio'", "did you mean 'top_tension'"]),
-        ({"riser.sections[7].length": 3.0}, ["riser.sections[7].length", "no such item"]),
+        ({"riser.sections[7].length": 3.0}, ["riser.sections[7]", "index 7 does not exist"]),
         ({"riser..top": 1.0}, ["not a dotted case path"]),
         ({"vessel.offset": "3 kg"}, ["vessel.offset"]),
     ],
