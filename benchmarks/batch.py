@@ -27,11 +27,9 @@ from pathlib import Path
 
 import yaml
 
-from riser_cli.batch import RunOptions, run_batch
+import riser_cli as riser
 from riser_cli.batch.spec import plan_batch
-from riser_cli.batch.store import BatchStore
 from riser_cli.case.batch import load_batch_case, resolve_variant
-from riser_cli.pipeline import run_loaded
 
 ROOT = Path(__file__).resolve().parents[1]
 BUDGET_S = 120.0
@@ -68,8 +66,8 @@ TABLE7 = {
 
 
 def case_file(directory: Path, samples: int, workers: int) -> Path:
-    case = yaml.safe_load((ROOT / "cases" / "mining-riser-5000m.yaml").read_text())
-    case["analyses"]["monte_carlo"] = {
+    """The bundled mining case with the Monte Carlo block, validated, written as a case file."""
+    monte_carlo = {
         "samples": samples,
         "seed": 1,
         "sampler": "lhs",
@@ -81,13 +79,20 @@ def case_file(directory: Path, samples: int, workers: int) -> Path:
             {"key": "min_effective_tension_kN", "lower_limit": 0, "name": "T_min"},
         ],
     }
+    case = riser.vary(
+        riser.load_case(ROOT / "cases" / "mining-riser-5000m.yaml"),
+        {"analyses.monte_carlo": monte_carlo},
+    )
     path = directory / "mining-mc.yaml"
-    path.write_text(yaml.safe_dump(case, sort_keys=False))
+    path.write_text(yaml.safe_dump(case.raw, sort_keys=False))
     return path
 
 
 def per_variant_parts(path: Path, n: int = 300) -> dict[str, float]:
-    """Resolve and properties-analysis CPU times per variant, in this process [ms]."""
+    """Resolve and properties-analysis CPU times per variant, in this process [ms].
+
+    The variants are built as the engine builds them (``resolve_variant``: the schema check of
+    the template is reused), which is the cost this benchmark dissects."""
     source = load_batch_case(path)
     plan = plan_batch(source)
     template = source.template
@@ -100,7 +105,7 @@ def per_variant_parts(path: Path, n: int = 300) -> dict[str, float]:
     ]
     t1 = time.process_time()
     for item in loaded:
-        run_loaded(item, ["properties"])
+        riser.run(item, only=["properties"])
     t2 = time.process_time()
     return {"resolve_ms": (t1 - t0) / n * 1e3, "properties_ms": (t2 - t1) / n * 1e3}
 
@@ -121,24 +126,24 @@ def main() -> None:
         t0 = time.perf_counter()
         self0 = resource.getrusage(resource.RUSAGE_SELF)
         kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        report = run_batch(path, RunOptions(out=out, workers=args.workers, plots=False))
+        table = riser.run_batch(path, workers=args.workers, out=out)
         total_s = time.perf_counter() - t0
         self1 = resource.getrusage(resource.RUSAGE_SELF)
         kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         main_cpu = (self1.ru_utime + self1.ru_stime) - (self0.ru_utime + self0.ru_stime)
         kids_cpu = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
-        with BatchStore(out / "batch.sqlite") as store:
-            rows = list(store.rows())
-        cpu_in_workers = sum(r.cpu_time_s or 0.0 for r in rows)
-        run_s = report.wall_time_s
+        summary = table.attrs["summary"]
+        batch = summary["analyses"]["batch"]
+        cpu_in_workers = float(table["cpu_time_s"].fillna(0.0).sum())
+        run_s = summary["wall_time_s"]["batch"]  # the batch loop (run + store)
         post_s = total_s - run_s
-        n = report.total
+        n = batch["variants"]
         cores = min(args.workers, os.cpu_count() or 1)
         engine_ms = run_s * cores / n * 1e3  # core-time per sample spent in the batch loop
         variant_ms = cpu_in_workers / n * 1e3  # CPU per sample inside run_variant
         print(
             f"mining riser, {n} LHS samples (Wang et al. 2025 Table 7), properties analysis, "
-            f"{report.executor} x{report.workers}, {os.cpu_count()} cores"
+            f"{batch['executor']} x{batch['workers']}, {os.cpu_count()} cores"
         )
         print(f"  plan (sample design + variants + hash): {plan_s:8.2f} s")
         print(

@@ -16,42 +16,43 @@ elements):
 
 from __future__ import annotations
 
-import dataclasses
+import copy
 import math
 import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+import riser_cli as riser
+from riser_cli.solvers.frequency_domain import solve_frequency_domain
 
-from riser_cli.case import load_case  # noqa: E402
-from riser_cli.model.analyses import FrequencyDomainSettings, MeshSettings  # noqa: E402
-from riser_cli.solvers.frequency_domain import solve_frequency_domain  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _with_settings(loaded, methods: list[str]):
+    """The typed case and its frequency-domain settings: ``methods`` on 200 elements, the
+    defaults otherwise (the case's own ``analyses.frequency_domain`` block replaced)."""
+    varied = riser.vary(
+        loaded, {"analyses.frequency_domain": {"methods": methods, "elements": 200}}
+    )
+    return varied.case, varied.case.analyses.get("frequency_domain")
 
 
 def _variants():
-    drill = load_case(ROOT / "cases" / "drillship-1500m.yaml").case
-    env = drill.environment
-    waves = dataclasses.replace(env.waves, components=200)
-    inline = dataclasses.replace(drill, environment=dataclasses.replace(env, waves=waves))
-    still = dataclasses.replace(
-        inline, environment=dataclasses.replace(inline.environment, current=None)
+    drill = riser.vary(
+        riser.load_case(ROOT / "cases" / "drillship-1500m.yaml"),
+        {"environment.waves.components": 200},
     )
-    crossing = dataclasses.replace(
-        inline,
-        environment=dataclasses.replace(
-            inline.environment, current=dataclasses.replace(env.current, heading=math.radians(45.0))
-        ),
-    )
-    fe = FrequencyDomainSettings(mesh=MeshSettings(elements=200), methods=("fe",))
-    api = load_case(ROOT / "cases" / "api2j-500-20-1.yaml").case
-    both = FrequencyDomainSettings(mesh=MeshSettings(elements=200), methods=("fe", "kirk"))
+    # no current: the key removed from the case as written, loaded (and validated) again
+    doc = copy.deepcopy(drill.raw)
+    del doc["environment"]["current"]
+    still = riser.load_case(doc, name=drill.source)
+    crossing = riser.vary(drill, {"environment.current.heading": 45.0})
+    api = riser.load_case(ROOT / "cases" / "api2j-500-20-1.yaml")
     return [
-        ("in-line (drill ship)", inline, fe),
-        ("no current", still, fe),
-        ("crossing current 45 deg", crossing, fe),
-        ("api2j regular, fe + kirk", api, both),
+        ("in-line (drill ship)", *_with_settings(drill, ["fe"])),
+        ("no current", *_with_settings(still, ["fe"])),
+        ("crossing current 45 deg", *_with_settings(crossing, ["fe"])),
+        ("api2j regular, fe + kirk", *_with_settings(api, ["fe", "kirk"])),
     ]
 
 

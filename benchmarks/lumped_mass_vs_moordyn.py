@@ -34,7 +34,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import sys
 import tempfile
 import time
 from dataclasses import replace
@@ -42,22 +41,20 @@ from pathlib import Path
 
 import numpy as np
 
+import riser_cli as riser
+from riser_cli.physics.lumped_line import HarmonicTop, RampedTop
+from riser_cli.physics.properties import section_properties
+from riser_cli.solvers.lumped_mass import solve_lumped_mass
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from riser_cli.case import load_case  # noqa: E402
-from riser_cli.physics.lumped_line import HarmonicTop, RampedTop  # noqa: E402
-from riser_cli.physics.properties import section_properties  # noqa: E402
-from riser_cli.solvers.lumped_mass import solve_lumped_mass  # noqa: E402
-
 CASE = ROOT / "cases" / "catenary-mooring.yaml"
 SAMPLE = 0.1  # output interval [s]
 PERIODS = 4  # periods of the amplitude window
 
 
 def load():
-    """The bundled case and its lumped-mass settings."""
-    loaded = load_case(CASE)
+    """The bundled case (typed) and its lumped-mass settings."""
+    loaded = riser.load_case(CASE)
     return loaded.case, loaded.case.analyses.get("lumped_mass")
 
 

@@ -21,14 +21,11 @@ from __future__ import annotations
 
 import copy
 import time
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
-from riser_cli.case import load_case, resolve
-from riser_cli.case.yamlio import load_yaml
-from riser_cli.model.analyses import FrequencyDomainSettings, LumpedMassSettings, MeshSettings
+import riser_cli as riser
 from riser_cli.numerics.waves import AiryField, wave_number
 from riser_cli.physics.lumped_line import (
     build_lumped_line,
@@ -40,7 +37,10 @@ from riser_cli.solvers.frequency_domain import FrequencyDomainError, solve_frequ
 from riser_cli.solvers.lumped_mass import solve_lumped_mass
 
 ROOT = Path(__file__).resolve().parents[1]
-SETTINGS = LumpedMassSettings(mesh=MeshSettings(elements=100), duration=600.0, time_step=0.1)
+#: ``analyses.lumped_mass`` of every run (the defaults otherwise, whatever the case says)
+LUMPED_MASS = {"segments": 100, "duration": 600.0, "time_step": 0.1, "ramp_duration": 20.0}
+#: ``analyses.frequency_domain`` of the comparison
+FREQUENCY_DOMAIN = {"methods": ["fe"], "elements": 200}
 
 
 class Timed:
@@ -64,19 +64,15 @@ class Timed:
 
 
 def _cases():
-    api2j = load_case(ROOT / "cases" / "api2j-500-20-1.yaml").case
-    raw, _ = load_yaml((ROOT / "cases" / "api2j-500-20-1.yaml").read_text(), "api2j")
-    doc = copy.deepcopy(raw)
+    api2j = riser.load_case(ROOT / "cases" / "api2j-500-20-1.yaml")
+    # no waves: the key removed from the case as written, loaded (and validated) again
+    doc = copy.deepcopy(api2j.raw)
     del doc["environment"]["waves"]
     doc["analyses"] = {}
-    surge = resolve(doc).case
-    example = ROOT / "docs" / "examples" / "rao-example.yaml"
-    rao = load_case(example).case
-    raw, _ = load_yaml(example.read_text(), str(example))
-    doc = copy.deepcopy(raw)
-    doc["environment"]["waves"]["components"] = 400
-    rao400 = resolve(doc, filename=str(example)).case
-    record = load_case(ROOT / "docs" / "examples" / "wave-record-example.yaml").case
+    surge = riser.load_case(doc, name=api2j.source)
+    rao = riser.load_case(ROOT / "docs" / "examples" / "rao-example.yaml")
+    rao400 = riser.vary(rao, {"environment.waves.components": 400})
+    record = riser.load_case(ROOT / "docs" / "examples" / "wave-record-example.yaml")
     return [
         ("API 2J, harmonic surge, no waves", surge),
         ("API 2J as bundled (surge + regular wave)", api2j),
@@ -86,11 +82,11 @@ def _cases():
     ]
 
 
-def _run(case):
-    line = build_lumped_line(case, SETTINGS.mesh)
-    ramp = 20.0
-    settings = replace(SETTINGS, ramp_duration=ramp)
-    kin = Timed(wave_kinematics(case, line, settings, ramp, sea_components(case)))
+def _run(loaded):
+    case = riser.vary(loaded, {"analyses.lumped_mass": LUMPED_MASS}).case
+    settings = case.analyses.get("lumped_mass")
+    line = build_lumped_line(case, settings.mesh)
+    kin = Timed(wave_kinematics(case, line, settings, settings.ramp_duration, sea_components(case)))
     start = time.perf_counter()
     result = solve_lumped_mass(case, settings, kinematics=kin)
     wall = time.perf_counter() - start
@@ -99,8 +95,9 @@ def _run(case):
     return wall, result.dynamic.steps, kin.seconds, n_comp, above
 
 
-def _frequency_domain(case):
-    settings = FrequencyDomainSettings(methods=("fe",), mesh=MeshSettings(elements=200))
+def _frequency_domain(loaded):
+    case = riser.vary(loaded, {"analyses.frequency_domain": FREQUENCY_DOMAIN}).case
+    settings = case.analyses.get("frequency_domain")
     start = time.perf_counter()
     try:
         solve_frequency_domain(case, settings)
@@ -111,8 +108,8 @@ def _frequency_domain(case):
 
 def main() -> None:
     print(
-        f"lumped mass: {SETTINGS.mesh.elements} segments, {SETTINGS.duration:g} s at "
-        f"{SETTINGS.time_step:g} s"
+        f"lumped mass: {LUMPED_MASS['segments']} segments, {LUMPED_MASS['duration']:g} s at "
+        f"{LUMPED_MASS['time_step']:g} s"
     )
     print(
         f"{'case':44s} {'comps':>5s} {'nodes':>5s} {'wall s':>7s} {'ms/step':>8s} "

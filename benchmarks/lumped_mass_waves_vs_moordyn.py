@@ -39,7 +39,6 @@ import copy
 import importlib.util
 import math
 import os
-import sys
 import tempfile
 import time
 from dataclasses import replace
@@ -47,18 +46,11 @@ from pathlib import Path
 
 import numpy as np
 
+import riser_cli as riser
+from riser_cli.physics.lumped_line import build_lumped_line, sea_components, wave_kinematics
+from riser_cli.solvers.lumped_mass import solve_lumped_mass
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from riser_cli.case import resolve  # noqa: E402
-from riser_cli.case.yamlio import load_yaml  # noqa: E402
-from riser_cli.physics.lumped_line import (  # noqa: E402
-    build_lumped_line,
-    sea_components,
-    wave_kinematics,
-)
-from riser_cli.solvers.lumped_mass import solve_lumped_mass  # noqa: E402
-
 CASE = ROOT / "cases" / "catenary-mooring.yaml"
 SAMPLE = 0.1  # riser's output interval [s]
 OUTER = 0.02  # MoorDyn's outer step: its wave kinematics are summed at the nodes once per step
@@ -66,6 +58,8 @@ PERIODS = 4  # periods of the compared window
 
 
 def _base():
+    """benchmarks/lumped_mass_vs_moordyn.py, loaded from its file (this script runs as
+    ``python benchmarks/<name>.py``, and the tests load it from its file too)."""
     spec = importlib.util.spec_from_file_location(
         "lumped_mass_vs_moordyn", ROOT / "benchmarks" / "lumped_mass_vs_moordyn.py"
     )
@@ -79,24 +73,16 @@ BASE = _base()
 
 def load(height: float = 8.0, period: float = 10.0, duration: float = 120.0):
     """The catenary case with a fixed fairlead, in a regular wave (no ramp); its settings."""
-    raw, _ = load_yaml(CASE.read_text(), str(CASE))
-    doc = copy.deepcopy(raw)
+    bundled = riser.load_case(CASE)
+    # fairlead held fixed: the vessel block removed from the case as written, loaded again
+    doc = copy.deepcopy(bundled.raw)
     doc.pop("vessel", None)
-    doc["environment"]["waves"] = {
-        "type": "regular",
-        "height": height,
-        "period": period,
-        "heading": 0.0,
-    }
-    doc["analyses"] = {
-        "lumped_mass": {
-            "segments": 110,
-            "duration": duration,
-            "time_step": 0.1,
-            "ramp_duration": 0.0,
-        }
-    }
-    case = resolve(doc).case
+    fixed = riser.load_case(doc, name=bundled.source)
+    waves = {"type": "regular", "height": height, "period": period, "heading": 0.0}
+    lumped_mass = {"segments": 110, "duration": duration, "time_step": 0.1, "ramp_duration": 0.0}
+    case = riser.vary(
+        fixed, {"environment.waves": waves, "analyses": {"lumped_mass": lumped_mass}}
+    ).case
     return case, case.analyses.get("lumped_mass")
 
 

@@ -1,7 +1,8 @@
 """Speed of the static analysis: a 5000 m riser with 2000 elements must solve in under 0.5 s.
 
 Run ``python benchmarks/static.py``. The riser is the bundled 5000 m mining riser (Wang, Zhou &
-Hu 2025: free bottom with a 20 t buffer, 1/7 power-law current) with a 30 m offset; the time
+Hu 2025: free bottom with a 20 t buffer, 1/7 power-law current) with a 30 m offset
+(``riser.vary``); the meshes are set through the case's ``analyses.static`` block. The time
 covers the whole ``solve_static`` call (mesh, properties, assembly of K and of the current
 load, one sparse LU factorisation for both planes, element end forces, stresses). Figures are
 the median and the best of repeated runs after one warm-up run.
@@ -11,11 +12,9 @@ from __future__ import annotations
 
 import statistics
 import time
-from dataclasses import replace
 from pathlib import Path
 
-from riser_cli.case import load_case
-from riser_cli.model.analyses import MeshSettings, StaticSettings
+import riser_cli as riser
 from riser_cli.solvers.static import run_static, solve_static
 
 CASE = Path(__file__).resolve().parents[1] / "cases" / "mining-riser-5000m.yaml"
@@ -34,17 +33,20 @@ def timed(function, repeats: int = 20) -> tuple[float, float]:
 
 
 def main() -> None:
-    case = load_case(CASE).case
-    case = replace(case, vessel=replace(case.vessel, offset=30.0))
+    offset = riser.vary(riser.load_case(CASE), {"vessel.offset": 30.0})
+    case = offset.case
     print(f"static benchmark: {case.name}, length {case.riser.length:.0f} m")
     rows = []
     for elements in (2000, 5000, 20000):
-        settings = StaticSettings(mesh=MeshSettings(elements=elements))
+        settings = riser.vary(offset, {"analyses.static.elements": elements}).case.analyses.get(
+            "static"
+        )
         median, best = timed(lambda s=settings: solve_static(case, s))
         result = solve_static(case, settings)
         rows.append((f"fe, {elements} elements", median, best, result.max_bending_stress))
-    default = solve_static(case)
-    median, best = timed(lambda: solve_static(case))
+    settings = case.analyses.get("static")  # the case's ``static: {}``: the default mesh
+    default = solve_static(case, settings)
+    median, best = timed(lambda: solve_static(case, settings))
     rows.append(
         (
             f"fe, default mesh ({default.line.mesh.n_elements} elements)",
@@ -53,7 +55,7 @@ def main() -> None:
             default.max_bending_stress,
         )
     )
-    median, best = timed(lambda: run_static(case, StaticSettings()), repeats=5)
+    median, best = timed(lambda: run_static(case, settings), repeats=5)
     rows.append(
         ("run_static (default mesh + doubled-mesh check)", median, best, default.max_bending_stress)
     )

@@ -29,10 +29,7 @@ import argparse  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-import yaml  # noqa: E402
-
-from riser_cli.case import resolve  # noqa: E402
-from riser_cli.model.analyses import MeshSettings, TimeDomainSettings  # noqa: E402
+import riser_cli as riser  # noqa: E402
 from riser_cli.solvers.time_domain import solve_time_domain  # noqa: E402
 
 CASE = Path(__file__).resolve().parents[1] / "cases" / "mining-riser-5000m.yaml"
@@ -49,30 +46,31 @@ RAOS = {
 }
 
 
-def mining_case(vessel_motion: bool = False):
+def mining_case(vessel_motion: bool = False) -> riser.LoadedCase:
     """The bundled mining riser in its sea (optionally with the vessel's RAO motion)."""
-    doc = yaml.safe_load(CASE.read_text())
+    loaded = riser.load_case(CASE)
     if vessel_motion:
-        doc["vessel"] = {"motion": {"type": "rao", "hang_off": [0.0, 0.0, 5.0], "raos": RAOS}}
-    return resolve(doc).case
+        motion = {"type": "rao", "hang_off": [0.0, 0.0, 5.0], "raos": RAOS}
+        loaded = riser.vary(loaded, {"vessel": {"motion": motion}})
+    return loaded
 
 
 def run(
-    case,
+    loaded: riser.LoadedCase,
     duration: float | None,
     element_length: float = 2.5,
     spatial: str = "finite_element",
     **options,
 ):
-    """One run with the default settings but for the mesh, dt = 0.1 s and ``options``:
+    """One run with the default settings but for the mesh, dt = 0.1 s and ``options`` (case
+    keys of ``analyses.time_domain``; ``duration`` None: the default, 3 hours in a random sea):
     (wall s, CPU s, result)."""
-    settings = TimeDomainSettings(
-        mesh=MeshSettings(element_length=element_length),
-        time_step=0.1,
-        duration=duration,
-        spatial=spatial,
-        **options,
-    )
+    block = {"element_length": element_length, "time_step": 0.1, "spatial": spatial, **options}
+    if duration is not None:
+        block["duration"] = duration
+    # the case's own time_domain block replaced: the defaults but for these keys
+    case = riser.vary(loaded, {"analyses.time_domain": block}).case
+    settings = case.analyses.get("time_domain")
     wall, cpu = time.perf_counter(), time.process_time()
     result = solve_time_domain(case, settings)
     return time.perf_counter() - wall, time.process_time() - cpu, result

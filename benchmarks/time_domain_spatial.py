@@ -11,13 +11,15 @@ Run: ``python benchmarks/time_domain_spatial.py``.
 
 from __future__ import annotations
 
+import importlib.util
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg as sl
 
-from riser_cli.case import resolve
+import riser_cli as riser
 from riser_cli.model.analyses import MeshSettings
 from riser_cli.physics.dynamic_model import build_spatial_model
 from riser_cli.physics.mesh import build_mesh
@@ -46,7 +48,17 @@ def beam_case():
             ],
         },
     }
-    return resolve(doc).case
+    return riser.load_case(doc, name="closed form").case
+
+
+def _time_domain_benchmark():
+    """benchmarks/time_domain.py, loaded from its file: this script runs as
+    ``python benchmarks/time_domain_spatial.py`` as well as ``python -m benchmarks.<name>``."""
+    path = Path(__file__).resolve().with_name("time_domain.py")
+    spec = importlib.util.spec_from_file_location("time_domain_benchmark", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def model_for(case, elements: int, method: str):
@@ -99,9 +111,9 @@ def main() -> None:
             row.append(f"{y / exact_y - 1:+.1e} {m / exact_m - 1:+.1e} {t / exact_t - 1:+.1e}")
         print(f"  {elements:3d} elements  FE {row[0]}   FD {row[1]}")
     # cost per step on the benchmark riser
-    from benchmarks.time_domain import mining_case, run  # noqa: PLC0415 (script helper)
-
-    mining = mining_case()
+    bench = _time_domain_benchmark()
+    run = bench.run
+    mining = bench.mining_case()
     print("mining riser, 2.5 m elements, 300 s implicit at dt = 0.1 s:")
     for method in ("finite_element", "finite_difference"):
         wall, cpu, result = run(mining, 300.0, 2.5, method)
