@@ -43,6 +43,8 @@ __all__ = ["RunResult", "load_case", "run", "run_batch", "vary"]
 
 #: ``progress(case name, analysis, index, count)`` as each analysis starts.
 AnalysisProgress = Callable[[str, str, int, int], None]
+#: ``step_progress(analysis, done, total)`` while an analysis steps in time.
+StepProgress = Callable[[str, float, float], None]
 
 
 def load_case(source: str | os.PathLike | Mapping[str, Any], name: str | None = None) -> LoadedCase:
@@ -219,6 +221,7 @@ def run(
     case: LoadedCase | str | os.PathLike | Mapping[str, Any],
     only: Sequence[str] | None = None,
     progress: AnalysisProgress | None = None,
+    step_progress: StepProgress | None = None,
 ) -> RunResult:
     """Run the analyses of a case, writing nothing.
 
@@ -231,6 +234,9 @@ def run(
         list runs with its default settings. Default: the case's ``analyses:``.
     progress : callable, optional
         ``progress(case name, analysis, index, count)`` as each analysis starts.
+    step_progress : callable, optional
+        ``step_progress(analysis, done, total)`` while an analysis that steps in time runs
+        (simulated seconds of the time domain), e.g. for a progress bar.
 
     Returns
     -------
@@ -246,7 +252,7 @@ def run(
     from riser_cli.pipeline.run import assess_loaded, present_assessment
 
     loaded = case if isinstance(case, LoadedCase) else load_case(case)
-    assessed = assess_loaded(loaded, only, progress)
+    assessed = assess_loaded(loaded, only, progress, step_progress)
     return RunResult(loaded, assessed, present_assessment(assessed))
 
 
