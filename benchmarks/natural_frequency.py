@@ -25,7 +25,7 @@ from riser_cli.case import load_case  # noqa: E402
 from riser_cli.model.analyses import MeshSettings, NaturalFrequencySettings  # noqa: E402
 from riser_cli.model.riser import EndConnection  # noqa: E402
 from riser_cli.numerics.power_series import pinned_frequencies  # noqa: E402
-from riser_cli.pipeline.analyses import natural_frequency  # noqa: E402
+from riser_cli.pipeline.run import run_analysis  # noqa: E402
 from riser_cli.solvers.natural_frequency import solve_natural_frequency  # noqa: E402
 
 REPEATS = 7
@@ -60,7 +60,7 @@ def main() -> None:
             f"(T1 = {fe.periods[0]:.2f} s, T20 = {fe.periods[-1]:.3f} s, "
             f"{result.line.mesh.n_elements} elements)"
         )
-    best, median, _ = timed(lambda: natural_frequency.run(case, settings))
+    best, median, _ = timed(lambda: run_analysis(case, "natural_frequency", settings))
     print(f"  {'whole analysis (tables)':24s} best {best:.3f} s, median {median:.3f} s")
 
     best, median, omega = timed(

@@ -145,6 +145,7 @@ def test_kirk_outside_its_assumptions_gives_no_numbers(minimal, end, connection)
     alone the analysis gives only the reason."""
     from riser_cli.case import resolve
     from riser_cli.pipeline.analyses import static as adapter
+    from riser_cli.pipeline.run import run_analysis
     from riser_cli.solvers.static import run_static
 
     minimal["riser"][end] = connection
@@ -158,16 +159,17 @@ def test_kirk_outside_its_assumptions_gives_no_numbers(minimal, end, connection)
     assert "pinned" in reason and connection["connection"] in reason
     warnings = [w for w in analysis.warnings if w.code == "method-outside-assumptions"]
     assert len(warnings) == 1 and warnings[0].message.startswith("kirk gives no static answer")
-    output = adapter.present(case, settings, analysis)
-    assert output.summary["kirk"] == {"skipped": reason}
-    fe = output.summary["fe"]
-    assert fe["max_bending_stress_MPa"] == output.summary["max_bending_stress_MPa"] > 0.0
-    assert [e.analysis for e in output.envelopes] == ["static"]
-    assert {t.name for t in output.tables} == {"static"}
+    assessment = adapter.assess(case, settings, analysis, None)
+    shown = adapter.present(case, settings, analysis, assessment)
+    assert assessment.summary["kirk"] == {"skipped": reason}
+    fe = assessment.summary["fe"]
+    assert fe["max_bending_stress_MPa"] == assessment.summary["max_bending_stress_MPa"] > 0.0
+    assert [e.analysis for e in assessment.envelopes] == ["static"]
+    assert {t.name for t in shown.tables} == {"static"}
 
     minimal["analyses"] = {"static": {"methods": ["kirk"]}}
     case = resolve(minimal).case
-    alone = adapter.run(case, case.analyses.get("static"))
+    alone = run_analysis(case, "static")
     assert alone.summary == {"skipped": reason, "kirk": {"skipped": reason}}
     assert not alone.tables and not alone.envelopes
     assert any(w.code == "method-outside-assumptions" for w in alone.warnings)

@@ -1,4 +1,5 @@
-"""The ``natural_frequency`` analysis: periods by method, mode shapes, sweep and references."""
+"""The ``natural_frequency`` analysis: periods by method, mode shapes, sweep and references
+(solve), their summary (assess), tables, plots and the SHEAR7 mode file (present)."""
 
 from __future__ import annotations
 
@@ -8,20 +9,27 @@ import numpy as np
 
 from riser_cli.model.analyses import NaturalFrequencySettings
 from riser_cli.model.case import Case
-from riser_cli.model.quantities import to_output
+from riser_cli.model.quantities import column_name, to_output, unit_of
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
     Block,
+    Code,
     Column,
     Figure,
     FigureRef,
+    Inline,
     KeyFigures,
     ModeShapeFile,
+    Notes,
     Paragraph,
+    Presentation,
     Series,
+    Strong,
     Table,
     TableBlock,
 )
+from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.natural_frequency import (
     MethodResult,
     NaturalFrequencyResult,
@@ -44,9 +52,11 @@ _STYLES = {"fe": "-o", "kirk": "--", "galerkin": "-.", "rayleigh_ritz": ":", "po
 PLOTTED_MODES = 4
 
 
-def run(case: Case, settings: NaturalFrequencySettings) -> AnalysisOutput:
-    """Run the analysis and lay out its tables, summary and report section."""
-    return present(case, solve_natural_frequency(case, settings))
+def solve(
+    case: Case, settings: NaturalFrequencySettings, progress: StepProgress | None
+) -> NaturalFrequencyResult:
+    """Periods by every method asked, fe mode shapes, the tension sweep and the references."""
+    return solve_natural_frequency(case, settings)
 
 
 def _list(values: np.ndarray) -> list[float | None]:
@@ -67,21 +77,40 @@ def _relative(values: np.ndarray, reference: np.ndarray) -> np.ndarray:
     return out
 
 
-def present(case: Case, result: NaturalFrequencyResult) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a :class:`NaturalFrequencyResult`."""
-    settings = result.settings
+def assess(
+    case: Case,
+    settings: NaturalFrequencySettings,
+    result: NaturalFrequencyResult,
+    progress: StepProgress | None,
+) -> Assessment:
+    """Periods and frequencies of the first method (and of each under its name), the tension,
+    the periods at the references' tensions and along the sweep; no envelope (no response)."""
     results = result.results
     first = results[0]
     summary: dict = {
         "method": first.method,
         **_method_summary(first),
-        "top_tension_kN": float(to_output(result.top_tension, "top_tension")),
+        column_name("top_tension"): float(to_output(result.top_tension, "top_tension")),
         "tension_ratio": float(result.tension_ratio),
         "elements": int(result.line.mesh.n_elements),
     }
     for r in results:
         summary[r.method] = _method_summary(r)
+    if result.references:
+        summary["references"] = _references_summary(result)
+    if result.sweep is not None:
+        summary["sweep"] = _sweep_summary(result)
+    return Assessment(summary=summary, warnings=result.warnings)
 
+
+def present(
+    case: Case,
+    settings: NaturalFrequencySettings,
+    result: NaturalFrequencyResult,
+    assessment: Assessment,
+) -> Presentation:
+    """Tables, figures, the report section and the SHEAR7 mode file."""
+    results = result.results
     tables: list[Table] = []
     figures: list[Figure] = []
     report: list[Block] = []
@@ -97,16 +126,16 @@ def present(case: Case, result: NaturalFrequencyResult) -> AnalysisOutput:
         )
     )
     tables.append(_frequency_table(results))
-    comparison = _comparison_table(results, settings.modes)
+    comparison = _comparison_table(results, result.settings.modes)
     tables.append(comparison)
     report.append(TableBlock(comparison))
     for r in results:
         if r.skipped:
             report.append(
-                Paragraph(f"**{r.method}** gives no numbers for this riser: {r.skipped}.")
+                Paragraph((Strong(r.method), f" gives no numbers for this riser: {r.skipped}."))
             )
         elif r.label:
-            report.append(Paragraph(f"**{r.method}**: {r.label}."))
+            report.append(Paragraph((Strong(r.method), f": {r.label}.")))
     if result.shapes is not None:
         tables.append(_modes_table(result))
         figures.append(_modes_figure(result))
@@ -127,53 +156,54 @@ def present(case: Case, result: NaturalFrequencyResult) -> AnalysisOutput:
         )
         report.append(
             Paragraph(
-                f"`natural_frequency.mds`: the {u.omega.size} fe modes at "
-                f"{u.position.size} equally spaced SHEAR7 nodes, node 1 (x/L = 0) at the "
-                f"{u.origin}; shape normalised to max 1, slope [1/m] and curvature [1/m^2] in "
-                "SI (layout in docs/natural_frequency.md)."
+                (
+                    Code("natural_frequency.mds"),
+                    f": the {u.omega.size} fe modes at {u.position.size} equally spaced SHEAR7 "
+                    f"nodes, node 1 (x/L = 0) at the {u.origin}; shape normalised to max 1, "
+                    "slope [1/m] and curvature [1/m^2] in SI (layout in "
+                    "docs/natural_frequency.md).",
+                )
             )
         )
     if result.references:
-        refs_table, refs_summary, refs_text = _references(result)
-        summary["references"] = refs_summary
+        refs_table = _references_table(result)
         tables.append(refs_table)
-        report.append(Paragraph(refs_text))
+        report.append(_references_notes(result))
         report.append(TableBlock(refs_table))
     if result.sweep is not None:
-        sweep_table, sweep_summary = _sweep(result)
-        summary["sweep"] = sweep_summary
-        tables.append(sweep_table)
+        tables.append(_sweep_table(result))
         figures.append(_sweep_figure(result))
         report.append(
             Paragraph(
-                "Tension sweep: natural periods against the top tension (Kirk et al. 1979 "
-                f"Fig 2), the first {PLOTTED_MODES} modes plotted, all in "
-                "`natural_frequency_sweep.csv`."
+                (
+                    "Tension sweep: natural periods against the top tension (Kirk et al. 1979 "
+                    f"Fig 2), the first {PLOTTED_MODES} modes plotted, all in ",
+                    Code("natural_frequency_sweep.csv"),
+                    ".",
+                )
             )
         )
         report.append(FigureRef(figures[-1].name))
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary,
-        tables=tuple(tables),
-        figures=tuple(figures),
-        report=tuple(report),
-        warnings=result.warnings,
-        mode_files=mode_files,
+    return Presentation(
+        tables=tuple(tables), figures=tuple(figures), report=tuple(report), mode_files=mode_files
     )
 
 
-def _intro(case: Case, result: NaturalFrequencyResult) -> str:
-    names = ", ".join(f"`{r.method}` ({METHOD_TITLES[r.method]})" for r in result.results)
+def _intro(case: Case, result: NaturalFrequencyResult) -> tuple[Inline, ...]:
+    names: list[Inline] = []
+    for index, r in enumerate(result.results):
+        if index:
+            names.append(", ")
+        names += [Code(r.method), f" ({METHOD_TITLES[r.method]})"]
     riser = case.riser
     return (
         "Free lateral vibration of the tensioned beam-column (Kirk et al. 1979 eq 1) with the "
         "static effective tension T(s) and the mass per length for dynamics (structure, "
         f"contents and added mass). Ends: top {riser.top.connection}, bottom "
-        f"{riser.bottom.connection}. Methods: {names}. The fe mesh has "
-        f"{result.line.mesh.n_elements} elements; relative differences are to fe. "
-        "Method details and assumptions: docs/natural_frequency.md."
+        f"{riser.bottom.connection}. Methods: ",
+        *names,
+        f". The fe mesh has {result.line.mesh.n_elements} elements; relative differences are "
+        "to fe. Method details and assumptions: docs/natural_frequency.md.",
     )
 
 
@@ -254,56 +284,82 @@ def _modes_figure(result: NaturalFrequencyResult) -> Figure:
     shapes = result.shapes
     if shapes is None:
         raise ValueError("the result has no fe mode shapes")
-    series = []
+    lines = []
     for k in range(min(PLOTTED_MODES, shapes.displacement.shape[0])):
         period = 2.0 * math.pi / shapes.omega[k]
-        series.append(
-            Series(f"mode {k + 1}, {period:.3g} s", shapes.displacement[k], shapes.elevation)
+        # one colour per mode, all solid
+        lines.append(
+            (f"mode {k + 1}, {period:.3g} s", shapes.displacement[k], shapes.elevation, "-")
         )
-    return Figure(
-        name="natural_frequency_modes",
-        title="First mode shapes (fe), largest displacement scaled to 1",
-        x_quantity="displacement",
-        y_quantity="elevation",
-        x_label="Normalised mode displacement",
-        series=tuple(series),
-        vertical_lines=((0.0, ""),),
+    return along_riser(
+        "natural_frequency_modes",
+        "First mode shapes (fe), largest displacement scaled to 1",
+        "displacement",
+        lines,
+        label="Normalised mode displacement",
+        limits=((0.0, ""),),
     )
 
 
-def _references(result: NaturalFrequencyResult):
-    name, method, mode, ratio, published, computed, relative = ([] for _ in range(7))
+def _reference_periods(result: NaturalFrequencyResult, index: int, r: MethodResult):
+    """(published, computed) periods [s] of method result ``r`` at reference ``index``."""
+    ref = result.references[index].reference
+    target = np.array([np.nan if p is None else p for p in ref.periods], dtype=float)
+    values = np.full(target.size, np.nan)
+    values[: r.omega.size] = r.periods[: target.size]
+    return target, values
+
+
+def _references_summary(result: NaturalFrequencyResult) -> dict:
+    """Per reference: its tension ratio and each method's periods at that tension."""
     summary: dict = {}
-    lines = ["Published periods compared with the computed ones at the same tension:"]
-    for ref_result in result.references:
-        ref = ref_result.reference
-        target = np.array([np.nan if p is None else p for p in ref.periods], dtype=float)
+    for index, ref_result in enumerate(result.references):
         entry: dict = {"tension_ratio": float(ref_result.tension_ratio)}
-        line = (
-            f"- `{ref.name}`: {ref.source}, tension ratio {ref_result.tension_ratio:.4g} "
-            f"({to_output(ref_result.top_tension, 'top_tension'):.5g} kN)."
-        )
-        if ref.note:
-            line += f" {ref.note}"
-        lines.append(line)
         for r in ref_result.results:
             if r.skipped:
                 entry[r.method] = {"skipped": r.skipped}
+            else:
+                entry[r.method] = {"periods_s": _list(_reference_periods(result, index, r)[1])}
+        summary[ref_result.reference.name] = entry
+    return summary
+
+
+def _references_notes(result: NaturalFrequencyResult) -> Notes:
+    """One point per reference: where it comes from and at which tension."""
+    unit = unit_of("top_tension").label
+    items = []
+    for ref_result in result.references:
+        ref = ref_result.reference
+        text = (
+            f": {ref.source}, tension ratio {ref_result.tension_ratio:.4g} "
+            f"({to_output(ref_result.top_tension, 'top_tension'):.5g} {unit})."
+        )
+        if ref.note:
+            text += f" {ref.note}"
+        items.append((Code(ref.name), text))
+    return Notes(
+        tuple(items),
+        title="Published periods compared with the computed ones at the same tension",
+    )
+
+
+def _references_table(result: NaturalFrequencyResult) -> Table:
+    name, method, mode, ratio, published, computed, relative = ([] for _ in range(7))
+    for index, ref_result in enumerate(result.references):
+        for r in ref_result.results:
+            if r.skipped:
                 continue
-            values = np.full(target.size, np.nan)
-            values[: r.omega.size] = r.periods[: target.size]
+            target, values = _reference_periods(result, index, r)
             diff = _relative(values, target)
-            entry[r.method] = {"periods_s": _list(values)}
             for k in range(target.size):
-                name.append(ref.name)
+                name.append(ref_result.reference.name)
                 method.append(r.method)
                 mode.append(str(k + 1))
                 ratio.append(ref_result.tension_ratio)
                 published.append(target[k])
                 computed.append(values[k])
                 relative.append(diff[k])
-        summary[ref.name] = entry
-    table = Table(
+    return Table(
         name="natural_frequency_references",
         title="Published and computed natural periods",
         description="One row per reference, method and mode; relative difference = computed / "
@@ -318,37 +374,45 @@ def _references(result: NaturalFrequencyResult):
             Column("relative_difference", np.asarray(relative)),
         ),
     )
-    return table, summary, "\n".join(lines)
 
 
-def _sweep(result: NaturalFrequencyResult):
+def _sweep_summary(result: NaturalFrequencyResult) -> dict:
+    """Tension ratios, top tensions and each method's periods at every sweep point."""
     sweep = result.sweep
     if sweep is None:
         raise ValueError("the result has no tension sweep")
-    method, ratio, top, mode, omega = ([] for _ in range(5))
     summary: dict = {
         "tension_ratios": _list(sweep.tension_ratios),
         "top_tensions_kN": _list(to_output(sweep.top_tensions, "top_tension")),
     }
     per_method: dict[str, list] = {}
-    for point, row in enumerate(sweep.results):
+    for row in sweep.results:
         for r in row:
-            per_method.setdefault(r.method, [])
             values = np.full(result.settings.modes, np.nan)
             values[: r.omega.size] = r.periods if r.omega.size else []
-            per_method[r.method].append(_list(values))
+            per_method.setdefault(r.method, []).append(_list(values))
+    for key, rows in per_method.items():
+        summary[key] = {"periods_s": rows}
+    return summary
+
+
+def _sweep_table(result: NaturalFrequencyResult) -> Table:
+    sweep = result.sweep
+    if sweep is None:
+        raise ValueError("the result has no tension sweep")
+    method, ratio, top, mode, omega = ([] for _ in range(5))
+    for point, row in enumerate(sweep.results):
+        for r in row:
             for k in range(r.omega.size):
                 method.append(r.method)
                 ratio.append(sweep.tension_ratios[point])
                 top.append(sweep.top_tensions[point])
                 mode.append(str(k + 1))
                 omega.append(r.omega[k])
-    for key, rows in per_method.items():
-        summary[key] = {"periods_s": rows}
     omega_arr = np.asarray(omega, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         period = 2.0 * math.pi / omega_arr
-    table = Table(
+    return Table(
         name="natural_frequency_sweep",
         title="Natural periods against top tension",
         description="One row per method, sweep point and mode.",
@@ -361,7 +425,6 @@ def _sweep(result: NaturalFrequencyResult):
             Column("frequency", omega_arr / (2.0 * math.pi)),
         ),
     )
-    return table, summary
 
 
 def _sweep_figure(result: NaturalFrequencyResult) -> Figure:
@@ -394,3 +457,13 @@ def _sweep_figure(result: NaturalFrequencyResult) -> Figure:
         y_label="Natural period",
         series=tuple(series),
     )
+
+
+ANALYSIS = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=NaturalFrequencySettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)

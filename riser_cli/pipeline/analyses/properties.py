@@ -1,4 +1,5 @@
-"""The ``properties`` analysis: section properties and the tension profile, as tables."""
+"""The ``properties`` analysis: section properties and the tension profile (solve), the summary
+and the envelope of pressures and tensions (assess), tables and the tension plot (present)."""
 
 from __future__ import annotations
 
@@ -9,16 +10,17 @@ from riser_cli.model.analyses import PropertiesSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import summary_key, to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
     Column,
-    Figure,
     FigureRef,
     KeyFigures,
     Paragraph,
-    Series,
+    Presentation,
     Table,
     TableBlock,
 )
+from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.properties import PropertiesResult, solve_properties
 
 NAME = "properties"
@@ -40,23 +42,62 @@ _INPUT_COLUMNS = frozenset(
 )
 
 
-def run(case: Case, settings: PropertiesSettings) -> AnalysisOutput:
-    """Run the analysis and lay out its tables, summary and report section."""
-    result = solve_properties(case, settings)
-    return present(case, result)
+def solve(
+    case: Case, settings: PropertiesSettings, progress: StepProgress | None
+) -> PropertiesResult:
+    """Section properties, weights and the tension profile of the riser hanging vertically."""
+    return solve_properties(case, settings)
 
 
-def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a :class:`PropertiesResult`."""
+def _laid_out(case: Case) -> bool:
+    """True for a line laid out between two points (catenary, lazy wave): it is not at
+    z = top z - s, and its z, pressures and tensions come from the lumped-mass analysis."""
+    return case.riser.top.position is not None and case.riser.bottom.position is not None
+
+
+def assess(
+    case: Case,
+    settings: PropertiesSettings,
+    result: PropertiesResult,
+    progress: StepProgress | None,
+) -> Assessment:
+    """Tensions and weights for the summary, and the envelope of the vertical riser's pressures
+    and tensions for the design checks (none for a line laid out between two points)."""
+    line = result.line
+    tension = line.effective_tension
+    summary = {
+        summary_key("top", "effective_tension"): float(to_output(tension[0], "effective_tension")),
+        summary_key("bottom", "effective_tension"): float(
+            to_output(tension[-1], "effective_tension")
+        ),
+        summary_key("min", "effective_tension"): float(
+            to_output(tension.min(), "effective_tension")
+        ),
+        summary_key("top", "wall_tension"): float(to_output(line.wall_tension[0], "wall_tension")),
+        summary_key("bottom", "wall_tension"): float(
+            to_output(line.wall_tension[-1], "wall_tension")
+        ),
+        summary_key("riser", "weight"): float(to_output(result.riser_weight, "weight")),
+        summary_key("bottom_mass", "weight"): float(to_output(result.bottom_mass_weight, "weight")),
+        summary_key("riser", "length"): float(case.riser.length),
+        "tension_ratio": float(result.tension_ratio),
+    }
+    envelopes = () if _laid_out(case) else (properties_envelope(line, case.riser),)
+    return Assessment(summary=summary, envelopes=envelopes, warnings=result.warnings)
+
+
+def present(
+    case: Case, settings: PropertiesSettings, result: PropertiesResult, assessment: Assessment
+) -> Presentation:
+    """Station and section tables, the tension plot and the report section."""
     line = result.line
     mesh = line.mesh
     names = tuple(s.name for s in case.riser.sections)
     # a node takes the properties of the element below it; the bottom node those above it
     node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
-    # a line laid out between two points (catenary, lazy wave) is not at z = top z - s: its
-    # z comes from the lumped-mass analysis, so this table has no elevation and the tension
-    # is drawn against arc length
-    laid_out = case.riser.top.position is not None and case.riser.bottom.position is not None
+    # a line laid out between two points has no elevation in this table, and its tension is
+    # drawn against arc length
+    laid_out = _laid_out(case)
     elevation = () if laid_out else (Column("elevation", line.elevation),)
     stations = Table(
         name="properties",
@@ -122,49 +163,18 @@ def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
         ),
     )
     tension = line.effective_tension
-    summary = {
-        summary_key("top", "effective_tension"): float(to_output(tension[0], "effective_tension")),
-        summary_key("bottom", "effective_tension"): float(
-            to_output(tension[-1], "effective_tension")
-        ),
-        summary_key("min", "effective_tension"): float(
-            to_output(tension.min(), "effective_tension")
-        ),
-        summary_key("top", "wall_tension"): float(to_output(line.wall_tension[0], "wall_tension")),
-        summary_key("bottom", "wall_tension"): float(
-            to_output(line.wall_tension[-1], "wall_tension")
-        ),
-        summary_key("riser", "weight"): float(to_output(result.riser_weight, "weight")),
-        summary_key("bottom_mass", "weight"): float(to_output(result.bottom_mass_weight, "weight")),
-        summary_key("riser", "length"): float(case.riser.length),
-        "tension_ratio": float(result.tension_ratio),
-    }
-    if laid_out:
-        figure = Figure(
-            name="properties_tension",
-            title="Tension profile of the line hanging vertically",
-            x_quantity="arc_length",
-            y_quantity="effective_tension",
-            y_label="Tension",
-            series=(
-                Series("effective tension", mesh.nodes, tension),
-                Series("wall tension", mesh.nodes, line.wall_tension, "--"),
-            ),
-            horizontal_lines=((0.0, "zero tension"),),
-        )
-    else:
-        figure = Figure(
-            name="properties_tension",
-            title="Static tension along the riser",
-            x_quantity="effective_tension",
-            y_quantity="elevation",
-            x_label="Tension",
-            series=(
-                Series("effective tension", tension, line.elevation),
-                Series("wall tension", line.wall_tension, line.elevation, "--"),
-            ),
-            vertical_lines=((0.0, "zero tension"),),
-        )
+    position = mesh.nodes if laid_out else line.elevation
+    figure = along_riser(
+        "properties_tension",
+        "Tension profile of the line hanging vertically"
+        if laid_out
+        else "Static tension along the riser",
+        "effective_tension",
+        [("effective tension", tension, position), ("wall tension", line.wall_tension, position)],
+        against="arc_length" if laid_out else "elevation",
+        label="Tension",
+        limits=((0.0, "zero tension"),),
+    )
     report = (
         Paragraph(
             "Derived properties follow the case-format formulas: dynamic mass "
@@ -200,17 +210,14 @@ def present(case: Case, result: PropertiesResult) -> AnalysisOutput:
         ),
         FigureRef(figure.name),
     )
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary,
-        tables=(stations, per_section),
-        figures=(figure,),
-        report=report,
-        warnings=result.warnings,
-        # a line laid out between two points is not a vertical riser: its pressures and
-        # tensions come from the lumped-mass analysis, not from this profile
-        envelopes=()
-        if case.riser.top.position is not None and case.riser.bottom.position is not None
-        else (properties_envelope(line, case.riser),),
-    )
+    return Presentation(tables=(stations, per_section), figures=(figure,), report=report)
+
+
+ANALYSIS = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=PropertiesSettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)

@@ -1,7 +1,9 @@
-"""The ``static`` analysis: tables, summary, report and plots of :func:`run_static`."""
+"""The ``static`` analysis: solve (:func:`run_static`), assess (summary, envelope) and present
+(tables, figures, report) its static states."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -11,29 +13,40 @@ from riser_cli.model.analyses import StaticSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import summary_key, to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
+    Block,
     Column,
     Figure,
     FigureRef,
     KeyFigures,
     Paragraph,
-    Series,
+    Presentation,
+    Strong,
     Table,
     TableBlock,
 )
 from riser_cli.physics.current import current_speed
+from riser_cli.pipeline.layout import Line, along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.static import MethodComparison, StaticAnalysis, StaticResult, run_static
 
 NAME = "static"
 TITLE = "Static analysis: vessel offset and current"
-_STYLES = ("-", "--", ":", "-.")
 #: Pascal per lb/in² (the paper's stress unit, quoted beside MPa in the comparison).
 PSI = 6894.757293168
 
 
-def run(case: Case, settings: StaticSettings) -> AnalysisOutput:
-    """Run the analysis and lay out its tables, summary and report section."""
-    return present(case, settings, run_static(case, settings))
+def solve(case: Case, settings: StaticSettings, progress: StepProgress | None) -> StaticAnalysis:
+    """Every method of ``settings``, the mesh check and the kirk/fe comparison.
+
+    Returns
+    -------
+    StaticAnalysis
+        Per-method results; its ``.first`` is the :class:`StaticResult` of the first method
+        that gave numbers (None when every method is outside its assumptions), the state the
+        summary keys, the envelope and the key figures hold.
+    """
+    return run_static(case, settings)
 
 
 def method_summary(result: StaticResult) -> dict:
@@ -122,7 +135,7 @@ def _find(rows, terms: int, kept: bool) -> MethodComparison | None:
     return next((r for r in rows if r.label.endswith(tag)), None)
 
 
-def kirk_explanation(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> str:
+def kirk_explanation(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> Paragraph:
     """Why the kirk series differs from the converged fe answer, with the numbers."""
     rows = analysis.comparison
     fe = rows[-1]
@@ -147,7 +160,7 @@ def kirk_explanation(case: Case, settings: StaticSettings, analysis: StaticAnaly
         # the comparison always holds the configured series and N = 4 and 40, E(m, n) either way
         raise ValueError("the method comparison lacks a kirk series this explanation cites")
     text = [
-        "**Kirk series against finite elements.** Converged finite elements: "
+        "Converged finite elements: "
         f"{describe(fe, difference=False)}. "
         f"The paper's method (N = 4 sine terms, E(m, n) omitted) gives {describe(paper)}."
     ]
@@ -163,37 +176,35 @@ def kirk_explanation(case: Case, settings: StaticSettings, analysis: StaticAnaly
         "finite elements'. (Kirk et al. 1979 report about ±1000 lb/in² at 77 % of the water "
         "depth for their Table 1 riser, API Bulletin 2J case 500-20-1.)"
     )
-    return "".join(text)
+    return Paragraph("".join(text), lead="Kirk series against finite elements.")
 
 
-def _skipped_paragraphs(analysis: StaticAnalysis) -> list:
+def _skipped_paragraphs(analysis: StaticAnalysis) -> list[Block]:
     return [
-        Paragraph(f"**{method}** gives no numbers for this riser: {reason}.")
+        Paragraph((Strong(method), f" gives no numbers for this riser: {reason}."))
         for method, reason in analysis.skipped.items()
     ]
 
 
-def present(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a :class:`StaticAnalysis`.
+def assess(
+    case: Case,
+    settings: StaticSettings,
+    analysis: StaticAnalysis,
+    progress: StepProgress | None,
+) -> Assessment:
+    """Summary, the envelope the design checks read, and the solver's warnings.
 
     The summary keys hold the first method that gave numbers; with several methods listed,
     each also appears under its name, a method outside its assumptions as
-    ``{"skipped": reason}``.
+    ``{"skipped": reason}``. With every method outside its assumptions the summary holds the
+    reasons alone and there is no envelope.
     """
-    methods = list(analysis.results)
     first = analysis.first
     if first is None:
-        # every method listed is outside its assumptions: nothing to lay out but the reasons
         reason = next(iter(analysis.skipped.values()))
         summary: dict[str, Any] = {"skipped": reason}
         summary.update({m: {"skipped": r} for m, r in analysis.skipped.items()})
-        return AnalysisOutput(
-            name=NAME,
-            title=TITLE,
-            summary=summary,
-            report=tuple(_skipped_paragraphs(analysis)),
-            warnings=analysis.warnings,
-        )
+        return Assessment(summary=summary, warnings=analysis.warnings)
     summary = method_summary(first)
     if len(settings.methods) > 1:
         for method in settings.methods:
@@ -201,21 +212,54 @@ def present(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> A
                 summary[method] = method_summary(analysis.results[method])
             else:
                 summary[method] = {"skipped": analysis.skipped[method]}
+    # the design checks see the static state as the mean (and the maximum) of the angles
+    envelope = response_envelope(
+        NAME,
+        first.line,
+        case.riser,
+        effective_tension_min=first.effective_tension,
+        effective_tension_max=first.effective_tension,
+        bending_moment_max=first.moment_magnitude,
+        wall_tension_min=first.wall_tension,
+        wall_tension_max=first.wall_tension,
+        von_mises_max=first.stresses.von_mises,
+        top_angle_mean=first.top_angle,
+        top_angle_max=first.top_angle,
+        bottom_angle_mean=first.bottom_angle,
+        bottom_angle_max=first.bottom_angle,
+        bending_stress_max=first.stresses.bending,
+    )
+    return Assessment(summary=summary, envelopes=(envelope,), warnings=analysis.warnings)
+
+
+#: What the report says the analysis solves, and how.
+INTRODUCTION = (
+    "Static equilibrium of the variable-tension beam-column, (EI v'')'' - (T v')' = f "
+    "(Kirk et al. 1979 eq 35), in the x and y planes: current drag "
+    "f = 1/2 rho Cd D |V| V on the drag diameter (no current above MWL) and the "
+    "vessel's mean offset as the displacement of the top connection. Small-angle beam "
+    "theory: stations on the vertical, effective tension T of the vertical riser; the "
+    "vessel and the wellhead are taken vertical, so an angle at a flex joint is the "
+    "angle across the joint. Moments, shear forces and angles are resultants of the "
+    "two planes (magnitudes); the shear force is EI v''' (Kirk eq 34). Wall tension "
+    "T_wall = T_eff + p_i A_i - p_o A_o; stresses at the outer fibre: bending "
+    "M D/(2I), axial T_wall / A_s, Lame hoop and radial stress, von Mises."
+)
+
+
+def present(
+    case: Case, settings: StaticSettings, analysis: StaticAnalysis, assessment: Assessment
+) -> Presentation:
+    """Tables (one per method, the method comparison), figures and the report section."""
+    first = analysis.first
+    if first is None:
+        # every method listed is outside its assumptions: nothing to lay out but the reasons
+        return Presentation(report=tuple(_skipped_paragraphs(analysis)))
+    methods = list(analysis.results)
     tables = [station_table(case, first, NAME)]
     tables += [station_table(case, analysis.results[m], f"{NAME}_{m}") for m in methods[1:]]
-    blocks: list = [
-        Paragraph(
-            "Static equilibrium of the variable-tension beam-column, (EI v'')'' - (T v')' = f "
-            "(Kirk et al. 1979 eq 35), in the x and y planes: current drag "
-            "f = 1/2 rho Cd D |V| V on the drag diameter (no current above MWL) and the "
-            "vessel's mean offset as the displacement of the top connection. Small-angle beam "
-            "theory: stations on the vertical, effective tension T of the vertical riser; the "
-            "vessel and the wellhead are taken vertical, so an angle at a flex joint is the "
-            "angle across the joint. Moments, shear forces and angles are resultants of the "
-            "two planes (magnitudes); the shear force is EI v''' (Kirk eq 34). Wall tension "
-            "T_wall = T_eff + p_i A_i - p_o A_o; stresses at the outer fibre: bending "
-            "M D/(2I), axial T_wall / A_s, Lame hoop and radial stress, von Mises."
-        ),
+    blocks: list[Block] = [
+        Paragraph(INTRODUCTION),
         KeyFigures(
             title=f"Key figures ({first.label})",
             rows=(
@@ -254,7 +298,7 @@ def present(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> A
     if analysis.comparison:
         comparison = comparison_table(case, analysis.comparison)
         tables.append(comparison)
-        blocks += [TableBlock(comparison), Paragraph(kirk_explanation(case, settings, analysis))]
+        blocks += [TableBlock(comparison), kirk_explanation(case, settings, analysis)]
     coarse, fine = analysis.mesh_check
     blocks.append(
         Paragraph(
@@ -266,33 +310,7 @@ def present(case: Case, settings: StaticSettings, analysis: StaticAnalysis) -> A
     )
     figures = _figures(analysis)
     blocks += [FigureRef(f.name) for f in figures]
-    # the design checks see the static state as the mean (and the maximum) of the angles
-    envelope = response_envelope(
-        NAME,
-        first.line,
-        case.riser,
-        effective_tension_min=first.effective_tension,
-        effective_tension_max=first.effective_tension,
-        bending_moment_max=first.moment_magnitude,
-        wall_tension_min=first.wall_tension,
-        wall_tension_max=first.wall_tension,
-        von_mises_max=first.stresses.von_mises,
-        top_angle_mean=first.top_angle,
-        top_angle_max=first.top_angle,
-        bottom_angle_mean=first.bottom_angle,
-        bottom_angle_max=first.bottom_angle,
-        bending_stress_max=first.stresses.bending,
-    )
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary,
-        tables=tuple(tables),
-        figures=figures,
-        report=tuple(blocks),
-        warnings=analysis.warnings,
-        envelopes=(envelope,),
-    )
+    return Presentation(tables=tuple(tables), figures=figures, report=tuple(blocks))
 
 
 def _figures(analysis: StaticAnalysis) -> tuple[Figure, ...]:
@@ -301,53 +319,50 @@ def _figures(analysis: StaticAnalysis) -> tuple[Figure, ...]:
     z = first.elevation
     several = len(results) > 1
 
-    def per_method(values) -> tuple[Series, ...]:
-        return tuple(
-            Series(r.method if several else r.label, values(r), r.elevation, _STYLES[i % 4])
-            for i, r in enumerate(results)
-        )
+    def per_method(values: Callable[[StaticResult], np.ndarray]) -> list[Line]:
+        return [(r.method if several else r.label, values(r), r.elevation) for r in results]
 
-    displacement = [
-        Series("x", first.displacement[:, 0], z),
-        Series("y", first.displacement[:, 1], z, "--"),
-        Series("magnitude", first.displacement_magnitude, z, ":"),
+    displacement: list[Line] = [
+        ("x", first.displacement[:, 0], z, "-"),
+        ("y", first.displacement[:, 1], z, "--"),
+        ("magnitude", first.displacement_magnitude, z, ":"),
     ]
-    for r in results[1:]:
-        displacement.append(
-            Series(f"{r.method} magnitude", r.displacement_magnitude, r.elevation, "-.")
-        )
+    displacement += [
+        (f"{r.method} magnitude", r.displacement_magnitude, r.elevation, "-.") for r in results[1:]
+    ]
     return (
-        Figure(
-            name="static_displacement",
-            title="Static displacement",
-            x_quantity="displacement",
-            y_quantity="elevation",
-            series=tuple(displacement),
+        along_riser("static_displacement", "Static displacement", "displacement", displacement),
+        along_riser(
+            "static_bending_stress",
+            "Static bending stress",
+            "bending_stress",
+            per_method(lambda r: r.stresses.bending),
         ),
-        Figure(
-            name="static_bending_stress",
-            title="Static bending stress",
-            x_quantity="bending_stress",
-            y_quantity="elevation",
-            series=per_method(lambda r: r.stresses.bending),
+        along_riser(
+            "static_tension",
+            "Effective and wall tension",
+            "effective_tension",
+            [
+                ("effective tension", first.effective_tension, z),
+                ("wall tension", first.wall_tension, z),
+            ],
+            label="Tension",
+            limits=((0.0, "zero tension"),),
         ),
-        Figure(
-            name="static_tension",
-            title="Effective and wall tension",
-            x_quantity="effective_tension",
-            y_quantity="elevation",
-            x_label="Tension",
-            series=(
-                Series("effective tension", first.effective_tension, z),
-                Series("wall tension", first.wall_tension, z, "--"),
-            ),
-            vertical_lines=((0.0, "zero tension"),),
-        ),
-        Figure(
-            name="static_von_mises",
-            title="Static von Mises stress",
-            x_quantity="von_mises_stress",
-            y_quantity="elevation",
-            series=per_method(lambda r: r.stresses.von_mises),
+        along_riser(
+            "static_von_mises",
+            "Static von Mises stress",
+            "von_mises_stress",
+            per_method(lambda r: r.stresses.von_mises),
         ),
     )
+
+
+ANALYSIS = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=StaticSettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)
