@@ -59,6 +59,14 @@ UNITS: dict[str, Unit] = {
         Unit("deg_m", "deg/m", math.pi / 180.0),
         Unit("m2_s_rad", "m²·s/rad", 1.0),
         Unit("MPa2_s_rad", "MPa²·s/rad", 1.0e12),
+        # case data of the report (issue 15)
+        Unit("kg_m3", "kg/m³", 1.0),
+        Unit("m_s2", "m/s²", 1.0),
+        Unit("m3", "m³", 1.0),
+        Unit("t", "t", 1.0e3),
+        Unit("kN_m", "kN/m", 1.0e3),
+        # 1 kN·m/deg = 1000 N·m per pi/180 rad
+        Unit("kNm_deg", "kN·m/deg", 1.0e3 * 180.0 / math.pi),
     )
 }
 
@@ -243,6 +251,17 @@ QUANTITIES: dict[str, QuantitySpec] = {
             "pct",
             "Mean vessel offset along the current as a fraction of the water depth (negative: up-current)",
         ),
+        # case data of the report: the inputs shown with their units (issue 15)
+        _q("water_depth", "m", "Water depth from mean water level to the sea bed"),
+        _q("density", "kg_m3", "Mass density (sea water, bore contents)"),
+        _q("gravity", "m_s2", "Acceleration of gravity"),
+        _q("heading", "deg", "Direction of the current or of the vessel offset, from +x toward +y"),
+        _q("wave_height", "m", "Height of a regular wave, crest to trough"),
+        _q("motion_amplitude", "m", "Amplitude of a harmonic motion of the vessel"),
+        _q("tensioner_stiffness", "kN_m", "Heave stiffness of a linear tensioner"),
+        _q("rotational_stiffness", "kNm_deg", "Rotational stiffness of a flex joint"),
+        _q("mass", "t", "Mass of a lumped item (the bottom assembly)"),
+        _q("volume", "m3", "Displaced volume of a lumped item"),
     )
 }
 

@@ -7,10 +7,11 @@ analysis, which follows.
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 
 from riser_cli.model.case import Case
-from riser_cli.model.results import AnalysisOutput, Paragraph
+from riser_cli.model.quantities import to_output, unit_of
+from riser_cli.model.results import AnalysisOutput, Block, Code, Inline, Paragraph, TextTable
 from riser_cli.model.riser import EndConnection
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion
 
@@ -22,23 +23,35 @@ def _g(value: float, digits: int = 4) -> str:
     return f"{value:.{digits}g}"
 
 
-def _table(rows: list[tuple[str, str]]) -> str:
-    lines = ["| item | value |", "|---|---|"]
-    lines += [f"| {item} | {value} |" for item, value in rows]
-    return "\n".join(lines)
+def _value(value: float, quantity: str, digits: int = 4) -> str:
+    """``value`` [SI] in the output unit of ``quantity``, with the unit's label (``12.5 kN``)."""
+    return f"{_g(to_output(value, quantity), digits)} {unit_of(quantity).label}"
+
+
+def _number(value: float, quantity: str, digits: int = 4) -> str:
+    """``value`` [SI] in the output unit of ``quantity``, without the unit (a range's start)."""
+    return _g(to_output(value, quantity), digits)
+
+
+def _point(point: Sequence[float], digits: int = 4) -> str:
+    """A point (x, y, z) [m] in output units: ``(x, y, z) m``."""
+    quantities = ("position_x", "position_y", "elevation")
+    numbers = ", ".join(_number(v, q, digits) for v, q in zip(point, quantities, strict=True))
+    return f"({numbers}) {unit_of('elevation').label}"
 
 
 def _deg(angle: float) -> str:
-    return f"{math.degrees(angle):.4g} deg"
+    """A direction [rad] in degrees (current and offset headings, phases)."""
+    return _value(angle, "heading")
 
 
 def environment_rows(case: Case) -> list[tuple[str, str]]:
     """Water, current and waves."""
     env = case.environment
     rows = [
-        ("water depth", f"{_g(env.water_depth, 6)} m"),
-        ("water density", f"{_g(env.water_density)} kg/m³"),
-        ("gravity", f"{_g(env.gravity, 6)} m/s²"),
+        ("water depth", _value(env.water_depth, "water_depth", 6)),
+        ("water density", _value(env.water_density, "density")),
+        ("gravity", _value(env.gravity, "gravity", 6)),
     ]
     current = env.current
     if current is None:
@@ -46,17 +59,21 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
     else:
         p = current.profile
         if p.type == "uniform":
-            text = f"uniform {_g(p.surface_speed)} m/s"
+            text = f"uniform {_value(p.surface_speed, 'current_speed')}"
         elif p.type == "linear":
             text = (
-                f"linear, {_g(p.surface_speed)} m/s at MWL to {_g(p.seabed_speed)} m/s at the "
-                "sea bed"
+                f"linear, {_value(p.surface_speed, 'current_speed')} at MWL to "
+                f"{_value(p.seabed_speed, 'current_speed')} at the sea bed"
             )
         elif p.type == "power_law":
-            text = f"power law, {_g(p.surface_speed)} m/s at MWL, exponent {_g(p.exponent, 3)}"
+            text = (
+                f"power law, {_value(p.surface_speed, 'current_speed')} at MWL, exponent "
+                f"{_g(p.exponent, 3)}"
+            )
         else:
             text = (
-                f"table of {len(p.depths)} depths, {_g(min(p.speeds))} to {_g(max(p.speeds))} m/s"
+                f"table of {len(p.depths)} depths, {_number(min(p.speeds), 'current_speed')} to "
+                f"{_value(max(p.speeds), 'current_speed')}"
             )
         rows.append(("current", f"{text}, toward {_deg(current.heading)}"))
     waves = env.waves
@@ -66,8 +83,8 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
         rows.append(
             (
                 "waves",
-                f"regular (Airy), H = {_g(waves.height)} m, T = {_g(waves.period)} s, toward "
-                f"{_deg(waves.heading)}",
+                f"regular (Airy), H = {_value(waves.height, 'wave_height')}, T = "
+                f"{_value(waves.period, 'period')}, toward {_value(waves.heading, 'wave_heading')}",
             )
         )
     elif waves.type == "record":
@@ -76,7 +93,9 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
             (
                 "waves",
                 f"elevation record ({waves.record_source}), {len(waves.record_time)} samples over "
-                f"{_g(duration)} s, 4 std = {_g(waves.height)} m, toward {_deg(waves.heading)}",
+                f"{_value(duration, 'time')}, 4 std = "
+                f"{_value(waves.height, 'significant_wave_height')}, toward "
+                f"{_value(waves.heading, 'wave_heading')}",
             )
         )
     else:
@@ -95,8 +114,10 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
         rows.append(
             (
                 "waves",
-                f"{kind}, Hs = {_g(waves.height)} m, Tp = {_g(waves.period)} s{gamma}, toward "
-                f"{_deg(waves.heading)}; {waves.components} components, seed {waves.seed}",
+                f"{kind}, Hs = {_value(waves.height, 'significant_wave_height')}, Tp = "
+                f"{_value(waves.period, 'peak_period')}{gamma}, toward "
+                f"{_value(waves.heading, 'wave_heading')}; {waves.components} components, seed "
+                f"{waves.seed}",
             )
         )
     return rows
@@ -105,26 +126,31 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
 def vessel_rows(case: Case) -> list[tuple[str, str]]:
     """Offset, motion and tensioner."""
     v = case.vessel
-    rows = [("mean offset", f"{_g(v.offset)} m toward {_deg(v.offset_heading)}")]
+    rows = [
+        (
+            "mean offset",
+            f"{_value(v.offset, 'vessel_offset')} toward {_deg(v.offset_heading)}",
+        )
+    ]
     motion = v.motion
     if motion is None:
         rows.append(("motion of the top", "none"))
     elif isinstance(motion, HarmonicMotion):
         parts = [
-            f"{name} {_g(c.amplitude)} m lagging {_deg(c.phase)}"
+            f"{name} {_value(c.amplitude, 'motion_amplitude')} lagging {_value(c.phase, 'phase')}"
             for name, c in (("surge", motion.surge), ("sway", motion.sway), ("heave", motion.heave))
             if c.amplitude > 0
         ]
-        period = f", T = {_g(motion.period)} s" if motion.period is not None else ""
+        period = f", T = {_value(motion.period, 'period')}" if motion.period is not None else ""
         rows.append(("motion of the top", "harmonic: " + (", ".join(parts) or "none") + period))
     elif isinstance(motion, RaoMotion):
         t = motion.raos
-        x, y, z = motion.hang_off
         rows.append(
             (
                 "motion of the top",
-                f"RAOs ({t.source}): {t.headings.size} headings, periods {_g(t.periods[0])} s to "
-                f"{_g(t.periods[-1])} s; hang-off point ({_g(x)}, {_g(y)}, {_g(z)}) m",
+                f"RAOs ({t.source}): {t.headings.size} headings, periods "
+                f"{_value(t.periods[0], 'period')} to {_value(t.periods[-1], 'period')}; "
+                f"hang-off point {_point(motion.hang_off)}",
             )
         )
     tensioner = v.tensioner
@@ -133,7 +159,7 @@ def vessel_rows(case: Case) -> list[tuple[str, str]]:
             "tensioner",
             "constant tension"
             if tensioner.type == "constant"
-            else f"linear heave compensator, {_g(tensioner.stiffness / 1e3)} kN/m",
+            else f"linear heave compensator, {_value(tensioner.stiffness, 'tensioner_stiffness')}",
         )
     )
     return rows
@@ -141,12 +167,11 @@ def vessel_rows(case: Case) -> list[tuple[str, str]]:
 
 def _end(end: EndConnection) -> str:
     if end.position is not None:
-        x, y, z = end.position
-        text = f"at ({_g(x, 6)}, {_g(y, 6)}, {_g(z, 6)}) m, {end.connection.replace('_', ' ')}"
+        text = f"at {_point(end.position, 6)}, {end.connection.replace('_', ' ')}"
     else:
-        text = f"z = {_g(end.elevation, 6)} m, {end.connection.replace('_', ' ')}"
+        text = f"z = {_value(end.elevation, 'elevation', 6)}, {end.connection.replace('_', ' ')}"
     if end.connection == "flex_joint":
-        text += f", {_g(end.rotational_stiffness * math.pi / 180.0 / 1e3)} kN·m/deg"
+        text += f", {_value(end.rotational_stiffness, 'rotational_stiffness')}"
         if end.moment_angle:
             text += f" (nonlinear table of {len(end.moment_angle)} points)"
     return text
@@ -158,14 +183,16 @@ def riser_rows(case: Case) -> list[tuple[str, str]]:
     rows = [
         (
             "length",
-            f"{_g(r.length, 6)} m in {len(r.sections)} section{'s' if len(r.sections) > 1 else ''}",
+            f"{_value(r.length, 'length', 6)} in {len(r.sections)} "
+            f"section{'s' if len(r.sections) > 1 else ''}",
         ),
         ("top connection", _end(r.top)),
         ("bottom connection", _end(r.bottom)),
-        ("top tension (effective)", f"{_g(r.top_tension / 1e3, 6)} kN"),
+        ("top tension (effective)", _value(r.top_tension, "top_tension", 6)),
         (
             "contents",
-            f"{_g(r.contents_density)} kg/m³ up to z = {_g(r.contents_surface_elevation)} m"
+            f"{_value(r.contents_density, 'density')} up to z = "
+            f"{_value(r.contents_surface_elevation, 'elevation')}"
             if r.contents_density > 0
             else "none (empty bore)",
         ),
@@ -175,7 +202,8 @@ def riser_rows(case: Case) -> list[tuple[str, str]]:
         rows.append(
             (
                 "bottom mass",
-                f"{_g(b.mass / 1e3)} t, volume {_g(b.volume)} m³, Ca {_g(b.added_mass_coefficient, 3)}",
+                f"{_value(b.mass, 'mass')}, volume {_value(b.volume, 'volume')}, Ca "
+                f"{_g(b.added_mass_coefficient, 3)}",
             )
         )
     if r.attachments:
@@ -200,7 +228,7 @@ def design_basis_rows(case: Case) -> list[tuple[str, str]]:
         p = c.api_rp_16q
 
         def limit(v):
-            return "none" if v is None else _deg(v)
+            return "none" if v is None else _value(v, "angle")
 
         rows.append(
             (
@@ -237,17 +265,25 @@ def design_basis_rows(case: Case) -> list[tuple[str, str]]:
 
 def present_case_data(case: Case) -> AnalysisOutput:
     """The report section with the case's input data (no files)."""
-    blocks = [
-        Paragraph("**Environment**\n\n" + _table(environment_rows(case))),
-        Paragraph("**Vessel**\n\n" + _table(vessel_rows(case))),
+
+    def table(rows: list[tuple[str, str]], title: str = "") -> TextTable:
+        return TextTable(("item", "value"), tuple(rows), title=title)
+
+    blocks: list[Block] = [
+        table(environment_rows(case), "Environment"),
+        table(vessel_rows(case), "Vessel"),
         Paragraph(
-            "**Riser** (sections and their derived properties: see the section-properties "
-            "tables below)\n\n" + _table(riser_rows(case))
+            "(sections and their derived properties: see the section-properties tables below)",
+            lead="Riser",
         ),
+        table(riser_rows(case)),
     ]
     basis = design_basis_rows(case)
     if basis:
-        blocks.append(Paragraph("**Design basis**\n\n" + _table(basis)))
-    analyses = ", ".join(f"`{n}`" for n in case.analyses.names())
-    blocks.append(Paragraph(f"Analyses asked for: {analyses}."))
+        blocks.append(table(basis, "Design basis"))
+    analyses: list[Inline] = ["Analyses asked for: "]
+    for index, name in enumerate(case.analyses.names()):
+        analyses += [", "] if index else []
+        analyses.append(Code(name))
+    blocks.append(Paragraph((*analyses, ".")))
     return AnalysisOutput(name=NAME, title=TITLE, summary={}, report=tuple(blocks))
