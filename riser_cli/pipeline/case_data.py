@@ -1,8 +1,10 @@
 """The case-data section of the report: environment, vessel, riser and design basis, with units.
 
-The numbers are the resolved case (SI inside, shown in the engineering units of the result
-tables); the sections with their derived properties are the table of the ``properties``
-analysis, which follows.
+The numbers are the resolved case (SI inside), converted and labelled through the units table
+(:mod:`riser_cli.model.quantities`), so they read in the units of the result tables; the
+sections with their derived properties are the table of the ``properties`` analysis, which
+follows. The tables are :class:`~riser_cli.model.results.TextTable` blocks: the report writer
+lays them out.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ def _point(point: Sequence[float], digits: int = 4) -> str:
 
 
 def _deg(angle: float) -> str:
-    """A direction [rad] in degrees (current and offset headings, phases)."""
+    """A direction [rad] in its output unit (the current's and the offset's heading)."""
     return _value(angle, "heading")
 
 
