@@ -62,7 +62,7 @@ def spectral() -> None:
 
     from riser_cli.case import load_case
     from riser_cli.checks.fatigue import SeaStateSpectra, spectral_damage_rates
-    from riser_cli.pipeline.analyses import frequency_domain
+    from riser_cli.pipeline.run import run_analysis
     from riser_cli.solvers.frequency_domain import solve_frequency_domain
 
     n_s, k = 1000, 200
@@ -87,7 +87,7 @@ def spectral() -> None:
     case = load_case(Path(__file__).resolve().parents[1] / "cases" / "drillship-1500m.yaml").case
     settings = case.analyses.get("frequency_domain")
     one = best_of(lambda: solve_frequency_domain(case, settings))
-    full = best_of(lambda: frequency_domain.run(case, settings))
+    full = best_of(lambda: run_analysis(case, "frequency_domain", settings, present=False))
     cells = len(case.fatigue.scatter_diagram)
     print(
         f"drill ship frequency domain: {one:.3f} s one sea state; with fatigue over {cells} sea "

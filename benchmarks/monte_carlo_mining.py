@@ -43,7 +43,7 @@ from riser_cli.batch.spec import plan_batch  # noqa: E402
 from riser_cli.case.batch import load_batch_case, resolve_variant  # noqa: E402
 from riser_cli.model.analyses import MeshRefinement, MeshSettings  # noqa: E402
 from riser_cli.pipeline import run_loaded  # noqa: E402
-from riser_cli.pipeline.analyses import frequency_domain as fd_adapter  # noqa: E402
+from riser_cli.pipeline.run import run_analysis  # noqa: E402
 
 CASE = ROOT / "cases" / "mining-riser-5000m-risk.yaml"
 BUDGET_S = 120.0
@@ -221,7 +221,7 @@ def convergence(args) -> None:
                 case = dataclasses.replace(
                     case, environment=dataclasses.replace(case.environment, waves=waves)
                 )
-            summary = fd_adapter.run_summary(case, settings).summary
+            summary = run_analysis(case, "frequency_domain", settings, present=False).summary
             rows.append([summary[k] for k in RESPONSE_KEYS])
         results[label] = (np.array(rows), (time.process_time() - t0) / len(cases))
     ref = results["graded 0.156 m, 200 components (reference)"][0]

@@ -10,10 +10,12 @@ from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.model.case import Case
 from riser_cli.model.checks import FatigueAssessment, FatigueCheck
 from riser_cli.model.results import (
+    Block,
     Column,
     Figure,
     FigureRef,
     KeyFigures,
+    Notes,
     Paragraph,
     Presentation,
     Series,
@@ -22,8 +24,12 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.pipeline.assess_fatigue import ENVIRONMENT_LABELS, METHOD_LABELS, NAME, TITLE
+from riser_cli.pipeline.layout import Line, along_riser
 
 __all__ = ["NAME", "TITLE", "present_fatigue"]
+
+#: Line styles of the methods of one analysis in turn.
+_STYLES = ("-", "--", "-.", ":")
 
 
 def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
@@ -38,7 +44,7 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
         )
     required_years = governing.design_fatigue_factor * governing.design_life_years
     tables: list[Table] = []
-    blocks: list = [
+    blocks: list[Block] = [
         Paragraph(
             f"DNV-RP-C203 (2016) S-N curve {settings.sn_curve} ({ENVIRONMENT_LABELS[settings.environment]}), "
             f"SCF {settings.scf:g}, thickness effect (t / 25 mm)^k on "
@@ -59,8 +65,7 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
         )
     ]
     figures: list[Figure] = []
-    life_series = []
-    styles = ("-", "--", "-.", ":")
+    life_lines: list[Line] = []
     for k, a in enumerate(assessments):
         suffix = "" if k == 0 else f"_{a.analysis}"
         tables.append(_station_table(a, f"{NAME}{suffix}"))
@@ -70,29 +75,28 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
             tables.append(states)
             blocks.append(TableBlock(states))
         if a.notes:
-            blocks.append(Paragraph("Notes:\n\n" + "\n".join(f"- {n}" for n in a.notes)))
+            blocks.append(Notes(a.notes))
         for j, m in enumerate(a.methods):
             label = METHOD_LABELS.get(m.method, m.method)
             if len(assessments) > 1:
                 label = f"{a.analysis} {label}"
             life = _finite(m.life)
             life = np.where(life > 0, life, np.nan)
-            life_series.append(Series(label, life, a.elevation, styles[j % 4]))
+            life_lines.append((label, life, a.elevation, _STYLES[j % 4]))
     figures.append(
-        Figure(
-            name=f"{NAME}_life",
-            title="Fatigue life along the riser",
-            x_quantity="fatigue_life",
-            y_quantity="elevation",
-            x_label="Fatigue life",
-            series=tuple(life_series),
-            vertical_lines=(
+        along_riser(
+            f"{NAME}_life",
+            "Fatigue life along the riser",
+            "fatigue_life",
+            life_lines,
+            label="Fatigue life",
+            limits=(
                 (
                     required_years * SECONDS_PER_YEAR,
                     f"DFF x design life = {required_years:g} years",
                 ),
             ),
-            x_log=True,
+            log=True,
         )
     )
     bars = []

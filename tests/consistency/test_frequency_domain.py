@@ -312,15 +312,25 @@ def test_stacked_components_match_one_solve_per_component(api2j, monkeypatch):
 
 
 def test_summary_only_run_gives_the_same_summary():
-    """`run_summary` (the batch path: no tables, figures or report) gives the summary of `run`."""
-    from riser_cli.pipeline.analyses import frequency_domain as adapter
+    """The batch path (assessed, not laid out: no tables, figures or report) gives the summary
+    and the design-check envelope of the full run of the pipeline, and a summary-only run of
+    the case the same design-check verdicts as the full run."""
+    from riser_cli.pipeline import run_loaded
+    from riser_cli.pipeline.run import run_analysis
 
     loaded = load_case(RISK)
-    settings = loaded.case.analyses.get("frequency_domain")
-    full = adapter.run(loaded.case, settings)
-    short = adapter.run_summary(loaded.case, settings)
-    assert short.summary == full.summary
-    assert not short.tables and not short.figures
+    full = run_loaded(loaded, ["frequency_domain"])
+    shown = full.output("frequency_domain")
+    short = run_analysis(loaded.case, "frequency_domain", present=False)
+    assert short.summary == shown.summary
+    assert not short.tables and not short.figures and not short.report
+    assert shown.tables and shown.figures and shown.report
+    (alone,), (within,) = short.envelopes, shown.envelopes
+    np.testing.assert_array_equal(alone.von_mises_max, within.von_mises_max)
+    np.testing.assert_array_equal(alone.effective_tension_min, within.effective_tension_min)
+    batch = run_loaded(loaded, ["frequency_domain"], summary_only=True)
+    assert batch.checks == full.checks
+    assert not batch.output("frequency_domain").tables
 
 
 def test_envelope_feeds_the_design_checks():

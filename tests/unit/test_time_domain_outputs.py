@@ -9,7 +9,8 @@ import yaml
 from riser_cli.case import resolve
 from riser_cli.checks.fatigue import circumferential_stress
 from riser_cli.model.analyses import MeshSettings, TimeDomainSettings
-from riser_cli.pipeline.analyses.time_domain import design_envelope, present, stress_histories
+from riser_cli.pipeline.analyses.time_domain import assess, design_envelope
+from riser_cli.pipeline.assess_fatigue import stress_histories
 from riser_cli.solvers.time_domain import solve_time_domain
 from tests.conftest import CASES
 
@@ -32,7 +33,7 @@ def test_the_design_checks_see_the_statistics_window(run):
     """The envelope of the checks is the time domain's own over the statistics window:
     tension min/max, moment max, von Mises max per station, top and bottom angle mean/max."""
     case, settings, result = run
-    out = present(case, settings, result)
+    out = assess(case, settings, result)
     (env,) = out.envelopes
     e = result.envelopes
     assert env.analysis == "time_domain"

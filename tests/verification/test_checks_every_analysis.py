@@ -21,7 +21,7 @@ from riser_cli.case import resolve
 from riser_cli.checks import api_rp_2rd, api_rp_16q, dnv_st_f201
 from riser_cli.model.criteria import ApiRp16qCriteria, DnvStF201Criteria
 from riser_cli.pipeline import run_loaded
-from riser_cli.pipeline.analyses import frequency_domain as fd_adapter
+from riser_cli.pipeline.run import run_analysis
 from tests.conftest import CASES
 
 G = 9.80665
@@ -155,7 +155,7 @@ def drillship_fd():
     doc.pop("fatigue", None)
     loaded = resolve(doc)
     case = loaded.case
-    output = fd_adapter.run(case, case.analyses.get("frequency_domain"))
+    output = run_analysis(case, "frequency_domain")
     return case, output
 
 

@@ -163,9 +163,9 @@ def test_results_of_a_sample_that_converged_before_are_unchanged(tmp_path):
     case = yaml.safe_load(RISK.read_text())
     settings = case["analyses"]["frequency_domain"]
     case, settings = _sample_case(tmp_path, 1835, settings)
-    from riser_cli.pipeline.analyses import frequency_domain as adapter
+    from riser_cli.pipeline.run import run_analysis
 
-    summary = adapter.run_summary(case, settings).summary
+    summary = run_analysis(case, "frequency_domain", settings, present=False).summary
     before = {
         "max_effective_tension_kN": 5690.764017614144,
         "max_bending_moment_kNm": 5.536288745914694,

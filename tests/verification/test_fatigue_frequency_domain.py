@@ -33,7 +33,7 @@ from riser_cli.numerics.spectral_fatigue import (
     narrow_band_damage_rate,
     spectral_moments,
 )
-from riser_cli.pipeline.analyses import frequency_domain as fd_adapter
+from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.frequency_domain import solve_frequency_domain
 from tests.conftest import CASES
 
@@ -54,7 +54,7 @@ def _drillship(fatigue: dict, waves: dict | None = None, fd: dict | None = None)
 
 
 def _run(case):
-    return fd_adapter.run(case, case.analyses.get("frequency_domain"))
+    return run_analysis(case, "frequency_domain")
 
 
 def _life(output, method="narrow_band"):

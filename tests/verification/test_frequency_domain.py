@@ -299,13 +299,13 @@ def test_kirk_outside_its_assumptions_gives_no_numbers(minimal):
     reason = result.skipped["kirk"]
     assert "pinned or flex-joint" in reason and "bottom is free" in reason
     assert [w.code for w in result.warnings].count("method-outside-assumptions") == 1
-    output = adapter.present(case, settings, result)
+    output = adapter.assess(case, settings, result)
     assert output.summary["kirk"] == {"skipped": reason}
     assert output.summary["method"] == "fe"
     assert output.summary["fe"]["max_bending_stress_amplitude_MPa"] > 0.0
     alone = solve_frequency_domain(case, FrequencyDomainSettings(methods=("kirk",)))
     assert alone.methods == () and alone.skipped == {"kirk": reason}
-    summary = adapter.present(case, FrequencyDomainSettings(methods=("kirk",)), alone).summary
+    summary = adapter.assess(case, FrequencyDomainSettings(methods=("kirk",)), alone).summary
     assert summary["skipped"] == reason and summary["kirk"] == {"skipped": reason}
     with pytest.raises(FrequencyDomainError, match="pinned or flex-joint"):
         from riser_cli.solvers.frequency_domain.kirk import check_applicable

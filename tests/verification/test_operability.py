@@ -21,8 +21,8 @@ from riser_cli.checks.api_rp_16q import check as api_rp_16q_check
 from riser_cli.checks.operability import OFFSET_CRITERIA
 from riser_cli.model.analyses import MeshSettings, OperabilitySettings
 from riser_cli.pipeline import run_loaded, write_results
-from riser_cli.pipeline.analyses import frequency_domain as fd_adapter
 from riser_cli.pipeline.analyses import operability as adapter
+from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.operability import offset_case, scaled_current, solve_operability
 from tests.conftest import CASES
 
@@ -51,7 +51,7 @@ def _utilisation(case, offset: float, speed: float) -> float:
     envelope), checked with the case's criteria."""
     point = offset_case(scaled_current(case, speed), offset)
     settings = dataclasses.replace(case.analyses.get("frequency_domain"), mesh=MESH)
-    env = fd_adapter.run(point, settings).envelopes[0]
+    env = run_analysis(point, "frequency_domain", settings, present=False).envelopes[0]
     result = api_rp_16q_check(env, case.criteria.api_rp_16q, point.riser, point.environment)
     return max(c.max_utilisation for c in result.criteria if c.name in OFFSET_CRITERIA)
 

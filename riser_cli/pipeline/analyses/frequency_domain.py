@@ -1,4 +1,5 @@
-"""The ``frequency_domain`` analysis: tables, summary, plots and report of the solver's answer."""
+"""The ``frequency_domain`` analysis: solve, assess (summary, envelope, spectral fatigue) and
+present (tables, plots, report) the solver's answer."""
 
 from __future__ import annotations
 
@@ -14,19 +15,24 @@ from riser_cli.model.analyses import FrequencyDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
+    Block,
     Column,
     Figure,
     FigureRef,
     KeyFigures,
     Paragraph,
+    Presentation,
     Series,
+    Strong,
     Table,
     TableBlock,
 )
 from riser_cli.model.vessel import RAO_DOFS, HarmonicMotion, RaoMotion
 from riser_cli.physics.vessel_motion import interpolate_raos
 from riser_cli.pipeline.assess_fatigue import frequency_domain_fatigue
+from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.frequency_domain import (
     FrequencyDomainError,
     FrequencyDomainResult,
@@ -38,46 +44,44 @@ NAME = "frequency_domain"
 TITLE = "Frequency-domain dynamics"
 
 _ROTATIONS = ("roll", "pitch", "yaw")
+#: Line styles of the methods (and of the spectra's stations) in turn.
+_STYLES = ("-", "--", "-.", ":")
 
 
-def _solve(case: Case, settings: FrequencyDomainSettings) -> FrequencyDomainResult:
+def solve(
+    case: Case, settings: FrequencyDomainSettings, progress: StepProgress | None = None
+) -> FrequencyDomainResult:
+    """Solve the case in the frequency domain; a case the solver cannot handle is reported as
+    an input problem (:class:`~riser_cli.case.errors.CaseError` at ``analyses.frequency_domain``).
+    """
     try:
         return solve_frequency_domain(case, settings)
     except FrequencyDomainError as exc:
         raise CaseError([Problem(str(exc), path=("analyses", NAME), hint=exc.hint)]) from None
 
 
-def run(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
-    """Run the analysis (and, with ``fatigue:``, its sea states); a case it cannot handle is
-    reported as an input problem."""
-    result = _solve(case, settings)
-    fatigue, fatigue_warnings = None, ()
-    if case.fatigue is not None:
-        fatigue, fatigue_warnings = frequency_domain_fatigue(case, settings, result)
-    output = present(case, settings, result)
-    return replace(
-        output,
-        fatigue=() if fatigue is None else (fatigue,),
-        warnings=output.warnings + tuple(fatigue_warnings),
-    )
+def assess(
+    case: Case,
+    settings: FrequencyDomainSettings,
+    result: FrequencyDomainResult,
+    progress: StepProgress | None = None,
+) -> Assessment:
+    """Summary, the first method's design-check envelope, the solver's warnings and, with
+    ``fatigue:``, the spectral fatigue over the sea states
+    (:func:`riser_cli.pipeline.assess_fatigue.frequency_domain_fatigue`).
 
-
-def run_summary(case: Case, settings: FrequencyDomainSettings) -> AnalysisOutput:
-    """Run the analysis and give its summary only (batches: no tables, figures or report)."""
-    result = _solve(case, settings)
-    # the envelope and the fatigue go with the summary: the batch keeps the design-check
-    # verdicts of every variant
+    What a batch keeps of each variant: the envelope and the fatigue go with the summary, so
+    that the design-check verdicts are there without the layout.
+    """
     envelopes = (envelope_of(case, settings, result, result.methods[0]),) if result.methods else ()
     fatigue, fatigue_warnings = None, ()
     if case.fatigue is not None:
         fatigue, fatigue_warnings = frequency_domain_fatigue(case, settings, result)
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
+    return Assessment(
         summary=summary_of(case, settings, result),
-        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
         envelopes=envelopes,
         fatigue=() if fatigue is None else (fatigue,),
+        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
     )
 
 
@@ -403,88 +407,70 @@ def _motion_text(case: Case) -> str:
 
 
 def present(
-    case: Case, settings: FrequencyDomainSettings, result: FrequencyDomainResult
-) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a :class:`FrequencyDomainResult`."""
+    case: Case,
+    settings: FrequencyDomainSettings,
+    result: FrequencyDomainResult,
+    assessment: Assessment,
+) -> Presentation:
+    """Tables, figures and report blocks of a :class:`FrequencyDomainResult` (layout only)."""
     p = result.problem
     skipped_blocks = [
-        Paragraph(f"**{name}** gives no numbers for this riser: {reason}.")
+        Paragraph((Strong(name), f" gives no numbers for this riser: {reason}."))
         for name, reason in result.skipped.items()
     ]
     if not result.methods:
-        return AnalysisOutput(
-            name=NAME,
-            title=TITLE,
-            summary=summary_of(case, settings, result),
-            report=tuple(skipped_blocks),
-            warnings=result.warnings,
-        )
+        return Presentation(report=tuple(skipped_blocks))
     first = result.methods[0]
-    summary = summary_of(case, settings, result)
     tables = [_station_table(case, result, first, NAME)]
     for m in result.methods[1:]:
         tables.append(_station_table(case, result, m, f"{NAME}_{m.method}"))
     figures: list[Figure] = []
-    blocks: list = []
+    blocks: list[Block] = []
     regular = first.envelope.regular
     stat = "amplitude" if regular else "standard deviation"
     extreme = "amplitude" if regular else "most probable maximum"
     z = p.line.elevation
-    styles = ("-", "--", "-.", ":")
     figures.append(
-        Figure(
-            name=f"{NAME}_bending_stress",
-            title=f"Bending stress {extreme} and total along the riser",
-            x_quantity="bending_stress",
-            y_quantity="elevation",
-            x_label="Bending stress",
-            series=tuple(
-                Series(
+        along_riser(
+            f"{NAME}_bending_stress",
+            f"Bending stress {extreme} and total along the riser",
+            "bending_stress",
+            [
+                (
                     f"{m.method} dynamic {extreme}",
                     m.envelope.extreme["bending_stress"],
                     z,
-                    styles[i % 4],
+                    _STYLES[i % 4],
                 )
                 for i, m in enumerate(result.methods)
-            )
-            + (
-                Series(
+            ]
+            + [
+                (
                     f"{first.method} total (mean + dynamic)",
                     first.envelope.total["bending_stress_max"],
                     z,
                     ":",
-                ),
-            ),
+                )
+            ],
+            label="Bending stress",
         )
     )
-    figures.append(
-        Figure(
-            name=f"{NAME}_displacement",
-            title=f"Displacement {extreme} along the riser",
-            x_quantity="displacement",
-            y_quantity="elevation",
-            x_label="Horizontal displacement",
-            y_label="Elevation",
-            series=tuple(
-                Series(m.method, m.envelope.extreme["displacement"], z, styles[i % 4])
+    for quantity, key, what, label in (
+        ("displacement", "displacement", "Displacement", "Horizontal displacement"),
+        ("angle", "angle", "Inclination", "Inclination"),
+    ):
+        shown = along_riser(
+            f"{NAME}_{key}",
+            f"{what} {extreme} along the riser",
+            quantity,
+            [
+                (m.method, m.envelope.extreme[key], z, _STYLES[i % 4])
                 for i, m in enumerate(result.methods)
-            ),
+            ],
+            label=label,
         )
-    )
-    figures.append(
-        Figure(
-            name=f"{NAME}_angle",
-            title=f"Inclination {extreme} along the riser",
-            x_quantity="angle",
-            y_quantity="elevation",
-            x_label="Inclination",
-            y_label="Elevation",
-            series=tuple(
-                Series(m.method, m.envelope.extreme["angle"], z, styles[i % 4])
-                for i, m in enumerate(result.methods)
-            ),
-        )
-    )
+        # the short axis name these two figures have always had
+        figures.append(replace(shown, y_label="Elevation"))
     lines = [
         _sea_text(case, result),
         _motion_text(case),
@@ -606,7 +592,7 @@ def present(
             x_label="Angular frequency",
             y_label="Bending stress spectrum",
             series=tuple(
-                Series(f"s = {s:.1f} m", comps.omega, sp["bending_stress"][j], styles[j % 4])
+                Series(f"s = {s:.1f} m", comps.omega, sp["bending_stress"][j], _STYLES[j % 4])
                 for j, s in enumerate(sp["stations"])
             ),
         )
@@ -635,13 +621,14 @@ def present(
         )
         blocks += [FigureRef(f.name) for f in rao_figures]
     blocks.append(TableBlock(tables[0], max_rows=12))
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary,
-        tables=tuple(tables),
-        figures=tuple(figures),
-        report=tuple(blocks),
-        warnings=result.warnings,
-        envelopes=(envelope_of(case, settings, result, first),),
-    )
+    return Presentation(tables=tuple(tables), figures=tuple(figures), report=tuple(blocks))
+
+
+ANALYSIS = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=FrequencyDomainSettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)

@@ -1,9 +1,11 @@
-"""The ``time_domain`` analysis: envelopes, time histories, snapshots, spectra and the summary."""
+"""The ``time_domain`` analysis: solve (the simulation), assess (summary, envelope, convergence
+study, rainflow fatigue) and present (envelopes, time histories, snapshots, spectra)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import replace
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -13,18 +15,21 @@ from riser_cli.model.analyses import TimeDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
     Block,
     Column,
     Figure,
     FigureRef,
     KeyFigures,
     Paragraph,
+    Presentation,
     Series,
     Table,
     TableBlock,
 )
-from riser_cli.pipeline.assess_fatigue import stress_histories, time_domain_fatigue  # noqa: F401
+from riser_cli.pipeline.assess_fatigue import time_domain_fatigue
+from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.time_domain import (
     ENVELOPE_QUANTITIES,
     HISTORY_QUANTITIES,
@@ -38,9 +43,6 @@ from riser_cli.solvers.time_domain import (
 
 NAME = "time_domain"
 TITLE = "Time-domain dynamics"
-#: The pipeline passes a progress callback ``progress(t, t_end)`` to this analysis.
-REPORTS_PROGRESS = True
-
 _PATH = ("analyses", NAME)
 _SCHEME_TEXT = {
     "implicit": "implicit generalized-alpha (Chung & Hulbert 1993)",
@@ -53,22 +55,25 @@ _SPATIAL_TEXT = {
 }
 
 
-def run(
-    case: Case, settings: TimeDomainSettings, progress: Callable[[float, float], None] | None = None
-) -> AnalysisOutput:
-    """Run the analysis (its convergence study when asked, and with ``fatigue:`` one simulation
-    per sea state, :func:`riser_cli.pipeline.fatigue.time_domain_fatigue`) and lay out its
-    outputs."""
+@dataclass(frozen=True)
+class TimeDomainAssessment(Assessment):
+    """The time domain's assessment: summary, envelope, fatigue, warnings, and its
+    convergence study (the run repeated with the time step and the element length halved in
+    turn) when ``convergence_study: true``.
+
+    Attributes
+    ----------
+    convergence : ConvergenceStudy or None
+    """
+
+    convergence: ConvergenceStudy | None = None
+
+
+@contextmanager
+def _input_problems() -> Iterator[None]:
+    """The solver's refusals of a case as input problems pointing at the key to change."""
     try:
-        result = solve_time_domain(case, settings, progress=progress)
-        study = (
-            convergence_study(case, settings, result, progress=progress)
-            if settings.convergence_study
-            else None
-        )
-        fatigue, fatigue_warnings = None, ()
-        if case.fatigue is not None:
-            fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
+        yield
     except HistoryTooLargeError as exc:
         raise CaseError(
             [
@@ -103,11 +108,43 @@ def run(
                 ]
             ) from None
         raise
-    output = present(case, settings, result, study)
-    return replace(
-        output,
+
+
+def solve(
+    case: Case, settings: TimeDomainSettings, progress: StepProgress | None = None
+) -> TimeDomainResult:
+    """Simulate the case (``progress(t, t_end)`` as it steps); a case the solver refuses (a
+    history too large, an unstable explicit step, a vessel motion without period) is reported
+    as an input problem (:class:`~riser_cli.case.errors.CaseError`)."""
+    with _input_problems():
+        return solve_time_domain(case, settings, progress=progress)
+
+
+def assess(
+    case: Case,
+    settings: TimeDomainSettings,
+    result: TimeDomainResult,
+    progress: StepProgress | None = None,
+) -> TimeDomainAssessment:
+    """Summary, the design-check envelope over the statistics window, the convergence study
+    when asked, and with ``fatigue:`` one simulation per sea state
+    (:func:`riser_cli.pipeline.assess_fatigue.time_domain_fatigue`); ``progress`` follows
+    each further simulation."""
+    with _input_problems():
+        study = (
+            convergence_study(case, settings, result, progress=progress)
+            if settings.convergence_study
+            else None
+        )
+        fatigue, fatigue_warnings = None, ()
+        if case.fatigue is not None:
+            fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
+    return TimeDomainAssessment(
+        summary=_summary(result, study),
+        envelopes=(design_envelope(case, result),),
         fatigue=() if fatigue is None else (fatigue,),
-        warnings=output.warnings + tuple(fatigue_warnings),
+        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
+        convergence=study,
     )
 
 
@@ -316,40 +353,37 @@ def _figures(result: TimeDomainResult) -> tuple[Figure, ...]:
     z = result.line.elevation
     env = result.envelopes
     figs = [
-        Figure(
-            name=f"{NAME}_displacement",
-            title="Displacement envelope",
-            x_quantity="displacement_x",
-            y_quantity="elevation",
-            x_label="Displacement",
-            series=(
-                Series("x min", env["displacement_x"].minimum, z, "--"),
-                Series("x mean", env["displacement_x"].mean, z, "-"),
-                Series("x max", env["displacement_x"].maximum, z, "--"),
-                Series("y min", env["displacement_y"].minimum, z, ":"),
-                Series("y max", env["displacement_y"].maximum, z, ":"),
-            ),
+        along_riser(
+            f"{NAME}_displacement",
+            "Displacement envelope",
+            "displacement_x",
+            [
+                ("x min", env["displacement_x"].minimum, z, "--"),
+                ("x mean", env["displacement_x"].mean, z, "-"),
+                ("x max", env["displacement_x"].maximum, z, "--"),
+                ("y min", env["displacement_y"].minimum, z, ":"),
+                ("y max", env["displacement_y"].maximum, z, ":"),
+            ],
+            label="Displacement",
         ),
-        Figure(
-            name=f"{NAME}_bending_stress",
-            title="Bending stress envelope",
-            x_quantity="bending_stress",
-            y_quantity="elevation",
-            series=(
-                Series("max", env["bending_stress"].maximum, z),
-                Series("mean", env["bending_stress"].mean, z, "--"),
-            ),
+        along_riser(
+            f"{NAME}_bending_stress",
+            "Bending stress envelope",
+            "bending_stress",
+            [
+                ("max", env["bending_stress"].maximum, z, "-"),
+                ("mean", env["bending_stress"].mean, z, "--"),
+            ],
         ),
-        Figure(
-            name=f"{NAME}_tension",
-            title="Effective tension envelope",
-            x_quantity="effective_tension",
-            y_quantity="elevation",
-            series=(
-                Series("min", env["effective_tension"].minimum, z, "--"),
-                Series("max", env["effective_tension"].maximum, z),
-            ),
-            vertical_lines=((0.0, "zero tension"),),
+        along_riser(
+            f"{NAME}_tension",
+            "Effective tension envelope",
+            "effective_tension",
+            [
+                ("min", env["effective_tension"].minimum, z, "--"),
+                ("max", env["effective_tension"].maximum, z, "-"),
+            ],
+            limits=((0.0, "zero tension"),),
         ),
     ]
     t = result.history_times
@@ -401,16 +435,15 @@ def _figures(result: TimeDomainResult) -> tuple[Figure, ...]:
         )
     if result.snapshot_times.size:
         figs.append(
-            Figure(
-                name=f"{NAME}_snapshots",
-                title="The riser at the snapshot times",
-                x_quantity="displacement_x",
-                y_quantity="elevation",
-                x_label="Displacement x",
-                series=tuple(
-                    Series(f"t = {t:.1f} s", result.snapshots["displacement_x"][i], z)
+            along_riser(
+                f"{NAME}_snapshots",
+                "The riser at the snapshot times",
+                "displacement_x",
+                [
+                    (f"t = {t:.1f} s", result.snapshots["displacement_x"][i], z, "-")
                     for i, t in enumerate(result.snapshot_times)
-                ),
+                ],
+                label="Displacement x",
             )
         )
     return tuple(figs)
@@ -453,9 +486,10 @@ def present(
     case: Case,
     settings: TimeDomainSettings,
     result: TimeDomainResult,
-    study: ConvergenceStudy | None = None,
-) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a time-domain run."""
+    assessment: TimeDomainAssessment,
+) -> Presentation:
+    """Tables, figures and report blocks of a time-domain run (layout only)."""
+    study = assessment.convergence
     k = result.key_maxima()
     envelope = _envelope_table(case, result)
     statistics = _statistics_table(result)
@@ -524,16 +558,7 @@ def present(
             ),
             TableBlock(tables[-1]),
         ]
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=_summary(result, study),
-        tables=tuple(tables),
-        figures=figures,
-        report=tuple(report),
-        warnings=result.warnings,
-        envelopes=(design_envelope(case, result),),
-    )
+    return Presentation(tables=tuple(tables), figures=figures, report=tuple(report))
 
 
 def design_envelope(case: Case, result: TimeDomainResult):
@@ -580,3 +605,14 @@ def _plotted_band(frequencies: np.ndarray, density: np.ndarray, fraction: float 
     edge = int(max(np.searchsorted(col, fraction) for col in cumulative.T))
     top = 1.5 * frequencies[min(edge, n - 1)]
     return int(min(n, max(20, np.searchsorted(frequencies, top, side="right"))))
+
+
+ANALYSIS = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=TimeDomainSettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+    reports_progress=True,
+)
