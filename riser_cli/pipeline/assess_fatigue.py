@@ -19,7 +19,7 @@ The layout (``fatigue.csv``, plots, report section) is :mod:`riser_cli.pipeline.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -37,6 +37,7 @@ from riser_cli.checks.fatigue import (
     fatigue_from_histories,
     fatigue_from_spectra,
 )
+from riser_cli.model.analyses import FrequencyDomainSettings, TimeDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.checks import (
     NOT_EVALUATED,
@@ -49,7 +50,11 @@ from riser_cli.model.checks import (
 from riser_cli.model.criteria import FatigueSettings, SeaState
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Waves
-from riser_cli.solvers.frequency_domain import FrequencyDomainError, solve_frequency_domain
+from riser_cli.solvers.frequency_domain import (
+    FrequencyDomainError,
+    FrequencyDomainResult,
+    solve_frequency_domain,
+)
 from riser_cli.solvers.time_domain import TimeDomainResult, solve_time_domain
 
 NAME = "fatigue"
@@ -175,7 +180,9 @@ def assessment_from_lives(
     )
 
 
-def frequency_domain_fatigue(case: Case, settings, result):
+def frequency_domain_fatigue(
+    case: Case, settings: FrequencyDomainSettings, result: FrequencyDomainResult
+) -> tuple[FatigueAssessment | None, tuple[Diagnostic, ...]]:
     """Spectral fatigue of the frequency-domain analysis over the case's sea states.
 
     Parameters
@@ -378,7 +385,12 @@ def _history_statistics(states, area, inertia, d_o, n_points):
     return out
 
 
-def time_domain_fatigue(case: Case, settings, result, progress=None):
+def time_domain_fatigue(
+    case: Case,
+    settings: TimeDomainSettings,
+    result: TimeDomainResult,
+    progress: Callable[[float, float], None] | None = None,
+) -> tuple[FatigueAssessment | None, tuple[Diagnostic, ...]]:
     """Rainflow fatigue of the time-domain analysis over the case's sea states.
 
     One simulation per sea state of :func:`fatigue_sea_states` (the analysis's settings, with

@@ -13,6 +13,8 @@ from riser_cli.case.errors import CaseError, Problem
 from riser_cli.checks.envelope import response_envelope, von_mises_from_extremes
 from riser_cli.model.analyses import FrequencyDomainSettings
 from riser_cli.model.case import Case
+from riser_cli.model.checks import FatigueAssessment
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
     Assessment,
@@ -74,7 +76,8 @@ def assess(
     that the design-check verdicts are there without the layout.
     """
     envelopes = (envelope_of(case, settings, result, result.methods[0]),) if result.methods else ()
-    fatigue, fatigue_warnings = None, ()
+    fatigue: FatigueAssessment | None = None
+    fatigue_warnings: tuple[Diagnostic, ...] = ()
     if case.fatigue is not None:
         fatigue, fatigue_warnings = frequency_domain_fatigue(case, settings, result)
     return Assessment(

@@ -13,6 +13,8 @@ from riser_cli.case.errors import CaseError, Problem
 from riser_cli.checks.envelope import response_envelope
 from riser_cli.model.analyses import TimeDomainSettings
 from riser_cli.model.case import Case
+from riser_cli.model.checks import FatigueAssessment
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
     Assessment,
@@ -136,7 +138,8 @@ def assess(
             if settings.convergence_study
             else None
         )
-        fatigue, fatigue_warnings = None, ()
+        fatigue: FatigueAssessment | None = None
+        fatigue_warnings: tuple[Diagnostic, ...] = ()
         if case.fatigue is not None:
             fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
     return TimeDomainAssessment(
