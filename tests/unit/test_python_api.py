@@ -292,8 +292,9 @@ def test_the_examples_of_the_python_api_page_run(tmp_path, monkeypatch, capsys):
     blocks += ["\n".join(line for line in readme[0].splitlines() if "run_batch" not in line)]
     runnable = [b for b in blocks if "run_batch" not in b]
     assert len(runnable) >= 4
+    namespace: dict = {}  # one namespace, as a reader runs the page top to bottom
     for block in runnable:
-        exec(compile(block, "docs/python-api.md", "exec"), {})
+        exec(compile(block, "docs/python-api.md", "exec"), namespace)
     assert (tmp_path / "results" / "offset-30" / "summary.json").exists()
     printed = capsys.readouterr().out.splitlines()
     assert len(printed) == 4  # the loop: one line per offset
