@@ -4,15 +4,14 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import typer
 
-from riser_cli.batch import BatchInterrupted, Progress, RunOptions, run_batch
-from riser_cli.batch.executors import WorkersKeepDying
-from riser_cli.case.batch import variant_limit
 from riser_cli.cli.common import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, err, guarded, is_terminal, out
-from riser_cli.pipeline import output_directory
+
+if TYPE_CHECKING:
+    from riser_cli.batch import Progress
 
 #: Plain progress lines are printed at most this often [s].
 PLAIN_INTERVAL_S = 1.0
@@ -72,11 +71,11 @@ class RichProgress:
         )
         self.task: TaskID | None = None
 
-    def __enter__(self):
+    def __enter__(self) -> RichProgress:
         self.bar.start()
         return self
 
-    def __exit__(self, *_):
+    def __exit__(self, *_: object) -> None:
         self.bar.stop()
 
     def __call__(self, p: Progress) -> None:
@@ -143,6 +142,12 @@ def command(
     """
 
     def action() -> int:
+        # the batch engine (dask, pandas, the pipeline) is loaded only when a batch runs
+        from riser_cli.batch import BatchInterrupted, RunOptions, run_batch
+        from riser_cli.batch.executors import WorkersKeepDying
+        from riser_cli.case.batch import variant_limit
+        from riser_cli.pipeline import output_directory
+
         directory = output_directory(case, out_dir, many=False)
         options = RunOptions(
             out=directory,

@@ -6,23 +6,24 @@ import datetime as _dt
 import json
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
-from rich.table import Table
 
 from riser_cli._version import __version__
-from riser_cli.case.errors import CaseError, Problem
 from riser_cli.cli.common import EXIT_FAILED, EXIT_OK, err, guarded, out
 from riser_cli.cli.run import load_all, output_directories, print_warnings
-from riser_cli.pipeline import case_inputs, check_output_file, run_loaded, write_results
-from riser_cli.pipeline.regression import (
-    baseline_path,
-    compare,
-    load_baseline,
-    updated_baseline,
-    write_baseline,
-)
-from riser_cli.reports.summary_json import summary_dict
+
+if TYPE_CHECKING:
+    from riser_cli.case import LoadedCase
+    from riser_cli.model.results import CaseResults
+
+
+def run_loaded(item: LoadedCase) -> CaseResults:
+    """:func:`riser_cli.pipeline.run_loaded`, imported when the cases are run (not at start)."""
+    from riser_cli.pipeline import run_loaded as run
+
+    return run(item)
 
 
 def _value(value) -> str:
@@ -57,6 +58,19 @@ def command(
     """Run cases and compare summary.json with baselines; exit 1 on any difference."""
 
     def action() -> int:
+        from rich.table import Table
+
+        from riser_cli.case.errors import CaseError, Problem
+        from riser_cli.pipeline import case_inputs, check_output_file, write_results
+        from riser_cli.pipeline.regression import (
+            baseline_path,
+            compare,
+            load_baseline,
+            updated_baseline,
+            write_baseline,
+        )
+        from riser_cli.reports.summary_json import summary_dict
+
         wrong = [
             Problem(f"must be a finite number >= 0, not {value}", path=(name,))
             for name, value in (("--rtol", rtol), ("--atol", atol))

@@ -6,9 +6,7 @@ from pathlib import Path
 
 import typer
 
-from riser_cli.case.errors import CaseError, Problem
 from riser_cli.cli.common import EXIT_OK, guarded, out
-from riser_cli.pipeline.export import export_xlsx
 
 
 def command(
@@ -25,6 +23,9 @@ def command(
     """Export a results directory (summary.json and CSV tables) to a spreadsheet."""
 
     def action() -> int:
+        from riser_cli.case.errors import CaseError, Problem
+        from riser_cli.pipeline.export import export_xlsx
+
         if xlsx is None:
             raise CaseError([Problem("nothing to export", hint="give --xlsx FILE")])
         path = export_xlsx(results_dir, xlsx)

@@ -7,9 +7,6 @@ from pathlib import Path
 import typer
 
 from riser_cli.cli.common import EXIT_OK, guarded, out
-from riser_cli.pipeline import check_output_directory
-from riser_cli.pipeline.compare import COMPARISON_FILES, compare_directories, write_comparison
-from riser_cli.reports.comparison import comparison_csv, comparison_markdown
 
 
 def command(
@@ -26,6 +23,14 @@ def command(
     """Compare load cases: the governing case per quantity, as Markdown and CSV."""
 
     def action() -> int:
+        from riser_cli.pipeline import check_output_directory
+        from riser_cli.pipeline.compare import (
+            COMPARISON_FILES,
+            compare_directories,
+            write_comparison,
+        )
+        from riser_cli.reports.comparison import comparison_csv, comparison_markdown
+
         inputs = [Path(d) / "summary.json" for d in results_dirs]
         check_output_directory(out_dir, inputs, markers=COMPARISON_FILES)
         comparison = compare_directories(results_dirs)

@@ -2,22 +2,38 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from riser_cli.case import CaseError, load_case
-from riser_cli.case.errors import Problem
 from riser_cli.cli.common import EXIT_FAILED, EXIT_OK, err, guarded, is_terminal, out
-from riser_cli.pipeline import (
-    case_inputs,
-    check_output_directory,
-    output_directory,
-    run_loaded,
-    write_results,
-)
-from riser_cli.reports.provenance import one_line
+
+if TYPE_CHECKING:
+    from riser_cli.case import LoadedCase
+    from riser_cli.model.results import CaseResults
+    from riser_cli.pipeline.run import ProgressHook, StepProgressHook
+
+
+def run_loaded(
+    item: LoadedCase,
+    only: Sequence[str] | None = None,
+    progress: ProgressHook | None = None,
+    step_progress: StepProgressHook | None = None,
+) -> CaseResults:
+    """:func:`riser_cli.pipeline.run_loaded`, imported when a case is run: the pipeline (and
+    with it the solvers, scipy and matplotlib) is not loaded at ``riser`` start."""
+    from riser_cli.pipeline import run_loaded as run
+
+    return run(item, only, progress=progress, step_progress=step_progress)
+
+
+def _one_line(text: str) -> str:
+    from riser_cli.reports.provenance import one_line
+
+    return one_line(text)
 
 
 def split_names(values: list[str] | None) -> list[str] | None:
@@ -27,8 +43,11 @@ def split_names(values: list[str] | None) -> list[str] | None:
     return [name.strip() for value in values for name in value.split(",") if name.strip()]
 
 
-def load_all(paths: list[Path]):
+def load_all(paths: list[Path]) -> list[LoadedCase]:
     """Load every case first, so that one bad file stops the run before anything is written."""
+    from riser_cli.case import load_case
+    from riser_cli.case.errors import CaseError, Problem
+
     loaded, problems = [], []
     for path in paths:
         try:
@@ -51,21 +70,25 @@ def load_all(paths: list[Path]):
     return loaded
 
 
-def output_directories(paths: list[Path], loaded, out_dir: Path | None) -> list[Path]:
+def output_directories(
+    paths: list[Path], loaded: list[LoadedCase], out_dir: Path | None
+) -> list[Path]:
     """The results directory of each case, each checked before anything is solved (a path that
     cannot be written, or that holds an input, is refused now rather than after the run)."""
+    from riser_cli.pipeline import case_inputs, check_output_directory, output_directory
+
     many = len(paths) > 1
     inputs = [f for item in loaded for f in case_inputs(item)]
     return [check_output_directory(output_directory(path, out_dir, many), inputs) for path in paths]
 
 
-def print_warnings(results) -> None:
+def print_warnings(results: CaseResults) -> None:
     """Physics and numerics warnings on stderr."""
     for warning in results.all_warnings():
         err.print(f"warning: {results.case_file_name()}: {warning.text()}", markup=False)
 
 
-def print_checks(path: Path, results) -> None:
+def print_checks(path: Path, results: CaseResults) -> None:
     """One line per design code: ``check PASS|FAIL|NOT EVALUATED <code> <file>: ...``.
 
     PASS and FAIL give the utilisation and where; NOT EVALUATED gives the reason. A pass with
@@ -121,6 +144,8 @@ def command(
     """Run the analyses a case asks for and write summary.json, report.md, CSVs and plots."""
 
     def action() -> int:
+        from riser_cli.pipeline import write_results
+
         names = split_names(only)
         loaded = load_all(cases)
         directories = output_directories(cases, loaded, out_dir)
@@ -145,17 +170,17 @@ def command(
     guarded(action)
 
 
-def _progress_printer():
+def _progress_printer() -> ProgressHook:
     def hook(case_name: str, analysis: str, index: int, count: int) -> None:
         err.print(
-            f"running {analysis} ({index + 1}/{count}) for {one_line(case_name)}", markup=False
+            f"running {analysis} ({index + 1}/{count}) for {_one_line(case_name)}", markup=False
         )
 
     return hook
 
 
 @contextmanager
-def _step_progress(case_name: str):
+def _step_progress(case_name: str) -> Iterator[StepProgressHook]:
     """Progress of the analyses that step in time: a rich bar on a terminal, else plain lines."""
     if not is_terminal():
         last: dict[str, int] = {}
@@ -193,7 +218,7 @@ def _step_progress(case_name: str):
         def draw(analysis: str, done: float, total: float) -> None:
             if analysis not in tasks:
                 # the name is text, not rich markup, and stays on one line
-                label = escape(f"{one_line(case_name)}: {analysis}")
+                label = escape(f"{_one_line(case_name)}: {analysis}")
                 tasks[analysis] = bar.add_task(label, total=total)
             bar.update(tasks[analysis], completed=done, total=total)
 

@@ -3,11 +3,21 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from riser_cli.case import CaseError, load_case
 from riser_cli.cli.common import EXIT_BAD_INPUT, EXIT_OK, err, guarded, out, print_problems
+
+if TYPE_CHECKING:
+    from riser_cli.case import LoadedCase
+
+
+def load_case(path: Path) -> LoadedCase:
+    """:func:`riser_cli.case.load_case`, imported when a case is read (not at ``riser`` start)."""
+    from riser_cli.case import load_case as load
+
+    return load(path)
 
 
 def command(
@@ -16,6 +26,8 @@ def command(
     """Validate case files: prints 'ok <file>' for each valid one, every problem otherwise."""
 
     def action() -> int:
+        from riser_cli.case import CaseError
+
         code = EXIT_OK
         for path in cases:
             try:

@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Literal, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -41,13 +41,17 @@ from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion, Vessel
 from riser_cli.numerics.catenary import solve_catenary
-from riser_cli.numerics.lumped_mass import LineArrays
 from riser_cli.numerics.waves import AiryField
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError
 from riser_cli.physics.properties import section_properties
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import complex_raos, top_motion
+
+if TYPE_CHECKING:
+    # the kernel imports scipy; this module is also loaded to validate a case (the top-tension
+    # estimate), so the kernel is imported where the line is built
+    from riser_cli.numerics.lumped_mass import LineArrays
 
 #: Segments when the case gives no mesh.
 DEFAULT_SEGMENTS = 100
@@ -513,6 +517,8 @@ def _end_hinge(end: EndConnection, ei: float, l0: float) -> tuple[float, str | N
 
 def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
     """The lumped-mass model of the case's riser (module docstring)."""
+    from riser_cli.numerics.lumped_mass import LineArrays
+
     riser, env = case.riser, case.environment
     rho, g = env.water_density, env.gravity
     breaks: list[float] = []

@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+from typing import SupportsFloat
 
 import numpy as np
 
@@ -33,18 +34,21 @@ def table_text(table: Table, provenance: str) -> str:
         for c in table.columns
     ]
     for row in range(table.n_rows):
-        writer.writerow([_cell(values[row]) for values in converted])
+        writer.writerow([cell_text(values[row]) for values in converted])
     return buffer.getvalue()
 
 
-def _cell(value) -> str:
+def cell_text(value: str | SupportsFloat) -> str:
+    """The text of one CSV cell: numbers with 10 significant digits (``-0.0`` as ``0``), NaN
+    as an empty cell, names on one line. The workbook (``reports/xlsx.py``) reads its cells
+    from this text, so that both hold the same values."""
     if isinstance(value, str):
         # one row per line: a name with a line break would otherwise span lines
         return one_line(value)
-    value = float(value)
-    if math.isnan(value):
+    number = float(value)
+    if math.isnan(number):
         return ""
-    return f"{value + 0.0:.10g}"  # + 0.0 turns -0.0 into 0
+    return f"{number + 0.0:.10g}"  # + 0.0 turns -0.0 into 0
 
 
 def write(results: CaseResults, out: OutputDirectory, **_options) -> None:

@@ -24,7 +24,7 @@ import numpy as np
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import CaseResults, Table
 from riser_cli.reports.atomic import OutputDirectory
-from riser_cli.reports.csv_tables import _cell as csv_cell
+from riser_cli.reports.csv_tables import cell_text
 from riser_cli.reports.provenance import one_line
 from riser_cli.reports.summary_json import summary_dict
 
@@ -68,7 +68,7 @@ def sheet_from_table(table: Table) -> Sheet:
         else list(np.asarray(to_output(np.asarray(c.values, float), c.quantity)))
         for c in table.columns
     ]
-    rows = tuple(tuple(_parse(csv_cell(col[r])) for col in columns) for r in range(table.n_rows))
+    rows = tuple(tuple(_parse(cell_text(col[r])) for col in columns) for r in range(table.n_rows))
     return Sheet(table.name, table.title, tuple(c.header for c in table.columns), rows)
 
 
