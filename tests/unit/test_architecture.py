@@ -528,9 +528,8 @@ def test_help_and_validate_load_no_numerical_library(tmp_path):
     so that a loaded CI machine gives the same answer (benchmarks/cli_start.py times them)."""
     record = tmp_path / "modules.json"
     case = ROOT / "cases" / "api2j-500-20-1.yaml"
-    env = dict(
-        os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])
-    )
+    path = [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(path))
     subprocess.run(
         [sys.executable, "-c", _START_PROBE, str(record), str(case)],
         check=True,
@@ -541,8 +540,9 @@ def test_help_and_validate_load_no_numerical_library(tmp_path):
     )
     loaded = json.loads(record.read_text())
     assert loaded["help exit"] == 0 and loaded["validate exit"] == 0, loaded
-    assert not _heavy(loaded["help"]), _heavy(loaded["help"])
-    assert not _heavy(loaded["validate"]), _heavy(loaded["validate"])
+    for command in ("help", "validate"):
+        heavy = _heavy(loaded[command])
+        assert not heavy, f"riser {command} loads {', '.join(heavy[:10])}"
     # --help lists the commands without reading any case: no case layer, pipeline or numpy
     light = [
         name
@@ -550,7 +550,7 @@ def test_help_and_validate_load_no_numerical_library(tmp_path):
         if name.split(".")[0] in {"numpy", "pint", "jsonschema", "yaml"}
         or name.startswith(("riser_cli.case", "riser_cli.pipeline", "riser_cli.batch"))
     ]
-    assert not light, light
+    assert not light, f"riser --help loads {', '.join(light[:10])}"
 
 
 def test_the_heavy_module_filter():
