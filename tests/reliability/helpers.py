@@ -9,6 +9,11 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
+# The command line imports the case layer, the pipeline and the batch engine only when a
+# command needs them (a fast start); imported here, so that the timed refusals measure the
+# refusal and not the first import in this process.
+import riser_cli.batch  # noqa: F401
+import riser_cli.pipeline  # noqa: F401
 from riser_cli.cli.app import app
 
 #: The base case of the audit's reproducers (issue 14), each test changes one thing.
