@@ -96,15 +96,17 @@ def notable_modules(args: list[str]) -> list[str]:
     )
     loaded = done.stderr.splitlines()
     return [
-        prefix.rstrip(".")
-        for prefix in NOTABLE
-        if any(
-            name.startswith(prefix)
-            if prefix.endswith(".")
-            else (name == prefix or name.startswith(prefix + "."))
-            for name in loaded
-        )
+        prefix.rstrip(".") for prefix in NOTABLE if any(_under(name, prefix) for name in loaded)
     ]
+
+
+def _under(name: str, prefix: str) -> bool:
+    """``name`` is the package ``prefix`` or one of its modules; for ``scipy.``, one of scipy's
+    public sub-packages (not the private modules the bare package loads)."""
+    if prefix == "scipy.":
+        top, _, rest = name.partition(".")
+        return top == "scipy" and bool(rest) and not rest.startswith("_") and rest != "version"
+    return name == prefix or name.startswith(prefix + ".")
 
 
 def main() -> None:
