@@ -55,7 +55,8 @@ def load_case(source: str | os.PathLike | Mapping[str, Any], name: str | None = 
     source : str, path or mapping
         A path to a ``.yaml`` case file; a mapping with the keys of a case file (values as a
         case file accepts them: numbers in the case units or unit strings such as
-        ``"16 in"``); or the YAML text of a case (a string holding a newline).
+        ``"16 in"``); or the YAML text of a case (a string holding a line break that names
+        no file).
     name : str, optional
         What messages call the case when it is not a file (default ``<dict>`` or ``<text>``).
 
@@ -74,8 +75,8 @@ def load_case(source: str | os.PathLike | Mapping[str, Any], name: str | None = 
     if isinstance(source, Mapping):
         raw = copy.deepcopy(dict(source))
         return resolve(raw, None, name or "<dict>")
-    if isinstance(source, str) and "\n" in source:
-        return load_case_text(source, name or "<text>")
+    if _is_yaml_text(source):
+        return load_case_text(str(source), name or "<text>")
     if not isinstance(source, str | os.PathLike):
         raise CaseError(
             [
@@ -304,7 +305,7 @@ def run_batch(
     from riser_cli.case.batch import BatchSource
 
     source: str | os.PathLike | BatchSource
-    if isinstance(case, str | os.PathLike) and not (isinstance(case, str) and "\n" in case):
+    if isinstance(case, str | os.PathLike) and not _is_yaml_text(case):
         source = case
     else:
         loaded = case if isinstance(case, LoadedCase) else load_case(case)
@@ -330,6 +331,16 @@ def run_batch(
     if monte_carlo is not None:
         table.attrs["monte_carlo"] = monte_carlo
     return table
+
+
+def _is_yaml_text(source: object) -> bool:
+    """A string with a line break that is not the name of an existing file is YAML text."""
+    if not isinstance(source, str) or "\n" not in source:
+        return False
+    try:
+        return not os.path.lexists(source)
+    except (OSError, ValueError):  # too long, or a NUL byte: not a file name
+        return True
 
 
 def _no_marks() -> Any:

@@ -20,10 +20,11 @@ if TYPE_CHECKING:
 
 
 def run_loaded(item: LoadedCase) -> CaseResults:
-    """:func:`riser_cli.pipeline.run_loaded`, imported when the cases are run (not at start)."""
-    from riser_cli.pipeline import run_loaded as run
+    """:func:`riser_cli.run` (the public API) laid out for the writers, imported when the
+    cases are run (not at start)."""
+    from riser_cli.api import run
 
-    return run(item)
+    return run(item).laid_out
 
 
 def _value(value) -> str:

@@ -23,11 +23,12 @@ def run_loaded(
     progress: ProgressHook | None = None,
     step_progress: StepProgressHook | None = None,
 ) -> CaseResults:
-    """:func:`riser_cli.pipeline.run_loaded`, imported when a case is run: the pipeline (and
-    with it the solvers, scipy and matplotlib) is not loaded at ``riser`` start."""
-    from riser_cli.pipeline import run_loaded as run
+    """:func:`riser_cli.run` (the public API) laid out for the writers, imported when a case is
+    run: the pipeline (and with it the solvers, scipy and matplotlib) is not loaded at
+    ``riser`` start."""
+    from riser_cli.api import run
 
-    return run(item, only, progress=progress, step_progress=step_progress)
+    return run(item, only, progress=progress, step_progress=step_progress).laid_out
 
 
 def _one_line(text: str) -> str:
@@ -45,7 +46,7 @@ def split_names(values: list[str] | None) -> list[str] | None:
 
 def load_all(paths: list[Path]) -> list[LoadedCase]:
     """Load every case first, so that one bad file stops the run before anything is written."""
-    from riser_cli.case import load_case
+    from riser_cli.api import load_case
     from riser_cli.case.errors import CaseError, Problem
 
     loaded, problems = [], []

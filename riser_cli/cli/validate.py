@@ -14,8 +14,9 @@ if TYPE_CHECKING:
 
 
 def load_case(path: Path) -> LoadedCase:
-    """:func:`riser_cli.case.load_case`, imported when a case is read (not at ``riser`` start)."""
-    from riser_cli.case import load_case as load
+    """:func:`riser_cli.load_case` (the public API), imported when a case is read (not at
+    ``riser`` start)."""
+    from riser_cli.api import load_case as load
 
     return load(path)
 

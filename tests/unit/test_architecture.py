@@ -57,32 +57,10 @@ LAYER_DEPENDENCIES = {
     # under it), prints; it computes nothing itself, so it needs no solver, physics, numerics
     # or checks of its own
     "cli": {"cli", "api", "batch", "pipeline", "case", "reports", "model", "_version"},
+    # the public Python API (one module): what scripts call and the command line shells over
+    "api": {"api", "batch", "pipeline", "case", "reports", "model", "_version"},
 }
 
-#: Import cycles known to exist, each the set of modules that import each other. Being removed
-#: by the case/ work of issue 15 (``loader -> batch -> loader``, ``build -> batch -> build``,
-#: and through them ``checks -> build``); delete this allow-list when that lands. Nothing else
-#: may be added here.
-KNOWN_CYCLES: tuple[frozenset[str], ...] = (
-    frozenset(
-        {
-            "riser_cli.case.batch",
-            "riser_cli.case.build",
-            "riser_cli.case.checks",
-            "riser_cli.case.loader",
-        }
-    ),
-)
-#: Private names known to be imported across modules: (importing module, defining module,
-#: name). Being removed by the same case/ work (dotted paths in one module, batch-block
-#: validation without ``resolve``); delete this allow-list when that lands.
-KNOWN_PRIVATE_IMPORTS = frozenset(
-    {
-        ("riser_cli.case.batch", "riser_cli.case.schema", "_resolve"),
-        ("riser_cli.case.batch", "riser_cli.case.schema", "_properties"),
-        ("riser_cli.case.batch", "riser_cli.case.schema", "_validator"),
-    }
-)
 #: Private module names that any module may import.
 PUBLIC_PRIVATE_MODULES = {"_version"}
 
@@ -115,7 +93,8 @@ def _imports(path: Path) -> set[str]:
 
 
 def _modules(layer: str):
-    return sorted((PACKAGE / layer).rglob("*.py"))
+    single = PACKAGE / f"{layer}.py"  # a layer of one module (api.py)
+    return [single] if single.exists() else sorted((PACKAGE / layer).rglob("*.py"))
 
 
 @pytest.mark.parametrize("layer", sorted(LAYER_DEPENDENCIES))
@@ -272,8 +251,6 @@ def test_no_import_cycles_within_a_layer():
     inside functions, which only hide it from Python)."""
     bad = []
     for modules, cycle in _cycles_within_layers():
-        if any(set(modules) <= known for known in KNOWN_CYCLES):
-            continue
         short = [name.removeprefix("riser_cli.") for name in modules]
         bad.append(
             f"{', '.join(short)} import each other, e.g. "
@@ -362,8 +339,6 @@ def test_no_private_name_is_used_from_another_module():
     bad = []
     for module in _package_modules():
         for source, name, line in sorted(set(_private_uses(module))):
-            if (module, source, name) in KNOWN_PRIVATE_IMPORTS:
-                continue
             where = _package_modules()[module].relative_to(ROOT)
             bad.append(f"{where}:{line} uses {source}.{name}")
     assert not bad, "\n".join(bad)
@@ -435,15 +410,6 @@ def _layers_of(diagram: str) -> list[frozenset[str]]:
     ]
 
 
-_DIAGRAM_UPDATE = pytest.mark.xfail(
-    strict=True,
-    reason="riser_cli/__init__.py, README.md and DEVELOPERS.md draw different diagrams until "
-    "the issue-15 merge updates them to one (cli -> api -> batch -> ...); remove this mark "
-    "then",
-)
-
-
-@_DIAGRAM_UPDATE
 def test_every_document_draws_the_same_layer_diagram():
     diagrams = _diagram_sources()
     steps = {name: _layers_of(text) for name, text in diagrams.items()}
@@ -452,7 +418,6 @@ def test_every_document_draws_the_same_layer_diagram():
     )
 
 
-@_DIAGRAM_UPDATE
 def test_the_layer_diagram_is_the_layering_this_file_checks():
     """Every layer checked here is drawn, every layer drawn exists, and no layer may import
     one drawn before it (upstream)."""
