@@ -16,8 +16,19 @@ from __future__ import annotations
 import functools
 import math
 import re
+import sys
 
-import pint
+# pint imports dask when it is installed (the ``dask`` extra), for dask arrays riser never gives
+# it, and that import is a sixth of ``riser validate``'s start: pint is imported with dask
+# hidden; dask stays importable afterwards (batches on a cluster import it themselves)
+_HIDE_DASK = "dask" not in sys.modules
+if _HIDE_DASK:
+    sys.modules["dask"] = None  # type: ignore[assignment]  # ``import dask`` fails
+try:
+    import pint  # noqa: E402
+finally:
+    if _HIDE_DASK and sys.modules.get("dask", 0) is None:
+        del sys.modules["dask"]
 
 _LEADING_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d)")
 #: Longest quantity string accepted [characters].
