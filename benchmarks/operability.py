@@ -29,21 +29,21 @@ sys.path.insert(0, str(ROOT))
 
 from riser_cli.batch import RunOptions, run_batch  # noqa: E402
 from riser_cli.case import load_case  # noqa: E402
-from riser_cli.pipeline import run_loaded  # noqa: E402
+from riser_cli.pipeline.run import run_analysis  # noqa: E402
 
 CASE = ROOT / "cases" / "drillship-1500m.yaml"
 
 
 def in_process(repeats: int = 3) -> tuple[float, int, dict]:
     """Fastest wall time of the operability analysis [s], the grid points and its summary."""
-    loaded = load_case(CASE)
+    case = load_case(CASE).case
     best = np.inf
     summary = {}
     for _ in range(repeats):
         t0 = time.perf_counter()
-        results = run_loaded(loaded, ["operability"])
+        output = run_analysis(case, "operability")
         best = min(best, time.perf_counter() - t0)
-        summary = results.output("operability").summary
+        summary = output.summary
     points = summary["offset_points"] * len(summary["current_speeds_m_s"])
     return best, points, summary
 

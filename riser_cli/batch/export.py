@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from riser_cli.model.results import Column, Table
+from riser_cli.model.results import Code, Column, Strong, Table, Text, TextTable
 
 
 def _column(name: str, values: list) -> Column:
@@ -114,22 +114,39 @@ def governing_variants(rows) -> dict[str, dict]:
     return out
 
 
-def governing_markdown(governing: dict[str, dict]) -> str:
-    """Markdown table of :func:`governing_variants`: one row per code."""
-    lines = [
-        "| check | governing variant | its inputs | max utilisation | its result | "
-        "variants passed / failed / not evaluated |",
-        "|---|---|---|---|---|---|",
-    ]
+def governing_table(governing: dict[str, dict]) -> TextTable:
+    """The report's table of :func:`governing_variants`: one row per code."""
+    rows = []
     for code, e in governing.items():
         u = e["max_utilisation"]
         inputs = ", ".join(f"{k} = {v}" for k, v in e["inputs"].items())
         what = " ".join(x for x in (e["label"] or "", inputs) if x) or "–"
         status = e["status"]
-        shown = {"pass": "PASS", "fail": "**FAIL**"}.get(status, "NOT EVALUATED")
-        lines.append(
-            f"| `{code}` | {'–' if e['governing_variant'] is None else e['governing_variant']} | "
-            f"{what} | {'–' if u is None else f'{u:.3f}'} | {shown} | "
-            f"{e['variants_passed']} / {e['variants_failed']} / {e['variants_not_evaluated']} |"
+        shown: Text = (
+            "PASS"
+            if status == "pass"
+            else (Strong("FAIL"),)
+            if status == "fail"
+            else "NOT EVALUATED"
         )
-    return "\n".join(lines)
+        rows.append(
+            (
+                (Code(code),),
+                "–" if e["governing_variant"] is None else str(e["governing_variant"]),
+                what,
+                "–" if u is None else f"{u:.3f}",
+                shown,
+                f"{e['variants_passed']} / {e['variants_failed']} / {e['variants_not_evaluated']}",
+            )
+        )
+    return TextTable(
+        headers=(
+            "check",
+            "governing variant",
+            "its inputs",
+            "max utilisation",
+            "its result",
+            "variants passed / failed / not evaluated",
+        ),
+        rows=tuple(rows),
+    )

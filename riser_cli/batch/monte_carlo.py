@@ -34,6 +34,7 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.results import (
     AnalysisOutput,
     Block,
+    Code,
     Column,
     Figure,
     FigureRef,
@@ -639,14 +640,17 @@ def monte_carlo_output(stats: MonteCarloStatistics, design: SampleDesign, rows) 
     }[mc.sampler]
     report: list[Block] = [
         Paragraph(
-            f"{stats.runs} runs of the `{mc.analysis}` analysis ({stats.completed} completed, "
-            f"{stats.failed} failed), sampled with {sampler_text}, seed {mc.seed}. Distributions "
-            "with bounds are truncated (inverse CDF on the truncated probability range); "
-            "expressions are clipped to their bounds. Failure probabilities are counts of "
-            "samples beyond the limit with "
-            f"{mc.confidence:.0%} Clopper-Pearson intervals; reliability index "
-            "beta = -Phi^-1(Pf). Spearman rank correlations use a direction's cos and sin "
-            "(Wang, Zhou & Hu 2025, section 3.5)."
+            (
+                f"{stats.runs} runs of the ",
+                Code(mc.analysis),
+                f" analysis ({stats.completed} completed, {stats.failed} failed), sampled "
+                f"with {sampler_text}, seed {mc.seed}. Distributions with bounds are truncated "
+                "(inverse CDF on the truncated probability range); expressions are clipped to "
+                "their bounds. Failure probabilities are counts of samples beyond the limit "
+                f"with {mc.confidence:.0%} Clopper-Pearson intervals; reliability index "
+                "beta = -Phi^-1(Pf). Spearman rank correlations use a direction's cos and sin "
+                "(Wang, Zhou & Hu 2025, section 3.5).",
+            )
         ),
         *[Paragraph(f"Note: {note}.") for note in stats.notes],
         *_failed_paragraphs(stats),

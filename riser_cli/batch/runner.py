@@ -32,13 +32,22 @@ from riser_cli.batch.executors import (
     run_chunk,
     run_variant,
 )
-from riser_cli.batch.export import governing_markdown, governing_variants, store_table
+from riser_cli.batch.export import governing_table, governing_variants, store_table
 from riser_cli.batch.spec import BatchPlan, definition_changes, plan_batch
 from riser_cli.batch.store import STORE_NAME, BatchStore, StoreCorrupt, StoreMismatch
 from riser_cli.case import CaseError, LoadedCase, Problem
 from riser_cli.case.batch import BatchSource, load_batch_case
 from riser_cli.model.batch import MonteCarloSettings
-from riser_cli.model.results import AnalysisOutput, Block, CaseResults, Paragraph, TableBlock
+from riser_cli.model.results import (
+    AnalysisOutput,
+    Block,
+    CaseResults,
+    Code,
+    Inline,
+    Notes,
+    Paragraph,
+    TableBlock,
+)
 from riser_cli.pipeline import case_inputs, check_output_directory, run_loaded, write_results
 from riser_cli.reports.provenance import provenance_line
 from riser_cli.reports.xlsx import sheet_from_table, workbook_bytes
@@ -437,11 +446,11 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
     return report
 
 
-def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -> list[Path]:
-    """Write the batch's tables, workbook, summary, report and plots from the stored rows."""
-    source = plan.source
-    loaded = source.loaded
-    base = run_loaded(loaded, ["properties"])
+def batch_output(plan: BatchPlan, rows, report: BatchReport) -> AnalysisOutput:
+    """The ``batch`` section of the stored rows: ``batch.csv``, the summary (counts, the
+    governing variant of each design code) and the report blocks."""
+    rows = list(rows)
+    loaded = plan.source.loaded
     input_keys = list(dict.fromkeys(k for v in plan.variants for k in v.inputs))
     table = store_table(rows, input_keys)
     ok = sum(1 for r in rows if r.status == "ok")
@@ -464,39 +473,56 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         "variant_wall_time_s": sum(r.wall_time_s or 0.0 for r in rows),
     }
     workbook = len(plan.variants) <= XLSX_MAX_VARIANTS or loaded.case.outputs.xlsx
+    files: tuple[Inline, ...] = (
+        (" and ", Code("batch.xlsx"), ".")
+        if workbook
+        else (
+            f" (no workbook above {XLSX_MAX_VARIANTS} variants unless the case sets ",
+            Code("outputs: {xlsx: true}"),
+            "; ",
+            Code("riser export"),
+            " writes one from this directory).",
+        )
+    )
     blocks: list[Block] = [
         Paragraph(
-            f"{len(plan.variants)} variants of this case, each validated as a full case and run "
-            f"with {', '.join(plan.analyses)}: {ok} completed, {failed} failed. One row per "
-            f"variant in `{STORE_NAME}` (SQLite), `batch.csv`"
-            + (
-                " and `batch.xlsx`."
-                if workbook
-                else f" (no workbook above {XLSX_MAX_VARIANTS} variants unless the case sets "
-                "`outputs: {xlsx: true}`; `riser export` writes one from this directory)."
+            (
+                f"{len(plan.variants)} variants of this case, each validated as a full case and "
+                f"run with {', '.join(plan.analyses)}: {ok} completed, {failed} failed. One row "
+                "per variant in ",
+                Code(STORE_NAME),
+                " (SQLite), ",
+                Code("batch.csv"),
+                *files,
             )
         ),
     ]
     governing = governing_variants(rows)
     if governing:
         summary["checks"] = governing
-        blocks.append(
+        blocks += [
             Paragraph(
-                "Design checks: the governing variant of each code is the one with the largest "
-                "utilisation (`checks.<code>.max_utilisation` in `batch.csv`).\n\n"
-                + governing_markdown(governing)
-            )
-        )
+                (
+                    "Design checks: the governing variant of each code is the one with the "
+                    "largest utilisation (",
+                    Code("checks.<code>.max_utilisation"),
+                    " in ",
+                    Code("batch.csv"),
+                    ").",
+                )
+            ),
+            governing_table(governing),
+        ]
     failures = [r for r in rows if r.status == "failed"]
     if failures:
         blocks.append(
-            Paragraph(
-                "Failed variants (first 10):\n\n"
-                + "\n".join(f"- variant {r.variant}: {r.error}" for r in failures[:10])
+            Notes(
+                tuple(f"variant {r.variant}: {r.error}" for r in failures[:10]),
+                title="Failed variants (first 10)",
             )
         )
     blocks.append(TableBlock(table, max_rows=30))
-    batch_output = AnalysisOutput(
+    return AnalysisOutput(
         name="batch",
         title="Batch",
         summary=summary,
@@ -504,6 +530,15 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         report=tuple(blocks),
         wall_time_s=report.wall_time_s,
     )
+
+
+def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -> list[Path]:
+    """Write the batch's tables, workbook, summary, report and plots from the stored rows."""
+    rows = list(rows)
+    source = plan.source
+    loaded = source.loaded
+    base = run_loaded(loaded, ["properties"])
+    batch = batch_output(plan, rows, report)
     outputs = [*base.outputs]
     if plan.kind == "monte_carlo":
         mc = plan.settings
@@ -512,7 +547,7 @@ def finish(plan: BatchPlan, rows, out: Path, plots: bool, report: BatchReport) -
         stats = monte_carlo.analyse(mc, plan.design, rows, loaded, source.filename)
         mc_output = monte_carlo.monte_carlo_output(stats, plan.design, rows)
         outputs.append(replace(mc_output, wall_time_s=time.perf_counter() - start))
-    outputs.append(batch_output)
+    outputs.append(batch)
     results = CaseResults(
         case_name=base.case_name,
         description=base.description,

@@ -45,7 +45,12 @@ from riser_cli.numerics.lumped_mass import LineArrays
 from riser_cli.numerics.waves import AiryField
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError
-from riser_cli.physics.properties import section_properties
+from riser_cli.physics.properties import (
+    section_properties,
+    series_axial_stiffness,
+    submerged_line_weight,
+    submerged_weight,
+)
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import complex_raos, top_motion
 
@@ -691,16 +696,9 @@ def estimated_top_tension(riser: Riser, environment: Environment, vessel: Vessel
     top, bottom = _end_positions(riser, vessel)
     props = [section_properties(sec, riser.contents_density, environment) for sec in riser.sections]
     lengths = np.array([sec.length for sec in riser.sections])
-    g, rho = environment.gravity, environment.water_density
-    weight = float(
-        np.sum([p.effective_weight_submerged * L for p, L in zip(props, lengths, strict=True)])
-    )
-    for a in riser.attachments:
-        if a.type != "tether":
-            weight += g * (a.mass - rho * a.volume)
-    weight += g * (riser.bottom_mass.mass - rho * riser.bottom_mass.volume)
+    weight = submerged_line_weight(riser, environment)
     total = float(lengths.sum())
-    ea = total / float(np.sum([L / p.axial_stiffness for p, L in zip(props, lengths, strict=True)]))
+    ea = series_axial_stiffness(lengths, np.array([p.axial_stiffness for p in props]))
     upper, lower = (top, bottom) if top[2] >= bottom[2] else (bottom, top)
     span = float(np.hypot(*(upper[:2] - lower[:2])))
     height = float(upper[2] - lower[2])
@@ -713,6 +711,22 @@ def estimated_top_tension(riser: Riser, environment: Environment, vessel: Vessel
             except ValueError:
                 continue
     return max(abs(weight), 1.0)
+
+
+def weight_per_length(line: LineArrays, environment: Environment) -> np.ndarray:
+    """Effective weight per length of each segment, as if submerged [N/m]: pipe, contents and
+    distributed attachments (:func:`riser_cli.physics.properties.submerged_weight`)."""
+    mass = line.mass_per_length + line.contents_mass_per_length
+    return np.asarray(submerged_weight(mass, line.displaced_area, environment))
+
+
+def line_weight(line: LineArrays, environment: Environment) -> float:
+    """Effective weight of the whole line as if submerged [N]: the segments
+    (:func:`weight_per_length`) and the point masses (attachments and bottom mass); the
+    lumped model's :func:`riser_cli.physics.properties.submerged_line_weight`."""
+    segments = np.sum(weight_per_length(line, environment) * line.unstretched_length)
+    points = np.sum(submerged_weight(line.point_mass, line.point_volume, environment))
+    return float(segments + points)
 
 
 def initial_shape(
@@ -732,12 +746,8 @@ def initial_shape(
     if length <= chord * (1.0 + 1e-6):
         return straight
     L0 = line.unstretched_length
-    rho, g = line.water_density, line.gravity
-    weight = g * (line.mass_per_length + line.contents_mass_per_length - rho * line.displaced_area)
-    w_mean = (
-        float(np.sum(weight * L0) + g * np.sum(line.point_mass - rho * line.point_volume)) / length
-    )
-    ea = float(np.sum(L0) / np.sum(L0 / line.axial_stiffness))
+    w_mean = line_weight(line, env) / length
+    ea = series_axial_stiffness(L0, line.axial_stiffness)
     upper_is_top = top[2] >= bottom[2]
     upper, lower = (top, bottom) if upper_is_top else (bottom, top)
     horizontal = upper[:2] - lower[:2]

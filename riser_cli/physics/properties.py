@@ -5,7 +5,8 @@ Formulas (``docs/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-
 - steel area ``A_s = pi/4 (OD^2 - ID^2)``, bore area ``A_i = pi/4 ID^2``,
   second moment ``I = pi/64 (OD^4 - ID^4)``, ``EI = E I``, ``EA = E A_s`` (unless overridden);
 - mass per length for dynamics ``m = m_s + rho_c A_i + Ca rho_w pi/4 D_b^2``;
-- effective weight per length ``w = g (m_s + rho_c A_i - rho_w pi/4 D_b^2)``;
+- effective weight per length ``w = g (m_s + rho_c A_i - rho_w pi/4 D_b^2)``, and of a lumped
+  item (bottom mass, clump, buoy) ``W = g (m - rho_w V)`` (:func:`submerged_weight`);
 - effective tension ``T(s) = T_top - integral_0^s w ds``.
 
 Above the mean water level the displaced water and the added mass are zero (a riser top in
@@ -76,6 +77,28 @@ class SectionProperties:
     effective_weight_in_air: float
 
 
+def submerged_weight(
+    mass: float | np.ndarray, displaced: float | np.ndarray, environment: Environment
+) -> float | np.ndarray:
+    """Effective (submerged) weight ``g (m - rho_w V)``: weight less buoyancy (Archimedes).
+
+    Parameters
+    ----------
+    mass : float or ndarray
+        Mass in air [kg], or per length [kg/m] (contents included).
+    displaced : float or ndarray
+        Displaced volume [m^3], or displaced area per length [m^2] (zero in air).
+    environment : Environment
+        Water density [kg/m^3] and gravity [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        [N], or [N/m] per length.
+    """
+    return environment.gravity * (mass - environment.water_density * displaced)
+
+
 def section_properties(
     section: Section, contents_density: float, environment: Environment
 ) -> SectionProperties:
@@ -106,7 +129,7 @@ def section_properties(
         if section.axial_stiffness is not None
         else section.youngs_modulus * steel_area
     )
-    rho_w, g = environment.water_density, environment.gravity
+    rho_w = environment.water_density
     contents_mass = contents_density * inner_area
     added_mass = section.added_mass_coefficient * rho_w * displaced_area
     in_air = section.mass_per_length + contents_mass
@@ -123,8 +146,8 @@ def section_properties(
         added_mass=added_mass,
         dynamic_mass_submerged=in_air + added_mass,
         dynamic_mass_in_air=in_air,
-        effective_weight_submerged=g * (in_air - rho_w * displaced_area),
-        effective_weight_in_air=g * in_air,
+        effective_weight_submerged=float(submerged_weight(in_air, displaced_area, environment)),
+        effective_weight_in_air=float(submerged_weight(in_air, 0.0, environment)),
     )
 
 
@@ -132,8 +155,7 @@ def bottom_mass_weight(riser: Riser, environment: Environment) -> float:
     """Effective (submerged) weight of the bottom lumped mass [N]."""
     bm = riser.bottom_mass
     submerged = riser.bottom.elevation < 0.0
-    buoyancy = environment.water_density * bm.volume if submerged else 0.0
-    return environment.gravity * (bm.mass - buoyancy)
+    return float(submerged_weight(bm.mass, bm.volume if submerged else 0.0, environment))
 
 
 def bottom_mass_dynamic(riser: Riser, environment: Environment) -> float:
@@ -154,6 +176,32 @@ def total_effective_weight(riser: Riser, environment: Environment) -> float:
         wet = section.length - dry
         total += props.effective_weight_in_air * dry + props.effective_weight_submerged * wet
     return total
+
+
+def submerged_line_weight(riser: Riser, environment: Environment) -> float:
+    """Effective weight of the whole line as if every part were submerged [N]: the sections,
+    the attachments (clumps, buoys, buoyancy modules; tethers weigh nothing) and the bottom
+    mass (:func:`submerged_weight`). The weight of a line between two end positions (a
+    catenary, a lazy wave), which lies below MWL but for a short top length."""
+    density = riser.contents_density
+    per_length = [
+        section_properties(section, density, environment).effective_weight_submerged
+        for section in riser.sections
+    ]
+    lengths = [section.length for section in riser.sections]
+    weight = float(np.sum([w * L for w, L in zip(per_length, lengths, strict=True)]))
+    for attachment in riser.attachments:
+        if attachment.type != "tether":
+            weight += float(submerged_weight(attachment.mass, attachment.volume, environment))
+    bm = riser.bottom_mass
+    return weight + float(submerged_weight(bm.mass, bm.volume, environment))
+
+
+def series_axial_stiffness(lengths: np.ndarray, axial_stiffness: np.ndarray) -> float:
+    """Axial stiffness of pieces in series [N]: ``EA = L / sum(L_i / EA_i)`` (equal force in
+    every piece, extensions adding up)."""
+    lengths = np.asarray(lengths, dtype=float)
+    return float(np.sum(lengths) / np.sum(lengths / np.asarray(axial_stiffness, dtype=float)))
 
 
 def free_hanging_top_tension(riser: Riser, environment: Environment) -> float:

@@ -26,14 +26,22 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
     AnalysisOutput,
+    Block,
+    Code,
     Column,
     Figure,
     FigureRef,
+    Inline,
+    Notes,
     Paragraph,
     Presentation,
     Series,
+    Strong,
     Table,
+    Text,
+    TextTable,
 )
+from riser_cli.pipeline.layout import along_riser
 
 NAME = "checks"
 TITLE = "Design checks"
@@ -48,17 +56,18 @@ def _number(value: float | None, quantity: str) -> str:
     return f"{converted:.4g}{unit}"
 
 
-def _verdict(passed: bool | None, reason: str = "") -> str:
+def _verdict(passed: bool | None, reason: str = "") -> tuple[Inline, ...]:
     if passed is None:
-        return "NOT EVALUATED" + (f": {reason}" if reason else "")
-    return "PASS" if passed else "**FAIL**"
+        return ("NOT EVALUATED" + (f": {reason}" if reason else ""),)
+    return ("PASS",) if passed else (Strong("FAIL"),)
 
 
-def entry_verdict(entry: dict) -> str:
-    """Markdown verdict of a ``checks.<code>`` summary entry: PASS, **FAIL** or NOT EVALUATED
+def entry_verdict(entry: dict) -> Text:
+    """Verdict of a ``checks.<code>`` summary entry: PASS, FAIL (emphasised) or NOT EVALUATED
     with the reason; a pass with criteria that no analysis evaluated names them.
 
-    A missing ``pass`` is not a pass (it reads NOT EVALUATED).
+    A missing ``pass`` is not a pass (it reads NOT EVALUATED). The words alone are
+    :func:`riser_cli.model.results.plain_text` of it.
     """
     passed = entry.get("pass")
     if passed is None:
@@ -67,104 +76,149 @@ def entry_verdict(entry: dict) -> str:
     missing = entry.get("not_evaluated")
     if missing:
         reasons = entry.get("not_evaluated_reasons") or {}
-        text += "; NOT EVALUATED: " + ", ".join(
-            f"{name} ({reasons[name]})" if name in reasons else name for name in missing
+        text += (
+            "; NOT EVALUATED: "
+            + ", ".join(
+                f"{name} ({reasons[name]})" if name in reasons else name for name in missing
+            ),
         )
     return text
 
 
-def _criterion_row(code: str, analysis: str, c: CriterionResult, arc: np.ndarray) -> str:
+def _utilisation(u: float | None) -> str:
+    return "–" if u is None else f"{u:.3f}"
+
+
+def _criterion_row(
+    code: str, analysis: str, c: CriterionResult, arc: np.ndarray
+) -> tuple[Text, ...]:
     where = c.arc_length
     if c.per_station and c.governing_index is not None:
         where = float(arc[c.governing_index])
-    u = c.max_utilisation
     return (
-        f"| {code} | {c.name} | {analysis} | {_number(where, 'arc_length')} | "
-        f"{_number(c.value, c.quantity)} | {_number(c.limit, c.quantity)} | "
-        f"{'–' if u is None else f'{u:.3f}'} | {_verdict(c.passed, c.note)} |"
+        code,
+        c.name,
+        analysis,
+        _number(where, "arc_length"),
+        _number(c.value, c.quantity),
+        _number(c.limit, c.quantity),
+        _utilisation(c.max_utilisation),
+        _verdict(c.passed, c.note),
     )
 
 
-def check_table_markdown(checks: Sequence[CodeCheck]) -> str:
-    """Markdown table: one row per code, criterion and analysis."""
-    lines = [
-        "| code | criterion | analysis | governing s | value | limit | utilisation | result |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
-    for check in checks:
-        for result in check.results:
-            for c in result.criteria:
-                lines.append(_criterion_row(check.code, result.analysis, c, result.arc_length))
-    return "\n".join(lines)
+def check_table(checks: Sequence[CodeCheck]) -> TextTable:
+    """One row per code, criterion and analysis: where it governs, value, limit, verdict."""
+    return TextTable(
+        headers=(
+            "code",
+            "criterion",
+            "analysis",
+            "governing s",
+            "value",
+            "limit",
+            "utilisation",
+            "result",
+        ),
+        rows=tuple(
+            _criterion_row(check.code, result.analysis, c, result.arc_length)
+            for check in checks
+            for result in check.results
+            for c in result.criteria
+        ),
+    )
 
 
-def overview_markdown(checks: Sequence[CodeCheck], summary: dict) -> str:
-    """One line per code: governing utilisation, where, which analysis, PASS/FAIL."""
-    lines = ["| code | max utilisation | governing s [m] | governing analysis | result |"]
-    lines.append("|---|---|---|---|---|")
-    for check in checks:
-        entry = summary[check.code]
-        u = entry.get("max_utilisation")
-        s = entry.get("governing_arc_length_m")
-        lines.append(
-            f"| {check.title} (`{check.code}`) | {'–' if u is None else f'{u:.3f}'} | "
-            f"{'–' if s is None else f'{s:.1f}'} | {entry.get('governing_analysis', '–')} | "
-            f"{entry_verdict(entry)} |"
-        )
-    return "\n".join(lines)
+def _governing(entry: dict) -> tuple[str, str, str]:
+    """Max utilisation, governing s [m] and governing analysis of a summary entry."""
+    s = entry.get("governing_arc_length_m")
+    return (
+        _utilisation(entry.get("max_utilisation")),
+        "–" if s is None else f"{s:.1f}",
+        str(entry.get("governing_analysis", "–")),
+    )
+
+
+def code_overview(checks: Sequence[CodeCheck], summary: dict) -> TextTable:
+    """One row per code: governing utilisation, where, which analysis, the verdict."""
+    return TextTable(
+        headers=("code", "max utilisation", "governing s [m]", "governing analysis", "result"),
+        rows=tuple(
+            (
+                (check.title, " (", Code(check.code), ")"),
+                *_governing(summary[check.code]),
+                entry_verdict(summary[check.code]),
+            )
+            for check in checks
+        ),
+    )
+
+
+def _overview_title(code: str, entry: dict) -> str:
+    """The name of a check in the overview (the fatigue line says the shortest life)."""
+    if code != "fatigue":
+        return TITLES.get(code, code)
+    life = entry.get("min_fatigue_life_yr")
+    method = entry.get("method", "")
+    title = f"Fatigue, DNV-RP-C203 ({method.replace('_', ' ')})" if method else "Fatigue"
+    if entry.get("pass") is None:
+        title += ", not assessed"
+    elif entry.get("max_utilisation") is not None:
+        shown = "infinite" if life is None else f"{life:.4g} years"
+        title += f": shortest life {shown}, required {entry['required_life_yr']:g}"
+    return title
 
 
 def present_overview(
     case: Case, outputs: Sequence[AnalysisOutput], checks: dict, warnings: int
 ) -> AnalysisOutput:
     """The summary at the top of the report: every check's verdict and the analyses run."""
-    blocks = []
+    blocks: list[Block] = []
     if checks:
-        lines = [
-            "| check | max utilisation | governing s [m] | governing analysis | result |",
-            "|---|---|---|---|---|",
-        ]
-        for code, entry in checks.items():
-            if code == "fatigue":
-                life = entry.get("min_fatigue_life_yr")
-                method = entry.get("method", "")
-                title = (
-                    f"Fatigue, DNV-RP-C203 ({method.replace('_', ' ')})" if method else "Fatigue"
-                )
-                if entry.get("pass") is None:
-                    title += ", not assessed"
-                elif entry.get("max_utilisation") is not None:
-                    shown = "infinite" if life is None else f"{life:.4g} years"
-                    title += f": shortest life {shown}, required {entry['required_life_yr']:g}"
-            else:
-                title = f"{TITLES.get(code, code)}"
-            u = entry.get("max_utilisation")
-            s = entry.get("governing_arc_length_m")
-            verdict = entry_verdict(entry)
-            lines.append(
-                f"| {title} | {'–' if u is None else f'{u:.3f}'} | "
-                f"{'–' if s is None else f'{s:.1f}'} | {entry.get('governing_analysis', '–')} | "
-                f"{verdict} |"
+        blocks.append(
+            TextTable(
+                headers=(
+                    "check",
+                    "max utilisation",
+                    "governing s [m]",
+                    "governing analysis",
+                    "result",
+                ),
+                rows=tuple(
+                    (_overview_title(code, entry), *_governing(entry), entry_verdict(entry))
+                    for code, entry in checks.items()
+                ),
             )
-        blocks.append(Paragraph("\n".join(lines)))
+        )
         missing = yield_strength_warning(case)
         if missing is not None:
-            blocks.append(Paragraph(f"**Warning:** {missing.message}."))
+            blocks.append(Paragraph(f"{missing.message}.", lead="Warning:"))
     else:
         blocks.append(
-            Paragraph("The case has no `criteria:` or `fatigue:` block: nothing is checked.")
-        )
-    ran = ", ".join(f"`{o.name}` ({o.wall_time_s:.2f} s)" for o in outputs)
-    blocks.append(
-        Paragraph(
-            f"Analyses run: {ran}. "
-            + (
-                f"{warnings} warning{'s' if warnings != 1 else ''}, listed below."
-                if warnings
-                else "No warnings."
+            Paragraph(
+                (
+                    "The case has no ",
+                    Code("criteria:"),
+                    " or ",
+                    Code("fatigue:"),
+                    " block: nothing is checked.",
+                )
             )
         )
+    ran: list[Inline] = ["Analyses run: "]
+    for index, output in enumerate(outputs):
+        if index:
+            ran.append(", ")
+        ran += [Code(output.name), f" ({output.wall_time_s:.2f} s)"]
+    ran.append(
+        ". "
+        + (
+            f"{warnings} warning{'s' if warnings != 1 else ''}, listed below."
+            if warnings
+            else "No warnings."
+        )
     )
+    blocks.append(Paragraph(tuple(ran)))
     return AnalysisOutput(name="overview", title="Summary", summary={}, report=tuple(blocks))
 
 
@@ -299,7 +353,8 @@ def present_checks(
     rows_arc: list[np.ndarray] = []
     rows_u: list[np.ndarray] = []
     rows_z: list[np.ndarray] = []
-    series = []
+    # (label, utilisation, elevation, arc length) of each code and analysis
+    lines: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]] = []
     for check in checks:
         # run_checks gives one result per envelope, in order: the envelope knows the true z
         for env, result in zip(envelopes, check.results, strict=True):
@@ -310,18 +365,25 @@ def present_checks(
             rows_u.append(result.utilisation)
             elevation = _result_elevation(case, env, result.arc_length)
             rows_z.append(elevation)
-            series.append(Series(f"{check.code}_{result.analysis}", result.utilisation, elevation))
+            lines.append(
+                (
+                    f"{check.code}_{result.analysis}",
+                    result.utilisation,
+                    elevation,
+                    np.asarray(result.arc_length, dtype=float),
+                )
+            )
     tables: tuple[Table, ...] = ()
     figures: tuple[Figure, ...] = ()
-    report: list = [
+    report: list[Block] = [
         Paragraph(
             "Each code is checked against every analysis that gives an envelope of its "
             "response; the governing analysis is the one with the largest utilisation "
             "(demand / capacity, 1 = at the limit). Envelope extremes are combined as if "
             "they occurred together (conservative)."
         ),
-        Paragraph(overview_markdown(checks, summary)),
-        Paragraph(check_table_markdown(checks)),
+        code_overview(checks, summary),
+        check_table(checks),
     ]
     if rows_arc:
         arc = np.concatenate(rows_arc)
@@ -339,31 +401,29 @@ def present_checks(
             ),
         )
         tables = (table,)
-        figure = Figure(
-            name="checks_utilisation",
-            title="Design-check utilisation along the riser",
-            x_quantity="utilisation",
-            y_quantity="elevation",
-            x_label="Utilisation",
-            series=tuple(series),
-            vertical_lines=((1.0, "limit"),),
+        limit = ((1.0, "limit"),)
+        # one style for every line, as the codes and analyses are told apart by colour
+        figure = along_riser(
+            "checks_utilisation",
+            "Design-check utilisation along the riser",
+            "utilisation",
+            [(label, u, z, "-") for label, u, z, _ in lines],
+            label="Utilisation",
+            limits=limit,
         )
         figures = (figure,)
         report.append(FigureRef(figure.name))
         top = case.riser.top.elevation
         if any(not env.is_near_vertical(top) for env in envelopes):
             # a catenary or lazy wave: z folds the stations together, arc length does not
-            by_s = Figure(
-                name="checks_utilisation_arc_length",
-                title="Design-check utilisation along the line",
-                x_quantity="arc_length",
-                y_quantity="utilisation",
-                y_label="Utilisation",
-                series=tuple(
-                    Series(x.label, np.asarray(r.arc_length, float), x.x)
-                    for x, r in zip(series, (r for c in checks for r in c.results), strict=True)
-                ),
-                horizontal_lines=((1.0, "limit"),),
+            by_s = along_riser(
+                "checks_utilisation_arc_length",
+                "Design-check utilisation along the line",
+                "utilisation",
+                [(label, u, s, "-") for label, u, _, s in lines],
+                against="arc_length",
+                label="Utilisation",
+                limits=limit,
             )
             figures += (by_s,)
             report.append(FigureRef(by_s.name))
@@ -382,7 +442,7 @@ def present_checks(
         }
     )
     if notes:
-        report.append(Paragraph("Notes:\n\n" + "\n".join(f"- {n}" for n in notes)))
+        report.append(Notes(tuple(notes)))
     if not envelopes:
         report.append(Paragraph("No analysis gave an envelope; nothing was checked."))
     return Presentation(tables=tables, figures=figures, report=tuple(report))

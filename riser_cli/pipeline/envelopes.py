@@ -28,9 +28,11 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
+from riser_cli.pipeline.layout import along_riser
 
 NAME = "envelopes"
 TITLE = "Response envelopes and limits"
+#: Line style of each analysis in turn (its min and max curves share it).
 _STYLES = ("-", "--", "-.", ":")
 #: Categories of the flex-joint angle chart.
 ANGLE_CATEGORIES = ("upper mean", "upper max", "lower mean", "lower max")
@@ -61,29 +63,25 @@ def _curve_figures(
     elevation of the stations, and with ``by_arc_length`` the same curves against arc length
     from the top (the quantity on the y axis, as in a line's tension plot)."""
     figures = [
-        Figure(
-            name=name,
-            title=title,
-            x_quantity=quantity,
-            y_quantity="elevation",
-            x_label=label,
-            series=tuple(Series(t, v, _elevation(case, e), st) for t, v, e, st in curves),
-            vertical_lines=limits,
+        along_riser(
+            name,
+            title,
+            quantity,
+            [(t, v, _elevation(case, e), st) for t, v, e, st in curves],
+            label=label,
+            limits=limits,
         )
     ]
     if by_arc_length:
         figures.append(
-            Figure(
-                name=f"{name}_arc_length",
-                title=f"{title}, along the line",
-                x_quantity="arc_length",
-                y_quantity=quantity,
-                y_label=label,
-                series=tuple(
-                    Series(t, np.asarray(e.arc_length, dtype=float), v, st)
-                    for t, v, e, st in curves
-                ),
-                horizontal_lines=limits,
+            along_riser(
+                f"{name}_arc_length",
+                f"{title}, along the line",
+                quantity,
+                [(t, v, np.asarray(e.arc_length, dtype=float), st) for t, v, e, st in curves],
+                against="arc_length",
+                label=label,
+                limits=limits,
             )
         )
     return figures

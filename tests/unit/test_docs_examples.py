@@ -61,9 +61,9 @@ def test_wave_record_example_gives_the_response_to_its_spectrum():
     assert np.max(np.abs(np.asarray(record.record_elevation) - eta)) < 1e-6
     from_record = run_loaded(loaded).output("lumped_mass")
     settings = loaded.case.analyses.get("lumped_mass")
-    from riser_cli.pipeline.analyses.lumped_mass import run as run_lumped
+    from riser_cli.pipeline.run import run_analysis
 
-    from_spectrum = run_lumped(spectrum_case, settings)
+    from_spectrum = run_analysis(spectrum_case, "lumped_mass", settings)
     a = from_record.tables[1]
     b = from_spectrum.tables[1]
     time = np.asarray(a.column("time_s").values)

@@ -16,7 +16,8 @@ from riser_cli.case import resolve
 from riser_cli.case.errors import CaseError
 from riser_cli.model.analyses import LumpedMassSettings, MeshSettings
 from riser_cli.pipeline import run_case
-from riser_cli.pipeline.analyses.lumped_mass import present
+from riser_cli.pipeline.analyses.lumped_mass import assess
+from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.lumped_mass import solve_lumped_mass
 from tests.conftest import CASES
 
@@ -207,7 +208,7 @@ def test_tether_pulls_the_line_aside():
 
 def test_outputs_of_a_static_run():
     case = resolve(_doc()).case
-    output = present(case, solve_lumped_mass(case, case.analyses.get("lumped_mass")))
+    output = run_analysis(case, "lumped_mass")
     assert [t.name for t in output.tables] == ["lumped_mass"]
     summary = output.summary
     assert summary["static_top_tension_kN"] > 0.0
@@ -278,8 +279,9 @@ def test_design_check_envelope_of_the_catenary_line():
     from riser_cli.model.criteria import ApiRp2rdCriteria
 
     case = load_case(CASES / "catenary-mooring.yaml").case
-    result = solve_lumped_mass(case, case.analyses.get("lumped_mass"))
-    (env,) = present(case, result).envelopes
+    settings = case.analyses.get("lumped_mass")
+    result = solve_lumped_mass(case, settings)
+    (env,) = assess(case, settings, result).envelopes
     assert env.analysis == "lumped_mass"
     assert np.array_equal(env.effective_tension_max, result.envelope.tension_max)
     assert np.array_equal(env.effective_tension_min, result.envelope.tension_min)

@@ -22,7 +22,7 @@ from riser_cli.checks.operability import OFFSET_CRITERIA
 from riser_cli.model.analyses import MeshSettings, OperabilitySettings
 from riser_cli.pipeline import run_loaded, write_results
 from riser_cli.pipeline.analyses import frequency_domain as fd_adapter
-from riser_cli.pipeline.analyses import operability as adapter
+from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.operability import offset_case, scaled_current, solve_operability
 from tests.conftest import CASES
 
@@ -42,7 +42,7 @@ def drillship():
 
 @pytest.fixture(scope="module")
 def envelope(drillship):
-    return adapter.run(drillship, SETTINGS)
+    return run_analysis(drillship, "operability", SETTINGS, present=False)
 
 
 def _utilisation(case, offset: float, speed: float) -> float:
@@ -97,7 +97,7 @@ def test_a_mirrored_case_gives_the_same_circle(drillship, envelope):
             waves=dataclasses.replace(env.waves, heading=env.waves.heading + math.pi),
         ),
     )
-    mirrored = adapter.run(turned, SETTINGS).summary["watch_circle"]
+    mirrored = run_analysis(turned, "operability", SETTINGS, present=False).summary["watch_circle"]
     for a, b in zip(envelope.summary["watch_circle"], mirrored, strict=True):
         for key in ("up_current_offset_m", "down_current_offset_m"):
             assert math.isclose(a[key], b[key], rel_tol=1e-9, abs_tol=1e-9)

@@ -1,4 +1,10 @@
-"""The ``lumped_mass`` analysis: 3-D statics and dynamics of the line, as tables and plots."""
+"""The ``lumped_mass`` analysis: 3-D statics and dynamics of the line.
+
+:func:`solve` runs the lumped-mass solver (:func:`riser_cli.solvers.lumped_mass.solve_lumped_mass`,
+a :class:`~riser_cli.solvers.lumped_mass.LumpedMassResult`); :func:`assess` gives its summary,
+the per-node envelope of the design checks and the solver's warnings; :func:`present` lays
+out the node table, the time histories, the figures and the report section.
+"""
 
 from __future__ import annotations
 
@@ -13,28 +19,47 @@ from riser_cli.model.case import Case
 from riser_cli.model.checks import StationEnvelope
 from riser_cli.model.quantities import column_name, summary_key, to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
     Block,
     Column,
     Figure,
     FigureRef,
     KeyFigures,
     Paragraph,
+    Presentation,
     Series,
     Table,
     TableBlock,
 )
 from riser_cli.physics.mesh import Mesh
 from riser_cli.physics.properties import discretise
+from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
 
 NAME = "lumped_mass"
 TITLE = "Lumped-mass line statics and dynamics"
 
 
-def run(case: Case, settings: LumpedMassSettings) -> AnalysisOutput:
-    """Run the analysis and lay out its tables, summary and report section."""
-    return present(case, solve_lumped_mass(case, settings))
+def solve(
+    case: Case, settings: LumpedMassSettings, progress: StepProgress | None = None
+) -> LumpedMassResult:
+    """Statics, then dynamics over ``duration`` (none for 0), of the case's line."""
+    return solve_lumped_mass(case, settings)
+
+
+def assess(
+    case: Case,
+    settings: LumpedMassSettings,
+    result: LumpedMassResult,
+    progress: StepProgress | None = None,
+) -> Assessment:
+    """Summary, the per-node envelope of the design checks and the solver's warnings."""
+    return Assessment(
+        summary=summary(result),
+        envelopes=(check_envelope(case, result),),
+        warnings=result.warnings,
+    )
 
 
 def _out(value: float, quantity: str) -> float:
@@ -214,8 +239,13 @@ def check_envelope(case: Case, result: LumpedMassResult) -> StationEnvelope:
     )
 
 
-def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
-    """Tables, figures, summary and report blocks of a :class:`LumpedMassResult`."""
+def present(
+    case: Case,
+    settings: LumpedMassSettings,
+    result: LumpedMassResult,
+    assessment: Assessment,
+) -> Presentation:
+    """Tables, figures and report blocks of a :class:`LumpedMassResult`."""
     line, st = result.line, result.static
     names = tuple(s.name for s in case.riser.sections)
     n = line.n_nodes
@@ -275,20 +305,20 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
         horizontal_lines=((-case.environment.water_depth, "sea bed"), (0.0, "mean water level")),
     )
     figures.append(shape)
-    series = [Series("static", line.arc_length, st.effective_tension)]
+    tension = [("static", st.effective_tension, line.arc_length, "-")]
     if env is not None:
-        series += [
-            Series("dynamic minimum", line.arc_length, env.tension_min, "--"),
-            Series("dynamic maximum", line.arc_length, env.tension_max, "--"),
+        tension += [
+            ("dynamic minimum", env.tension_min, line.arc_length, "--"),
+            ("dynamic maximum", env.tension_max, line.arc_length, "--"),
         ]
     figures.append(
-        Figure(
-            name="lumped_mass_tension",
-            title="Effective tension along the line",
-            x_quantity="arc_length",
-            y_quantity="effective_tension",
-            series=tuple(series),
-            horizontal_lines=((0.0, "zero tension"),),
+        along_riser(
+            "lumped_mass_tension",
+            "Effective tension along the line",
+            "effective_tension",
+            tension,
+            against="arc_length",
+            limits=((0.0, "zero tension"),),
         )
     )
     hist, dynamic = result.history, result.dynamic
@@ -331,11 +361,11 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
                 vertical_lines=((dynamic.window_start, "end of ramp"),),
             )
         )
-    settings = result.settings
+    used = result.settings  # as the solver ran them
     scheme = (
         "Houbolt's scheme"
-        if settings.scheme == "houbolt"
-        else f"generalized-alpha (rho_inf = {settings.spectral_radius:g})"
+        if used.scheme == "houbolt"
+        else f"generalized-alpha (rho_inf = {used.spectral_radius:g})"
     )
     top_mode = (
         "held at the hang-off point"
@@ -352,7 +382,7 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
     if result.dynamic is not None:
         d = result.dynamic
         text += (
-            f"; then {d.steps} time steps of {settings.time_step:g} s by {scheme} "
+            f"; then {d.steps} time steps of {used.time_step:g} s by {scheme} "
             f"({d.newton_iterations / max(d.steps, 1):.2f} Newton iterations per step). "
             f"Statistics cover t = {d.window_start:g} s to {d.window_end:g} s. The dynamic "
             "tension amplification is the maximum dynamic tension over the largest static "
@@ -394,13 +424,14 @@ def present(case: Case, result: LumpedMassResult) -> AnalysisOutput:
     if hist is not None:
         report.append(FigureRef("lumped_mass_top_tension"))
     report.append(TableBlock(stations, max_rows=12))
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary(result),
-        tables=tuple(tables),
-        figures=tuple(figures),
-        report=tuple(report),
-        warnings=result.warnings,
-        envelopes=(check_envelope(case, result),),
-    )
+    return Presentation(tables=tuple(tables), figures=tuple(figures), report=tuple(report))
+
+
+ANALYSIS: Analysis[LumpedMassSettings, LumpedMassResult] = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=LumpedMassSettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)

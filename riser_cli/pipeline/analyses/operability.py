@@ -1,8 +1,16 @@
-"""The ``operability`` analysis: envelope over offsets x currents, watch circle, iso-angles."""
+"""The ``operability`` analysis: envelope over offsets x currents, watch circle, iso-angles.
+
+:func:`solve` computes the grid of responses (:func:`riser_cli.solvers.operability.solve_operability`,
+an :class:`~riser_cli.solvers.operability.OperabilityGrid`); :func:`assess` checks every grid
+point against the case's API RP 16Q limits (:func:`riser_cli.checks.operability.check_grid`) and
+keeps the check (:class:`OperabilityAssessment`); :func:`present` lays out the grid, watch-circle
+and iso-angle tables, the two contour figures and the report section.
+"""
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -14,16 +22,19 @@ from riser_cli.model.criteria import ApiRp16qCriteria
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output
 from riser_cli.model.results import (
-    AnalysisOutput,
+    Assessment,
     Block,
     Column,
     Figure,
     FigureRef,
     Paragraph,
+    Presentation,
     Series,
     Table,
     TableBlock,
+    TextTable,
 )
+from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.frequency_domain import FrequencyDomainError
 from riser_cli.solvers.operability import OperabilityError, OperabilityGrid, solve_operability
 
@@ -40,12 +51,44 @@ _LABELS = {
 }
 
 
-def run(case: Case, settings: OperabilitySettings) -> AnalysisOutput:
-    """Solve the grid, check it against API RP 16Q and lay out the results."""
+@dataclass(frozen=True, kw_only=True)
+class OperabilityAssessment(Assessment):
+    """The assessment of the operability envelope, with its API RP 16Q check of the grid.
+
+    Attributes
+    ----------
+    check : OperabilityCheck
+        Utilisation per criterion and grid point, the watch circle per current speed, the
+        iso-angle crossings and the tension criteria.
+    """
+
+    check: OperabilityCheck
+
+
+def solve(
+    case: Case, settings: OperabilitySettings, progress: StepProgress | None = None
+) -> OperabilityGrid:
+    """The grid of responses over vessel offsets x surface current speeds.
+
+    Raises
+    ------
+    CaseError
+        The grid cannot be solved for the case's data (the solver says why, at
+        ``analyses.operability``).
+    """
     try:
-        grid = solve_operability(case, settings)
+        return solve_operability(case, settings)
     except (OperabilityError, FrequencyDomainError) as exc:
         raise CaseError([Problem(str(exc), path=("analyses", NAME), hint=exc.hint)]) from None
+
+
+def assess(
+    case: Case,
+    settings: OperabilitySettings,
+    grid: OperabilityGrid,
+    progress: StepProgress | None = None,
+) -> OperabilityAssessment:
+    """Check the grid against API RP 16Q: the summary, the check, the warnings."""
     criteria, warnings = criteria_of(case)
     checked = check_grid(
         grid.offsets,
@@ -77,7 +120,11 @@ def run(case: Case, settings: OperabilitySettings) -> AnalysisOutput:
                 source=NAME,
             ),
         )
-    return present(case, settings, grid, checked, warnings)
+    return OperabilityAssessment(
+        summary=summary_of(grid, settings, checked),
+        warnings=grid.warnings + warnings,
+        check=checked,
+    )
 
 
 def criteria_of(case: Case) -> tuple[ApiRp16qCriteria, tuple[Diagnostic, ...]]:
@@ -344,12 +391,9 @@ def _figures(grid: OperabilityGrid, settings: OperabilitySettings, checked: Oper
     return utilisation, angles
 
 
-def _circle_text(grid: OperabilityGrid, checked: OperabilityCheck) -> str:
+def _circle_report(grid: OperabilityGrid, checked: OperabilityCheck) -> TextTable:
+    """The watch circle per current speed, as the report shows it."""
     depth = grid.water_depth
-    lines = [
-        "| current [m/s] | up-current limit [% WD] | set by | down-current limit [% WD] | set by |",
-        "|---|---|---|---|---|",
-    ]
 
     def cell(v: float) -> str:
         if math.isnan(v):
@@ -358,22 +402,35 @@ def _circle_text(grid: OperabilityGrid, checked: OperabilityCheck) -> str:
             return "beyond the grid"
         return f"{100.0 * v / depth:.2f}"
 
-    for w in checked.watch_circle:
-        lines.append(
-            f"| {w.current_speed:.3g} | {cell(w.up_current)} | {_LABELS.get(w.up_criterion, w.up_criterion)} | "
-            f"{cell(w.down_current)} | {_LABELS.get(w.down_criterion, w.down_criterion)} |"
-        )
-    return "\n".join(lines)
+    return TextTable(
+        headers=(
+            "current [m/s]",
+            "up-current limit [% WD]",
+            "set by",
+            "down-current limit [% WD]",
+            "set by",
+        ),
+        rows=tuple(
+            (
+                f"{w.current_speed:.3g}",
+                cell(w.up_current),
+                _LABELS.get(w.up_criterion, w.up_criterion),
+                cell(w.down_current),
+                _LABELS.get(w.down_criterion, w.down_criterion),
+            )
+            for w in checked.watch_circle
+        ),
+    )
 
 
 def present(
     case: Case,
     settings: OperabilitySettings,
     grid: OperabilityGrid,
-    checked: OperabilityCheck,
-    warnings: tuple[Diagnostic, ...] = (),
-) -> AnalysisOutput:
-    """Tables, figures, summary and report of the operability envelope."""
+    assessment: OperabilityAssessment,
+) -> Presentation:
+    """Tables, figures and report of the operability envelope."""
+    checked = assessment.check
     tables = (_grid_table(grid, checked), _circle_table(grid, checked), _iso_table(grid, checked))
     figures = _figures(grid, settings, checked)
     depth = grid.water_depth
@@ -408,7 +465,7 @@ def present(
             "(exact for the angles, linear in the offset). Flex-joint angles: mean = static, "
             "max = static and dynamic; the upper joint's angle is taken relative to the vessel."
         ),
-        Paragraph(_circle_text(grid, checked)),
+        _circle_report(grid, checked),
         Paragraph(
             "Tension criteria (independent of the offset): effective tension positive "
             f"everywhere: {'yes' if np.all(checked.positive_tension) else 'NO'} at every current "
@@ -419,12 +476,14 @@ def present(
         FigureRef(figures[1].name),
         TableBlock(tables[1]),
     ]
-    return AnalysisOutput(
-        name=NAME,
-        title=TITLE,
-        summary=summary_of(grid, settings, checked),
-        tables=tables,
-        figures=figures,
-        report=tuple(report),
-        warnings=grid.warnings + warnings,
-    )
+    return Presentation(tables=tables, figures=figures, report=tuple(report))
+
+
+ANALYSIS: Analysis[OperabilitySettings, OperabilityGrid] = Analysis(
+    name=NAME,
+    title=TITLE,
+    settings=OperabilitySettings,
+    solve=solve,
+    assess=assess,
+    present=present,
+)
