@@ -1,12 +1,14 @@
-"""The design-check section of a run: checks of every envelope, tables, figure, summary.
+"""The design-check section of a run: the codes against every envelope, then their layout.
 
 The analyses hand their :class:`~riser_cli.model.checks.StationEnvelope` objects over in
-``AnalysisOutput.envelopes``; :func:`present_checks` runs the codes of the case's
-``criteria:`` against all of them (:func:`riser_cli.checks.runner.run_checks`) and lays out
-``checks.csv`` (utilisation per station), the utilisation plot, the check table of the report
-and the ``checks`` entries of summary.json.
+``Assessment.envelopes``; :func:`assess_checks` runs the codes of the case's ``criteria:``
+against all of them (:func:`riser_cli.checks.runner.run_checks`), typed (the ``checks``
+entries of summary.json, the warnings); :func:`present_checks` lays out ``checks.csv``
+(utilisation per station), the utilisation figures and the check tables of the report, and
+:func:`present_overview` the verdict of every check at the top of the report. The layout is
+blocks without mark-up (:class:`~riser_cli.model.results.TextTable`, ``Strong("FAIL")``...).
 
-Hook for new analyses: give the adapter's ``AnalysisOutput`` an ``envelopes=(...)`` built with
+Hook for new analyses: give the analysis' ``Assessment`` an ``envelopes=(...)`` built with
 :func:`riser_cli.checks.envelope.response_envelope` from the analysis' per-station extremes
 (effective tension min/max, bending moment max, and the flex-joint angles when it has them);
 nothing here changes.

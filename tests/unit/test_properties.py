@@ -153,3 +153,78 @@ def test_effective_tension_linear_between_nodes(minimal):
     assert np.interp(fine.mesh.nodes, coarse.mesh.nodes, coarse.effective_tension) == pytest.approx(
         fine.effective_tension, rel=1e-12
     )
+
+
+def test_line_weight_by_hand_and_by_segment():
+    """A 100 m line of 50 kg/m, 0.1 m diameter, with a clump (2000 kg, 0.1 m^3), buoyancy
+    modules spread over 60-80 m (1.5 m^3) and a tether (no weight): by hand
+    W = g (50 * 100 - rho pi/4 0.1^2 100) + g (2000 - rho 0.1) + g (0 - rho 1.5). The lumped
+    model spreads the modules over its segments and puts the clump on a node: the same total
+    (1e-12)."""
+    from riser_cli.physics.lumped_line import build_lumped_line, line_weight
+    from riser_cli.physics.properties import submerged_line_weight
+
+    rho = 1025.0
+    doc = {
+        "name": "line with attachments",
+        "environment": {"water_depth": 200.0, "water_density": rho, "gravity": G},
+        "riser": {
+            "top": {"elevation": -10.0, "connection": "pinned"},
+            "bottom": {"connection": "free"},
+            "sections": [
+                {
+                    "length": 100.0,
+                    "outer_diameter": 0.1,
+                    "inner_diameter": 0.0,
+                    "mass_per_length": 50.0,
+                    "axial_stiffness": 1.0e8,
+                    "bending_stiffness": 0.0,
+                }
+            ],
+            "attachments": [
+                {"type": "clump", "arc_length": 50, "mass": 2000, "volume": 0.1},
+                {"type": "buoy", "from": 60, "to": 80, "volume": 1.5},
+                {
+                    "type": "tether",
+                    "arc_length": 30,
+                    "anchor": [20, 0, -40],
+                    "stiffness": 1e5,
+                    "length": 15,
+                },
+            ],
+        },
+        "analyses": {"lumped_mass": {"segments": 20, "duration": 0}},
+    }
+    case = resolve(doc).case
+    hand = G * (50.0 * 100.0 - rho * math.pi / 4 * 0.1**2 * 100.0)
+    hand += G * (2000.0 - rho * 0.1) + G * (0.0 - rho * 1.5)
+    assert submerged_line_weight(case.riser, case.environment) == pytest.approx(hand, rel=1e-12)
+    line = build_lumped_line(case, case.analyses.get("lumped_mass").mesh)
+    assert line_weight(line.arrays, case.environment) == pytest.approx(hand, rel=1e-12)
+
+
+def test_series_axial_stiffness_is_that_of_springs_in_series():
+    """Two pieces of 10 m and 30 m, EA 1e8 N and 3e7 N: springs k_i = EA_i / L_i in series,
+    1 / k = 1 / k_1 + 1 / k_2, and EA = k L over the 40 m."""
+    from riser_cli.physics.properties import series_axial_stiffness
+
+    k = 1.0 / (10.0 / 1e8 + 30.0 / 3e7)
+    ea = series_axial_stiffness(np.array([10.0, 30.0]), np.array([1e8, 3e7]))
+    assert ea == pytest.approx(k * 40.0, rel=1e-14)
+
+
+def test_catenary_top_tension_estimate_against_the_lumped_statics():
+    """The bundled chain mooring (no bending stiffness to speak of, uniform weight): the
+    elastic-catenary estimate of its top tension, from the line's submerged weight and series
+    EA, is the lumped-mass statics' top tension to 1e-3 (measured 8e-5; the statics add the
+    sea-bed springs and the discretisation)."""
+    import dataclasses
+
+    from riser_cli.physics.lumped_line import estimated_top_tension
+    from riser_cli.solvers.lumped_mass import solve_lumped_mass
+
+    case = load_case(CASES / "catenary-mooring.yaml").case
+    estimate = estimated_top_tension(case.riser, case.environment, case.vessel)
+    statics = dataclasses.replace(case.analyses.get("lumped_mass"), duration=0.0)
+    solved = solve_lumped_mass(case, statics).static.top_tension
+    assert estimate == pytest.approx(solved, rel=1e-3)
