@@ -64,33 +64,3 @@ class Analysis(Generic[S, R]):
         """The settings of a case that lists the analysis without options."""
         settings = cast("type[AnalysisSettings]", self.settings)
         return cast(S, settings.from_options({}))
-
-
-def legacy_entry(module: Any, settings: type) -> Analysis:
-    """An entry for an adapter module of the old shape (``run(case, settings) ->
-    AnalysisOutput``), while it is being split into solve, assess and present."""
-    from riser_cli.model.results import AnalysisOutput
-
-    def solve(case: Case, settings: Any, progress: StepProgress | None) -> AnalysisOutput:
-        if progress is not None and getattr(module, "REPORTS_PROGRESS", False):
-            return module.run(case, settings, progress=progress)
-        output: AnalysisOutput = module.run(case, settings)
-        return output
-
-    def assess(
-        case: Case, settings: Any, output: AnalysisOutput, progress: StepProgress | None
-    ) -> Assessment:
-        return output.assessment
-
-    def present(case: Case, settings: Any, output: AnalysisOutput, assessment: Any) -> Presentation:
-        return Presentation(output.tables, output.figures, output.report, output.mode_files)
-
-    return Analysis(
-        name=module.NAME,
-        title=module.TITLE,
-        settings=settings,
-        solve=solve,
-        assess=assess,
-        present=present,
-        reports_progress=getattr(module, "REPORTS_PROGRESS", False),
-    )

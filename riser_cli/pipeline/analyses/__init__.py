@@ -7,7 +7,6 @@ when a case asks for several. DEVELOPERS.md has the recipe for adding one.
 
 from __future__ import annotations
 
-from riser_cli.model.analyses import SETTINGS_CLASSES
 from riser_cli.pipeline.analyses import (
     frequency_domain,
     lumped_mass,
@@ -17,26 +16,17 @@ from riser_cli.pipeline.analyses import (
     static,
     time_domain,
 )
-from riser_cli.pipeline.registry import Analysis, legacy_entry
-
-
-def _entry(module) -> Analysis:
-    entry = getattr(module, "ANALYSIS", None)
-    return entry if entry is not None else legacy_entry(module, SETTINGS_CLASSES[module.NAME])
-
+from riser_cli.pipeline.registry import Analysis
 
 ANALYSES: dict[str, Analysis] = {
-    entry.name: entry
-    for entry in map(
-        _entry,
-        (
-            properties,
-            natural_frequency,
-            static,
-            frequency_domain,
-            time_domain,
-            lumped_mass,
-            operability,
-        ),
+    module.ANALYSIS.name: module.ANALYSIS
+    for module in (
+        properties,
+        natural_frequency,
+        static,
+        frequency_domain,
+        time_domain,
+        lumped_mass,
+        operability,
     )
 }
