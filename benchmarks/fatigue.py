@@ -1,18 +1,31 @@
 """Speed of the fatigue kernels: rainflow of long histories, damage at stations x points,
 spectral damage of the frequency domain and the drill ship's fatigue over its scatter diagram.
 
-Run: ``python benchmarks/fatigue.py``. Prints wall times (best of 3) on this machine.
+Run: ``python benchmarks/fatigue.py``. Prints wall times (best of 3) on this machine. The drill
+ship is the bundled case (``riser.load_case``); its fatigue over the scatter diagram is the
+assessment step of the frequency-domain analysis (``run_analysis`` without the layout).
 """
 
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 
-from riser_cli.checks.fatigue import circumferential_stress, station_damage
+import riser_cli as riser
+from riser_cli.checks.fatigue import (
+    SeaStateSpectra,
+    circumferential_stress,
+    spectral_damage_rates,
+    station_damage,
+)
 from riser_cli.checks.sn_curves import sn_curve
 from riser_cli.numerics.rainflow import rainflow, rainflow_astm_reference
+from riser_cli.pipeline.run import run_analysis
+from riser_cli.solvers.frequency_domain import solve_frequency_domain
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def best_of(function, repeat: int = 3) -> float:
@@ -58,13 +71,6 @@ def main() -> None:
 
 def spectral() -> None:
     """Spectral damage per station and point, and the drill ship's fatigue end to end."""
-    from pathlib import Path
-
-    from riser_cli.case import load_case
-    from riser_cli.checks.fatigue import SeaStateSpectra, spectral_damage_rates
-    from riser_cli.pipeline.run import run_analysis
-    from riser_cli.solvers.frequency_domain import solve_frequency_domain
-
     n_s, k = 1000, 200
     rng = np.random.default_rng(2)
     state = SeaStateSpectra(
@@ -84,9 +90,10 @@ def spectral() -> None:
         f"spectral damage (narrow band and Dirlik), {n_s} stations x 8 points x {k} "
         f"components: {elapsed:.3f} s"
     )
-    case = load_case(Path(__file__).resolve().parents[1] / "cases" / "drillship-1500m.yaml").case
+    case = riser.load_case(ROOT / "cases" / "drillship-1500m.yaml").case
     settings = case.analyses.get("frequency_domain")
     one = best_of(lambda: solve_frequency_domain(case, settings))
+    # solve + assess: the fatigue sea states run in the assessment; no tables or figures
     full = best_of(lambda: run_analysis(case, "frequency_domain", settings, present=False))
     cells = len(case.fatigue.scatter_diagram)
     print(

@@ -3,8 +3,9 @@
 The issue's target: Wang, Zhou & Hu's (2025) mining riser with their Table 7 distributions and
 10,000 Latin-hypercube samples of the frequency-domain analysis in under 2 minutes on this
 2-core machine, and the Spearman ranking of Hs and Tp above current and direction of their
-Table 11. This script runs ``riser batch cases/mining-riser-5000m-risk.yaml`` through the real
-engine (process pool, SQLite store, statistics, tables; plots optional) and prints:
+Table 11. This script runs the bundled ``cases/mining-riser-5000m-risk.yaml`` with the sample
+count asked for (``riser.vary``) through the real engine (``riser.run_batch``: process pool,
+SQLite store, statistics, tables; plots optional) and prints:
 
 - the wall time of each part (sample design, batch loop, statistics and files) and in total;
 - the CPU time per sample, all processes together (load-independent), and that of one
@@ -23,29 +24,21 @@ The machine may be shared: the load average is printed with the figures.
 from __future__ import annotations
 
 import argparse
-import dataclasses
-import json
 import os
 import resource
-import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+import riser_cli as riser
+from riser_cli.batch.spec import plan_batch
+from riser_cli.case import LoadedCase
+from riser_cli.case.batch import BatchSource, resolve_variant
+from riser_cli.pipeline import run_loaded
+from riser_cli.pipeline.run import run_analysis
 
-from riser_cli.batch import RunOptions, run_batch  # noqa: E402
-from riser_cli.batch.spec import plan_batch  # noqa: E402
-from riser_cli.case.batch import load_batch_case, resolve_variant  # noqa: E402
-from riser_cli.model.analyses import MeshRefinement, MeshSettings  # noqa: E402
-from riser_cli.pipeline import run_loaded  # noqa: E402
-from riser_cli.pipeline.run import run_analysis  # noqa: E402
-
-CASE = ROOT / "cases" / "mining-riser-5000m-risk.yaml"
+CASE = Path(__file__).resolve().parents[1] / "cases" / "mining-riser-5000m-risk.yaml"
 BUDGET_S = 120.0
 #: Wang, Zhou & Hu (2025) Table 11 (|Spearman rho|) and Table 10 (Pf, beta).
 TABLE11 = {
@@ -62,20 +55,24 @@ RESPONSE_KEYS = (
 )
 
 
-def case_file(directory: Path, samples: int, workers: int) -> Path:
-    """The bundled risk case with another sample count (the RAO file next to it)."""
-    case = yaml.safe_load(CASE.read_text())
-    case["analyses"]["monte_carlo"]["samples"] = samples
-    case["analyses"]["monte_carlo"]["workers"] = workers
-    case["vessel"]["motion"]["raos"]["file"] = str(CASE.parent / "mining-riser-5000m-raos.csv")
-    path = directory / "mining-risk.yaml"
-    path.write_text(yaml.safe_dump(case, sort_keys=False))
-    return path
+def risk_case(samples: int, workers: int) -> LoadedCase:
+    """The bundled risk case with another sample count (its RAO file is found next to it)."""
+    return riser.vary(
+        riser.load_case(CASE),
+        {"analyses.monte_carlo.samples": samples, "analyses.monte_carlo.workers": workers},
+    )
 
 
-def per_sample_cost(path: Path, n: int = 200) -> dict[str, float]:
-    """CPU per sample in this process [ms]: resolving the variant case, running the analysis."""
-    source = load_batch_case(path)
+def batch_source(loaded: LoadedCase) -> BatchSource:
+    """The case as the batch engine plans it (what ``riser.run_batch`` hands the engine)."""
+    assert loaded.marks is not None  # loaded from a file
+    return BatchSource(loaded=loaded, raw=loaded.raw, marks=loaded.marks, filename=loaded.source)
+
+
+def per_sample_cost(loaded: LoadedCase, n: int = 200) -> dict[str, float]:
+    """CPU per sample in this process [ms]: resolving the variant case, running the analysis
+    as a batch worker does (assessed, the summary laid out, no tables or figures)."""
+    source = batch_source(loaded)
     plan = plan_batch(source)
     variants = plan.variants[:n]
 
@@ -89,19 +86,18 @@ def per_sample_cost(path: Path, n: int = 200) -> dict[str, float]:
     resolve_s = run_s = 0.0
     for v in variants:
         t0 = time.process_time()
-        loaded = resolve(v)
+        variant = resolve(v)
         t1 = time.process_time()
-        run_loaded(loaded, ["frequency_domain"], summary_only=True)
+        run_loaded(variant, ["frequency_domain"], summary_only=True)
         t2 = time.process_time()
         resolve_s += t1 - t0
         run_s += t2 - t1
-    return {"resolve_ms": resolve_s / n * 1e3, "run_ms": run_s / n * 1e3}
+    return {"resolve_ms": resolve_s / len(variants) * 1e3, "run_ms": run_s / len(variants) * 1e3}
 
 
-def statistics_report(out: Path) -> None:
-    """Pf, beta and Spearman rho of the batch next to Wang et al.'s Tables 10 and 11."""
-    summary = json.loads((out / "summary.json").read_text())
-    mc = summary["analyses"]["monte_carlo"]
+def statistics_report(mc: dict) -> None:
+    """Pf, beta and Spearman rho of the batch (``analyses.monte_carlo`` of its summary) next
+    to Wang et al.'s Tables 10 and 11."""
     print(f"{mc['completed']} of {mc['samples']} samples completed, {mc['failed']} failed")
     print("failure probabilities (API RP 2RD limits, Wang et al. Table 9):")
     for name, r in mc["responses"].items():
@@ -132,98 +128,107 @@ def statistics_report(out: Path) -> None:
 
 
 def run(args) -> None:
-    with tempfile.TemporaryDirectory() as tmp:
-        directory = Path(tmp)
-        path = case_file(directory, args.samples, args.workers)
-        parts = per_sample_cost(path)
-        out = directory / "out"
-        load0 = os.getloadavg()[0]
-        self0 = resource.getrusage(resource.RUSAGE_SELF)
-        kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        plan_batch(load_batch_case(path))
-        plan_s = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        report = run_batch(path, RunOptions(out=out, workers=args.workers, plots=args.plots))
-        total_s = time.perf_counter() - t0 + plan_s
-        self1 = resource.getrusage(resource.RUSAGE_SELF)
-        kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        main_cpu = (self1.ru_utime + self1.ru_stime) - (self0.ru_utime + self0.ru_stime)
-        kids_cpu = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
-        n = report.total
-        print(
-            f"mining riser, {n} LHS samples (Wang et al. 2025 Table 7) of the frequency-domain "
-            f"analysis, {report.executor} x{report.workers}, {os.cpu_count()} cores, plots "
-            f"{'on' if args.plots else 'off'}"
-        )
-        print(f"  sample design + variants + hash:  {plan_s:7.2f} s")
-        print(
-            f"  batch loop (run + store):         {report.wall_time_s:7.2f} s = "
-            f"{n / report.wall_time_s:6.0f} samples/s"
-        )
-        print(f"  statistics, tables, summary:      {total_s - plan_s - report.wall_time_s:7.2f} s")
-        print(
-            f"  total wall time:                  {total_s:7.2f} s "
-            f"({'within' if total_s < BUDGET_S else 'OVER'} the {BUDGET_S:.0f} s budget)"
-        )
-        print(
-            f"  CPU, all processes: {main_cpu + kids_cpu:.1f} s = "
-            f"{(main_cpu + kids_cpu) / n * 1e3:.2f} ms per sample (main {main_cpu:.1f} s, "
-            f"workers {kids_cpu:.1f} s)"
-        )
-        print(
-            f"  per sample in one process: resolve {parts['resolve_ms']:.2f} ms + frequency-"
-            f"domain analysis {parts['run_ms']:.2f} ms"
-        )
-        print(
-            f"  load average before / after: {load0:.1f} / {os.getloadavg()[0]:.1f} "
-            "(other jobs on the machine slow the wall-clock figures)"
-        )
-        statistics_report(out)
+    loaded = risk_case(args.samples, args.workers)
+    parts = per_sample_cost(loaded)
+    load0 = os.getloadavg()[0]
+    self0 = resource.getrusage(resource.RUSAGE_SELF)
+    kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    plan_batch(batch_source(loaded))
+    plan_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    table = riser.run_batch(loaded, workers=args.workers, plots=args.plots)
+    total_s = time.perf_counter() - t0 + plan_s
+    self1 = resource.getrusage(resource.RUSAGE_SELF)
+    kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    main_cpu = (self1.ru_utime + self1.ru_stime) - (self0.ru_utime + self0.ru_stime)
+    kids_cpu = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
+    summary = table.attrs["summary"]
+    batch = summary["analyses"]["batch"]
+    loop_s = summary["wall_time_s"]["batch"]  # the batch loop (run + store)
+    n = batch["variants"]
+    print(
+        f"mining riser, {n} LHS samples (Wang et al. 2025 Table 7) of the frequency-domain "
+        f"analysis, {batch['executor']} x{batch['workers']}, {os.cpu_count()} cores, plots "
+        f"{'on' if args.plots else 'off'}"
+    )
+    print(f"  sample design + variants + hash:  {plan_s:7.2f} s")
+    print(f"  batch loop (run + store):         {loop_s:7.2f} s = {n / loop_s:6.0f} samples/s")
+    print(f"  statistics, tables, summary:      {total_s - plan_s - loop_s:7.2f} s")
+    print(
+        f"  total wall time:                  {total_s:7.2f} s "
+        f"({'within' if total_s < BUDGET_S else 'OVER'} the {BUDGET_S:.0f} s budget)"
+    )
+    print(
+        f"  CPU, all processes: {main_cpu + kids_cpu:.1f} s = "
+        f"{(main_cpu + kids_cpu) / n * 1e3:.2f} ms per sample (main {main_cpu:.1f} s, "
+        f"workers {kids_cpu:.1f} s)"
+    )
+    print(
+        f"  per sample in one process: resolve {parts['resolve_ms']:.2f} ms + frequency-"
+        f"domain analysis {parts['run_ms']:.2f} ms"
+    )
+    print(
+        f"  load average before / after: {load0:.1f} / {os.getloadavg()[0]:.1f} "
+        "(other jobs on the machine slow the wall-clock figures)"
+    )
+    statistics_report(table.attrs["monte_carlo"])
 
 
 def convergence(args) -> None:
     """The case's per-sample settings against finer meshes and more components."""
-    source = load_batch_case(CASE)
+    source = batch_source(riser.load_case(CASE))
     plan = plan_batch(source)
     index = np.linspace(0, len(plan.variants) - 1, args.points).astype(int)
-    cases = [
+    samples = [
         resolve_variant(
             source.template, plan.variants[i].overrides(), int(i), source.marks, source.filename
-        ).case
+        )
         for i in index
     ]
-    base = cases[0].analyses.get("frequency_domain")
 
-    def graded(top: float, bottom: float) -> MeshSettings:
-        return MeshSettings(
-            element_length=200.0,
-            refinements=(MeshRefinement(0.0, 10.0, top), MeshRefinement(4990.0, 5000.0, bottom)),
-            growth=1.5,
-        )
+    def graded(top: float, bottom: float) -> dict:
+        """An ``analyses.frequency_domain`` block: 200 m elements graded to ``top`` [m] at the
+        top 10 m and to ``bottom`` [m] above the buffer."""
+        return {
+            "methods": ["fe"],
+            "element_length": 200.0,
+            "refine": [
+                {"from": 0.0, "to": 10.0, "element_length": top},
+                {"from": 4990.0, "to": 5000.0, "element_length": bottom},
+            ],
+            "growth": 1.5,
+            "tolerance": 1e-3,
+        }
 
+    # changes of the case's ``analyses.frequency_domain`` block, and the wave components
+    uniform = {"methods": ["fe"], "element_length": 2.5, "tolerance": 1e-3}
     variants = {
-        "case settings": (base.mesh, None, base.tolerance),
-        "case mesh, 200 components": (base.mesh, 200, base.tolerance),
-        "case settings, tolerance 1e-5": (base.mesh, None, 1e-5),
-        "uniform 2.5 m, 200 components": (MeshSettings(element_length=2.5), 200, 1e-3),
-        "graded 0.3125 m, 200 components": (graded(0.3125, 0.625), 200, 1e-3),
-        "graded 0.156 m, 200 components (reference)": (graded(0.15625, 0.3125), 200, 1e-3),
+        "case settings": ({}, None),
+        "case mesh, 200 components": ({}, 200),
+        "case settings, tolerance 1e-5": ({"analyses.frequency_domain.tolerance": 1e-5}, None),
+        "uniform 2.5 m, 200 components": ({"analyses.frequency_domain": uniform}, 200),
+        "graded 0.3125 m, 200 components": (
+            {"analyses.frequency_domain": graded(0.3125, 0.625)},
+            200,
+        ),
+        "graded 0.156 m, 200 components (reference)": (
+            {"analyses.frequency_domain": graded(0.15625, 0.3125)},
+            200,
+        ),
     }
+    # the cases with 200 wave components, built before the clock runs
+    cases = {None: [s.case for s in samples]}
+    cases[200] = [riser.vary(s, {"environment.waves.components": 200}).case for s in samples]
     results = {}
-    for label, (mesh, components, tolerance) in variants.items():
-        settings = dataclasses.replace(base, mesh=mesh, tolerance=tolerance)
+    for label, (block, components) in variants.items():
+        settings = riser.vary(samples[0], block).case.analyses.get("frequency_domain")
         rows = []
         t0 = time.process_time()
-        for case in cases:
-            if components is not None:
-                waves = dataclasses.replace(case.environment.waves, components=components)
-                case = dataclasses.replace(
-                    case, environment=dataclasses.replace(case.environment, waves=waves)
-                )
+        for case in cases[components]:
             summary = run_analysis(case, "frequency_domain", settings, present=False).summary
             rows.append([summary[k] for k in RESPONSE_KEYS])
-        results[label] = (np.array(rows), (time.process_time() - t0) / len(cases))
+        results[label] = (np.array(rows), (time.process_time() - t0) / len(samples))
     ref = results["graded 0.156 m, 200 components (reference)"][0]
     print(f"{args.points} samples of the design; relative differences from the reference")
     print(f"{'settings':44s} {'CPU/sample':>10s}  " + "  ".join(f"{k:>26s}" for k in RESPONSE_KEYS))

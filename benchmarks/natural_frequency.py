@@ -5,29 +5,24 @@ properties, assembly, shift-invert Lanczos, mode shapes) and of the whole analys
 best and median of several repeats. Target (issue 3): under 1 s.
 
 The riser is the bundled 5000 m mining riser (cases/mining-riser-5000m.yaml: free bottom with a
-20 t buffer) and, for a pinned-pinned comparison, the same pipe with a pinned bottom. A second
-block times the power series on a uniform 3000 m pinned riser (deep water, where a single
-series would lose every digit).
+20 t buffer) and, for a pinned-pinned comparison, the same pipe pinned where its free end
+hangs, with 1.5 times the top tension (``riser.vary``); the settings are the case's
+``analyses.natural_frequency`` block, varied. A second block times the power series on a
+uniform 3000 m pinned riser (deep water, where a single series would lose every digit).
 """
 
 from __future__ import annotations
 
 import statistics
-import sys
 import time
-from dataclasses import replace
 from pathlib import Path
 
+import riser_cli as riser
+from riser_cli.numerics.power_series import pinned_frequencies
+from riser_cli.pipeline.run import run_analysis
+from riser_cli.solvers.natural_frequency import solve_natural_frequency
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from riser_cli.case import load_case  # noqa: E402
-from riser_cli.model.analyses import MeshSettings, NaturalFrequencySettings  # noqa: E402
-from riser_cli.model.riser import EndConnection  # noqa: E402
-from riser_cli.numerics.power_series import pinned_frequencies  # noqa: E402
-from riser_cli.pipeline.run import run_analysis  # noqa: E402
-from riser_cli.solvers.natural_frequency import solve_natural_frequency  # noqa: E402
-
 REPEATS = 7
 
 
@@ -41,16 +36,19 @@ def timed(func, repeats=REPEATS):
 
 
 def main() -> None:
-    case = load_case(ROOT / "cases" / "mining-riser-5000m.yaml").case
-    settings = NaturalFrequencySettings(methods=("fe",), modes=20, mesh=MeshSettings(elements=2000))
-    pinned = replace(
-        case,
-        riser=replace(
-            case.riser,
-            bottom=EndConnection("pinned", case.riser.bottom.elevation),
-            top_tension=1.5 * case.riser.top_tension,
-        ),
-    )
+    loaded = riser.load_case(ROOT / "cases" / "mining-riser-5000m.yaml")
+    case = loaded.case
+    settings = riser.vary(
+        loaded, {"analyses.natural_frequency": {"methods": ["fe"], "modes": 20, "elements": 2000}}
+    ).case.analyses.get("natural_frequency")
+    # the free end hangs at top - length; a pinned bottom would default to the sea bed
+    pinned = riser.vary(
+        loaded,
+        {
+            "riser.bottom": {"connection": "pinned", "elevation": case.riser.bottom.elevation},
+            "riser.top_tension": 1.5 * case.riser.top_tension,
+        },
+    ).case
     print("natural_frequency fe, 5000 m riser, 2000 elements, 20 modes")
     for label, c in (("free bottom + buffer", case), ("pinned bottom, T_r 1.5", pinned)):
         best, median, result = timed(lambda c=c: solve_natural_frequency(c, settings))
