@@ -24,7 +24,7 @@ from riser_cli.model.environment import Current, CurrentProfile, Environment, Se
 from riser_cli.model.riser import Attachment, BottomMass, EndConnection, Riser, Section
 from riser_cli.model.vessel import Tensioner, Vessel
 from riser_cli.physics.lumped_line import estimated_top_tension
-from riser_cli.physics.properties import free_hanging_top_tension
+from riser_cli.physics.properties import free_hanging_top_tension, tube_area
 
 _DEG = math.pi / 180.0
 
@@ -57,7 +57,7 @@ def complete_defaults(doc: dict) -> None:
     for index, section in enumerate(riser["sections"]):
         section.setdefault("name", f"section {index + 1}")
         od, id_ = section["outer_diameter"], section["inner_diameter"]
-        steel_area = math.pi / 4.0 * (od**2 - id_**2)
+        steel_area = tube_area(od, id_)
         section.setdefault("mass_per_length", section["density"] * steel_area)
         section.setdefault("buoyancy_diameter", od)
         section.setdefault("drag_diameter", od)

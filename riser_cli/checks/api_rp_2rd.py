@@ -14,7 +14,6 @@ is the von Mises stress).
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -22,6 +21,7 @@ import numpy as np
 from riser_cli.model.checks import CheckResult, CriterionResult, StationEnvelope
 from riser_cli.model.criteria import ApiRp2rdCriteria
 from riser_cli.model.quantities import to_output
+from riser_cli.physics.properties import tube_area, tube_second_moment
 from riser_cli.physics.stress import pipe_stresses
 
 CODE = "api_rp_2rd"
@@ -42,15 +42,14 @@ def allowable_stress(yield_strength, cf: float = 1.0, ca: float = 2.0 / 3.0):
 
 
 def steel_area(outer_diameter, inner_diameter):
-    """``A = pi/4 (D^2 - d^2)`` [m^2]."""
-    d_o, d_i = np.asarray(outer_diameter, float), np.asarray(inner_diameter, float)
-    return math.pi / 4.0 * (d_o**2 - d_i**2)
+    """``A = pi/4 (D^2 - d^2)`` [m^2] (:func:`riser_cli.physics.properties.tube_area`)."""
+    return tube_area(np.asarray(outer_diameter, float), np.asarray(inner_diameter, float))
 
 
 def section_modulus(outer_diameter, inner_diameter):
     """Elastic section modulus of a tube ``Z = pi (D^4 - d^4) / (32 D)`` [m^3]."""
     d_o, d_i = np.asarray(outer_diameter, float), np.asarray(inner_diameter, float)
-    return math.pi * (d_o**4 - d_i**4) / (32.0 * d_o)
+    return 2.0 * tube_second_moment(d_o, d_i) / d_o  # I / (D / 2)
 
 
 def tension_limit(outer_diameter, inner_diameter, sigma_allow):
@@ -74,7 +73,7 @@ def von_mises_envelope(env: StationEnvelope) -> np.ndarray:
         return np.asarray(env.von_mises_max, dtype=float)
     d_o, d_i = env.outer_diameter, env.inner_diameter
     area = steel_area(d_o, d_i)
-    inertia = math.pi / 64.0 * (d_o**4 - d_i**4)
+    inertia = tube_second_moment(d_o, d_i)
     low, high = (
         pipe_stresses(
             wall,

@@ -8,13 +8,16 @@ response (static, frequency domain, time domain) builds its own with
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from riser_cli.model.checks import StationEnvelope
 from riser_cli.model.riser import Riser
-from riser_cli.physics.properties import DiscreteRiser
+from riser_cli.physics.properties import (
+    DiscreteRiser,
+    circle_area,
+    tube_second_moment,
+    wall_tension,
+)
 from riser_cli.physics.stress import pipe_stresses
 
 
@@ -60,10 +63,10 @@ def von_mises_from_extremes(
         np.maximum(np.arange(n_nodes) - 1, 0),
     ):
         d_o, d_i = line.outer_diameter[element], line.inner_diameter[element]
-        shift = p_i * math.pi / 4.0 * d_i**2 - p_o * math.pi / 4.0 * d_o**2
+        a_i, a_o = circle_area(d_i), circle_area(d_o)
         for tension in (effective_tension_min, effective_tension_max):
             vm = pipe_stresses(
-                np.asarray(tension, dtype=float) + shift,
+                wall_tension(np.asarray(tension, dtype=float), p_i, p_o, a_i, a_o),
                 moment,
                 p_i,
                 p_o,
@@ -81,7 +84,7 @@ def bending_stress_of(env: StationEnvelope) -> np.ndarray:
     if env.bending_stress_max is not None:
         return np.asarray(env.bending_stress_max, dtype=float)
     d_o, d_i = np.asarray(env.outer_diameter, float), np.asarray(env.inner_diameter, float)
-    inertia = math.pi / 64.0 * (d_o**4 - d_i**4)
+    inertia = tube_second_moment(d_o, d_i)
     return np.abs(np.asarray(env.bending_moment_max, float)) * d_o / (2.0 * inertia)
 
 
@@ -97,10 +100,12 @@ def properties_envelope(line: DiscreteRiser, riser: Riser, analysis: str = "prop
     el = governing_elements(line)
     e_by_section = np.array([s.youngs_modulus for s in riser.sections])
     d_o, d_i = line.outer_diameter[el], line.inner_diameter[el]
-    wall = (
-        line.effective_tension
-        + line.internal_pressure * math.pi / 4.0 * d_i**2
-        - line.external_pressure * math.pi / 4.0 * d_o**2
+    wall = wall_tension(
+        line.effective_tension,
+        line.internal_pressure,
+        line.external_pressure,
+        circle_area(d_i),
+        circle_area(d_o),
     )
     return StationEnvelope(
         analysis=analysis,

@@ -45,6 +45,7 @@ from riser_cli.numerics.waves import AiryField
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError
 from riser_cli.physics.properties import (
+    Fluid,
     section_properties,
     series_axial_stiffness,
     submerged_line_weight,
@@ -719,19 +720,40 @@ def estimated_top_tension(riser: Riser, environment: Environment, vessel: Vessel
     return max(abs(weight), 1.0)
 
 
-def weight_per_length(line: LineArrays, environment: Environment) -> np.ndarray:
+def mass_in_air(line: LineArrays) -> np.ndarray:
+    """Mass per length of each segment in air [kg/m]: pipe, contents and distributed
+    attachments (``m_s + rho_c A_i`` of :func:`riser_cli.physics.properties.section_properties`
+    plus the attachments; no added mass)."""
+    return line.mass_per_length + line.contents_mass_per_length
+
+
+def weight_per_length(line: LineArrays, environment: Fluid | None = None) -> np.ndarray:
     """Effective weight per length of each segment, as if submerged [N/m]: pipe, contents and
-    distributed attachments (:func:`riser_cli.physics.properties.submerged_weight`)."""
-    mass = line.mass_per_length + line.contents_mass_per_length
-    return np.asarray(submerged_weight(mass, line.displaced_area, environment))
+    distributed attachments (:func:`riser_cli.physics.properties.submerged_weight`).
+
+    ``environment`` gives the water density and gravity; default the line's own (the arrays
+    keep those they were built with)."""
+    fluid = line if environment is None else environment
+    return np.asarray(submerged_weight(mass_in_air(line), line.displaced_area, fluid))
 
 
-def line_weight(line: LineArrays, environment: Environment) -> float:
+def weight_in_air_per_length(line: LineArrays, environment: Fluid | None = None) -> np.ndarray:
+    """Weight per length of each segment in air [N/m] (no buoyancy): the reference load of the
+    solver's force tolerances (:func:`riser_cli.physics.properties.submerged_weight` with
+    nothing displaced)."""
+    fluid = line if environment is None else environment
+    return np.asarray(submerged_weight(mass_in_air(line), 0.0, fluid))
+
+
+def line_weight(line: LineArrays, environment: Fluid | None = None) -> float:
     """Effective weight of the whole line as if submerged [N]: the segments
     (:func:`weight_per_length`) and the point masses (attachments and bottom mass); the
-    lumped model's :func:`riser_cli.physics.properties.submerged_line_weight`."""
-    segments = np.sum(weight_per_length(line, environment) * line.unstretched_length)
-    points = np.sum(submerged_weight(line.point_mass, line.point_volume, environment))
+    lumped model's :func:`riser_cli.physics.properties.submerged_line_weight`.
+
+    ``environment`` gives the water density and gravity; default the line's own."""
+    fluid = line if environment is None else environment
+    segments = np.sum(weight_per_length(line, fluid) * line.unstretched_length)
+    points = np.sum(submerged_weight(line.point_mass, line.point_volume, fluid))
     return float(segments + points)
 
 

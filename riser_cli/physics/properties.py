@@ -9,6 +9,10 @@ Formulas (``docs/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-
   item (bottom mass, clump, buoy) ``W = g (m - rho_w V)`` (:func:`submerged_weight`);
 - effective tension ``T(s) = T_top - integral_0^s w ds``.
 
+The section geometry (:func:`circle_area`, :func:`tube_area`, :func:`tube_second_moment`), the
+pressures (:func:`pipe_pressures`) and the wall tension (:func:`wall_tension`) are functions of
+their own, for the stations of any analysis; the solvers and the design checks call them.
+
 Above the mean water level the displaced water and the added mass are zero (a riser top in
 air carries its full weight). The true wall tension follows from the effective tension and the
 pressures (Sparks 1984; API RP 2RD):
@@ -21,12 +25,44 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import Riser, Section
 from riser_cli.physics.mesh import Mesh, breakpoints
+
+
+class Fluid(Protocol):
+    """What a weight needs: the water density [kg/m^3] and gravity [m/s^2]; an
+    :class:`~riser_cli.model.environment.Environment`, or the arrays of a lumped line (which
+    keep those they were built with)."""
+
+    @property
+    def water_density(self) -> float: ...
+
+    @property
+    def gravity(self) -> float: ...
+
+
+def circle_area(diameter: float | np.ndarray) -> float | np.ndarray:
+    """Area enclosed by a circle ``pi/4 D^2`` [m^2] (bore, outer wall, buoyancy diameter)."""
+    return math.pi / 4.0 * diameter**2
+
+
+def tube_area(
+    outer_diameter: float | np.ndarray, inner_diameter: float | np.ndarray
+) -> float | np.ndarray:
+    """Wall (steel) area of a tube ``A_s = pi/4 (OD^2 - ID^2)`` [m^2]."""
+    return math.pi / 4.0 * (outer_diameter**2 - inner_diameter**2)
+
+
+def tube_second_moment(
+    outer_diameter: float | np.ndarray, inner_diameter: float | np.ndarray
+) -> float | np.ndarray:
+    """Second moment of area of a tube ``I = pi/64 (OD^4 - ID^4)`` [m^4]."""
+    return math.pi / 64.0 * (outer_diameter**4 - inner_diameter**4)
 
 
 @dataclass(frozen=True)
@@ -78,7 +114,7 @@ class SectionProperties:
 
 
 def submerged_weight(
-    mass: float | np.ndarray, displaced: float | np.ndarray, environment: Environment
+    mass: float | np.ndarray, displaced: float | np.ndarray, environment: Fluid
 ) -> float | np.ndarray:
     """Effective (submerged) weight ``g (m - rho_w V)``: weight less buoyancy (Archimedes).
 
@@ -88,8 +124,8 @@ def submerged_weight(
         Mass in air [kg], or per length [kg/m] (contents included).
     displaced : float or ndarray
         Displaced volume [m^3], or displaced area per length [m^2] (zero in air).
-    environment : Environment
-        Water density [kg/m^3] and gravity [m/s^2].
+    environment : Fluid
+        Water density [kg/m^3] and gravity [m/s^2] (an Environment).
 
     Returns
     -------
@@ -97,6 +133,80 @@ def submerged_weight(
         [N], or [N/m] per length.
     """
     return environment.gravity * (mass - environment.water_density * displaced)
+
+
+def displaced_for_weight(
+    mass: float | np.ndarray, weight: float | np.ndarray, environment: Fluid
+) -> float | np.ndarray:
+    """The displaced volume (or area per length) that gives ``mass`` the effective weight
+    ``weight``: ``V = (m - W / g) / rho_w``, the inverse of :func:`submerged_weight`.
+
+    Parameters
+    ----------
+    mass : float or ndarray
+        Mass in air [kg], or per length [kg/m].
+    weight : float or ndarray
+        Effective weight [N], or per length [N/m].
+    environment : Fluid
+        Water density [kg/m^3] and gravity [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        [m^3], or [m^2] per length.
+    """
+    return (mass - weight / environment.gravity) / environment.water_density
+
+
+def pipe_pressures(
+    elevation: np.ndarray, riser: Riser, environment: Environment
+) -> tuple[np.ndarray, np.ndarray]:
+    """Internal and external pressure at elevations ``z`` [Pa]: the contents column
+    ``p_i = rho_c g max(0, z_c - z)`` below its free surface ``z_c``, and the sea
+    ``p_o = rho_w g max(0, -z)`` below MWL (hydrostatics; API RP 2RD).
+
+    Parameters
+    ----------
+    elevation : ndarray
+        z of the points, up from MWL [m].
+    riser : Riser
+        Contents density [kg/m^3] and the elevation of its free surface [m].
+    environment : Environment
+        Water density [kg/m^3] and gravity [m/s^2].
+
+    Returns
+    -------
+    internal, external : ndarray
+    """
+    z = np.asarray(elevation, dtype=float)
+    g = environment.gravity
+    p_out = environment.water_density * g * np.maximum(0.0, -z)
+    p_in = riser.contents_density * g * np.maximum(0.0, riser.contents_surface_elevation - z)
+    return p_in, p_out
+
+
+def wall_tension(
+    effective_tension: float | np.ndarray,
+    internal_pressure: float | np.ndarray,
+    external_pressure: float | np.ndarray,
+    inner_area: float | np.ndarray,
+    outer_area: float | np.ndarray,
+) -> np.ndarray:
+    """True wall tension ``T_wall = T_eff + p_i A_i - p_o A_o`` [N] (Sparks 1984).
+
+    Parameters
+    ----------
+    effective_tension : array_like
+        [N].
+    internal_pressure, external_pressure : array_like
+        [Pa].
+    inner_area, outer_area : array_like
+        Bore area and the area enclosed by the outer wall [m^2] (:func:`circle_area`).
+    """
+    return np.asarray(
+        effective_tension + internal_pressure * inner_area - external_pressure * outer_area,
+        dtype=float,
+    )
 
 
 def section_properties(
@@ -114,11 +224,11 @@ def section_properties(
         Water density [kg/m^3] and gravity [m/s^2].
     """
     od, id_ = section.outer_diameter, section.inner_diameter
-    steel_area = math.pi / 4.0 * (od**2 - id_**2)
-    inner_area = math.pi / 4.0 * id_**2
-    outer_area = math.pi / 4.0 * od**2
-    displaced_area = math.pi / 4.0 * section.buoyancy_diameter**2
-    second_moment = math.pi / 64.0 * (od**4 - id_**4)
+    steel_area = float(tube_area(od, id_))
+    inner_area = float(circle_area(id_))
+    outer_area = float(circle_area(od))
+    displaced_area = float(circle_area(section.buoyancy_diameter))
+    second_moment = float(tube_second_moment(od, id_))
     bending_stiffness = (
         section.bending_stiffness
         if section.bending_stiffness is not None
@@ -299,14 +409,12 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
     )
     tension = riser.top_tension - np.concatenate(([0.0], np.cumsum(w * mesh.element_lengths)))
 
-    rho_w, g = environment.water_density, environment.gravity
-    p_out = rho_w * g * np.maximum(0.0, -z_nodes)
-    p_in = riser.contents_density * g * np.maximum(0.0, riser.contents_surface_elevation - z_nodes)
+    p_in, p_out = pipe_pressures(z_nodes, riser, environment)
     # node areas: the element below the node, the last node takes the last element
     node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
     a_in_nodes = per_element([p.inner_area for p in props])[node_elem]
     a_out_nodes = per_element([p.outer_area for p in props])[node_elem]
-    wall = tension + p_in * a_in_nodes - p_out * a_out_nodes
+    wall = wall_tension(tension, p_in, p_out, a_in_nodes, a_out_nodes)
 
     sections = riser.sections
     return DiscreteRiser(

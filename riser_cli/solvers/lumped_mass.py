@@ -58,11 +58,16 @@ from riser_cli.physics.lumped_line import (
     TopMotion,
     WaveFieldKinematics,
     build_lumped_line,
+    line_weight,
+    mass_in_air,
     sea_components,
     vessel_top,
     wave_kinematics,
+    weight_in_air_per_length,
+    weight_per_length,
 )
 from riser_cli.physics.mesh_rules import touchdown_warnings
+from riser_cli.physics.properties import displaced_for_weight, pipe_pressures, wall_tension
 from riser_cli.physics.stress import pipe_stresses
 
 #: Called now and then while stepping: (fraction done 0..1, message).
@@ -322,10 +327,8 @@ class _StressData:
     """Per-node constants for wall tension and stresses."""
 
     def __init__(self, line: LumpedLine, case: Case):
-        env = case.environment
-        self.rho_w_g = env.water_density * env.gravity
-        self.rho_c_g = case.riser.contents_density * env.gravity
-        self.z_c = case.riser.contents_surface_elevation
+        self.riser = case.riser
+        self.environment = case.environment
         self.line = line
         self.hinge_length = _hinge_lengths(line)
 
@@ -333,9 +336,8 @@ class _StressData:
         line = self.line
         z = x[:, 2]
         tension = _node_average(ev.tension)
-        p_out = self.rho_w_g * np.maximum(0.0, -z)
-        p_in = self.rho_c_g * np.maximum(0.0, self.z_c - z)
-        wall = tension + p_in * line.inner_area - p_out * line.outer_area
+        p_in, p_out = pipe_pressures(z, self.riser, self.environment)
+        wall = wall_tension(tension, p_in, p_out, line.inner_area, line.outer_area)
         st = pipe_stresses(
             wall,
             ev.moment,
@@ -438,7 +440,7 @@ def solve_equilibrium(
 
     ev, r = residual(x, matrix=True)
     g = arrays.gravity
-    seg_w = g * np.abs((arrays.mass_per_length + arrays.contents_mass_per_length) * L0)
+    seg_w = np.abs(weight_in_air_per_length(arrays) * L0)
     f_ref = max(float(np.max(seg_w)), abs(top_force) / n, 1.0)
     # the out-of-balance force cannot fall below the round-off of the stiffest spring
     extent = float(np.max(np.abs(x0))) + length
@@ -507,16 +509,15 @@ def _blended(arrays: LineArrays, lam: float, w_mean: float) -> LineArrays:
     """The line with its weight blended from the uniform ``w_mean`` (lam 0) to the true one.
 
     The displaced area carries the blend (net weight ``(1 - lam) w_mean + lam w``) and point
-    attachments scale with lam; masses, stiffnesses and drag are untouched.
+    attachments scale with lam; masses, stiffnesses and drag are untouched, and the line's
+    whole weight stays ``w_mean`` times its length at every lam when ``w_mean`` is the mean
+    (:func:`~riser_cli.physics.lumped_line.line_weight` over the length).
     """
-    g, rho = arrays.gravity, arrays.water_density
-    mass = arrays.mass_per_length + arrays.contents_mass_per_length
-    w_true = g * (mass - rho * arrays.displaced_area)
-    w_lam = (1.0 - lam) * w_mean + lam * w_true
-    area = (mass - w_lam / g) / rho
+    w_lam = (1.0 - lam) * w_mean + lam * weight_per_length(arrays)
+    area = displaced_for_weight(mass_in_air(arrays), w_lam, arrays)
     return replace(
         arrays,
-        displaced_area=area,
+        displaced_area=np.asarray(area),
         point_mass=lam * arrays.point_mass,
         point_volume=lam * arrays.point_volume,
     )
@@ -544,12 +545,7 @@ def solve_statics(
         )
     except LumpedMassError:
         pass
-    g, rho = arrays.gravity, arrays.water_density
-    L0 = arrays.unstretched_length
-    mass = arrays.mass_per_length + arrays.contents_mass_per_length
-    total = float(np.sum(g * (mass - rho * arrays.displaced_area) * L0))
-    total += float(np.sum(g * (arrays.point_mass - rho * arrays.point_volume)))
-    w_mean = total / float(np.sum(L0))
+    w_mean = line_weight(arrays) / float(np.sum(arrays.unstretched_length))
     lam, step, x, iterations = 0.0, 0.25, x0.copy(), 0
     first = True
     while True:
@@ -876,7 +872,7 @@ def _integrate(
     # (a tension-based force tolerance would be too coarse for the lateral loads that bend
     # a riser)
     tol_x = min(1e-6 * line.length, 1e-5 * t_scale * float(np.min(L0 / arrays.axial_stiffness)))
-    seg_w = arrays.gravity * (arrays.mass_per_length + arrays.contents_mass_per_length) * L0
+    seg_w = weight_in_air_per_length(arrays) * L0
     r_tol = 1e-5 * max(float(np.max(seg_w)), 1.0)
 
     # statistics accumulators

@@ -155,19 +155,15 @@ def test_effective_tension_linear_between_nodes(minimal):
     )
 
 
-def test_line_weight_by_hand_and_by_segment():
-    """A 100 m line of 50 kg/m, 0.1 m diameter, with a clump (2000 kg, 0.1 m^3), buoyancy
-    modules spread over 60-80 m (1.5 m^3) and a tether (no weight): by hand
-    W = g (50 * 100 - rho pi/4 0.1^2 100) + g (2000 - rho 0.1) + g (0 - rho 1.5). The lumped
-    model spreads the modules over its segments and puts the clump on a node: the same total
-    (1e-12)."""
-    from riser_cli.physics.lumped_line import build_lumped_line, line_weight
-    from riser_cli.physics.properties import submerged_line_weight
+RHO_LINE = 1025.0
 
-    rho = 1025.0
-    doc = {
+
+def attachment_line() -> dict:
+    """A 100 m line of 50 kg/m, 0.1 m diameter, with a clump (2000 kg, 0.1 m^3), buoyancy
+    modules spread over 60-80 m (1.5 m^3) and a tether (no weight)."""
+    return {
         "name": "line with attachments",
-        "environment": {"water_depth": 200.0, "water_density": rho, "gravity": G},
+        "environment": {"water_depth": 200.0, "water_density": RHO_LINE, "gravity": G},
         "riser": {
             "top": {"elevation": -10.0, "connection": "pinned"},
             "bottom": {"connection": "free"},
@@ -195,12 +191,108 @@ def test_line_weight_by_hand_and_by_segment():
         },
         "analyses": {"lumped_mass": {"segments": 20, "duration": 0}},
     }
-    case = resolve(doc).case
+
+
+def test_line_weight_by_hand_and_by_segment():
+    """The line of :func:`attachment_line` by hand:
+    W = g (50 * 100 - rho pi/4 0.1^2 100) + g (2000 - rho 0.1) + g (0 - rho 1.5). The lumped
+    model spreads the modules over its segments and puts the clump on a node: the same total
+    (1e-12), with the environment given or the line's own water density and gravity."""
+    from riser_cli.physics.lumped_line import build_lumped_line, line_weight
+    from riser_cli.physics.properties import submerged_line_weight
+
+    rho = RHO_LINE
+    case = resolve(attachment_line()).case
     hand = G * (50.0 * 100.0 - rho * math.pi / 4 * 0.1**2 * 100.0)
     hand += G * (2000.0 - rho * 0.1) + G * (0.0 - rho * 1.5)
     assert submerged_line_weight(case.riser, case.environment) == pytest.approx(hand, rel=1e-12)
     line = build_lumped_line(case, case.analyses.get("lumped_mass").mesh)
     assert line_weight(line.arrays, case.environment) == pytest.approx(hand, rel=1e-12)
+    assert line_weight(line.arrays) == pytest.approx(hand, rel=1e-12)
+
+
+def test_weight_continuation_keeps_the_line_weight():
+    """The lumped-mass statics' fallback blends the weight from the line's mean (lam 0) to
+    the true one (lam 1): the whole weight is the same at every step (the supports carry the
+    same load), uniform at lam 0 with the clump and the modules' point loads gone, and the
+    line itself at lam 1."""
+    from riser_cli.physics.lumped_line import build_lumped_line, line_weight, weight_per_length
+    from riser_cli.solvers.lumped_mass import _blended
+
+    case = resolve(attachment_line()).case
+    arrays = build_lumped_line(case, case.analyses.get("lumped_mass").mesh).arrays
+    total = line_weight(arrays)
+    w_mean = total / float(np.sum(arrays.unstretched_length))
+    for lam in (0.0, 0.3, 0.75, 1.0):
+        assert line_weight(_blended(arrays, lam, w_mean)) == pytest.approx(total, rel=1e-12)
+    start = _blended(arrays, 0.0, w_mean)
+    assert weight_per_length(start) == pytest.approx(np.full(arrays.unstretched_length.size, w_mean))
+    assert not np.any(start.point_mass) and not np.any(start.point_volume)
+    end = _blended(arrays, 1.0, w_mean)
+    assert weight_per_length(end) == pytest.approx(weight_per_length(arrays), rel=1e-12)
+    assert end.mass_per_length == pytest.approx(arrays.mass_per_length)  # masses untouched
+
+
+def test_neutral_buoyancy_displacement():
+    """A body that weighs nothing in water displaces its own mass of water: 1025 kg in sea
+    water of 1025 kg/m^3 displaces 1 m^3; a line of 50 kg/m weighing 200 N/m displaces
+    (50 - 200 / g) / rho of area per length, and gives back its weight."""
+    from riser_cli.physics.properties import displaced_for_weight, submerged_weight
+
+    env = resolve(attachment_line()).case.environment
+    assert displaced_for_weight(1025.0, 0.0, env) == pytest.approx(1.0, rel=1e-15)
+    area = displaced_for_weight(50.0, 200.0, env)
+    assert area == pytest.approx((50.0 - 200.0 / G) / RHO_LINE, rel=1e-15)
+    assert submerged_weight(50.0, area, env) == pytest.approx(200.0, rel=1e-12)
+
+
+def test_tube_geometry_against_a_grid_of_the_annulus():
+    """Area and second moment of a 21 in drilling-riser tube (OD 0.5334 m, ID 0.4938 m)
+    summed over a 3000 x 3000 grid of the annulus (midpoint rule, sum of dA and y^2 dA):
+    within 2e-3 of the closed forms; the section modulus of API RP 2RD is I / (D / 2)."""
+    from riser_cli.checks.api_rp_2rd import section_modulus, steel_area
+    from riser_cli.physics.properties import circle_area, tube_area, tube_second_moment
+
+    od, id_ = 0.5334, 0.4938
+    n = 3000
+    h = od / n
+    c = (np.arange(n) + 0.5) * h - od / 2
+    x, y = np.meshgrid(c, c)
+    r2 = x**2 + y**2
+    ring = (r2 <= (od / 2) ** 2) & (r2 >= (id_ / 2) ** 2)
+    area = np.count_nonzero(ring) * h**2
+    inertia = float(np.sum(y[ring] ** 2)) * h**2
+    assert tube_area(od, id_) == pytest.approx(area, rel=2e-3)
+    assert tube_second_moment(od, id_) == pytest.approx(inertia, rel=2e-3)
+    assert circle_area(od) - circle_area(id_) == pytest.approx(tube_area(od, id_), rel=1e-12)
+    assert steel_area(od, id_) == pytest.approx(tube_area(od, id_), rel=1e-15)
+    assert section_modulus(od, id_) == pytest.approx(inertia / (od / 2), rel=2e-3)
+
+
+def test_wall_tension_falls_by_the_steel_weight(minimal):
+    """Along a straight vertical pipe the sea and the contents press on the wall normal to
+    it, so the wall tension falls by the steel's weight in air alone, ``m_s g`` per metre
+    (Sparks 1984), whatever the water and contents densities: below MWL and the contents'
+    free surface, the effective tension (which falls by the submerged weight) plus the
+    pressure terms of :func:`wall_tension` and :func:`pipe_pressures` must give that."""
+    from riser_cli.physics.properties import pipe_pressures
+
+    minimal["riser"]["contents_density"] = 1600.0
+    minimal["riser"]["top"] = {"elevation": 10.0}
+    minimal["riser"]["contents_surface_elevation"] = -5.0
+    minimal["riser"]["sections"][0]["length"] = 110.0
+    case = resolve(minimal).case
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=22))
+    )
+    m_s = case.riser.sections[0].mass_per_length
+    below = line.elevation < -5.0
+    gradient = np.diff(line.wall_tension[below]) / np.diff(line.mesh.nodes[below])
+    assert gradient == pytest.approx(np.full(gradient.size, -m_s * G), rel=1e-9)
+    # the pressures: hydrostatic below MWL and below the contents' surface, zero above
+    p_in, p_out = pipe_pressures(np.array([5.0, -2.0, -105.0]), case.riser, case.environment)
+    assert p_out == pytest.approx([0.0, 1025.0 * G * 2.0, 1025.0 * G * 105.0])
+    assert p_in == pytest.approx([0.0, 0.0, 1600.0 * G * 100.0])
 
 
 def test_series_axial_stiffness_is_that_of_springs_in_series():

@@ -32,7 +32,7 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.physics.mesh import Mesh
-from riser_cli.physics.properties import discretise
+from riser_cli.physics.properties import discretise, pipe_pressures
 from riser_cli.pipeline.layout import along_riser
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
@@ -207,13 +207,7 @@ def check_envelope(case: Case, result: LumpedMassResult) -> StationEnvelope:
     von_mises = st.von_mises_stress if env is None else env.von_mises_max
     shift = st.wall_tension - st.effective_tension
     z = st.position[:, 2]
-    environment = case.environment
-    p_out = environment.water_density * environment.gravity * np.maximum(0.0, -z)
-    p_in = (
-        case.riser.contents_density
-        * environment.gravity
-        * np.maximum(0.0, case.riser.contents_surface_elevation - z)
-    )
+    p_in, p_out = pipe_pressures(z, case.riser, case.environment)
     envelope = response_envelope(
         NAME,
         discrete,

@@ -265,19 +265,15 @@ def build_problem(
     rho = env.water_density
     sections = riser.sections
     sec = mesh.element_section
-    buoyancy = np.array([s.buoyancy_diameter for s in sections])[sec]
+    props = [section_properties(s, riser.contents_density, env) for s in sections]
+    displaced = np.array([p.displaced_area for p in props])[sec]  # pi/4 D_b^2
     c0 = 0.5 * rho * line.drag_coefficient * line.drag_diameter
     c0 = np.where(wet & settings.drag, c0, 0.0)
-    ci = np.where(wet, rho * (1.0 + line.added_mass_coefficient) * math.pi / 4.0 * buoyancy**2, 0.0)
+    ci = np.where(wet, rho * (1.0 + line.added_mass_coefficient) * displaced, 0.0)
     # axial mass (pipe, contents, tangential added mass; bottom mass with its added mass)
-    props = [section_properties(s, riser.contents_density, env) for s in sections]
-    axial = np.array([p.structural_mass + p.contents_mass for p in props])[sec] + np.where(
+    axial = np.array([p.dynamic_mass_in_air for p in props])[sec] + np.where(
         wet,
-        np.array([s.tangential_added_mass_coefficient for s in sections])[sec]
-        * rho
-        * math.pi
-        / 4.0
-        * buoyancy**2,
+        np.array([s.tangential_added_mass_coefficient for s in sections])[sec] * rho * displaced,
         0.0,
     )
     tip = bottom_mass_dynamic(riser, case.environment)

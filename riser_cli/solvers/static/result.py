@@ -29,7 +29,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from riser_cli.model.diagnostics import Diagnostic
-from riser_cli.physics.properties import DiscreteRiser
+from riser_cli.physics.properties import DiscreteRiser, circle_area, wall_tension
 from riser_cli.physics.stress import PipeStresses, pipe_stresses
 
 #: Inclination beyond which small-angle beam theory is doubtful [rad] (about 10 deg).
@@ -162,9 +162,8 @@ class StaticResult:
 def _side_stresses(line: DiscreteRiser, moment: np.ndarray, element: np.ndarray):
     """Wall tension and stresses at the nodes with the properties of ``element`` (per node)."""
     d_o, d_i = line.outer_diameter[element], line.inner_diameter[element]
-    a_i, a_o = math.pi / 4.0 * d_i**2, math.pi / 4.0 * d_o**2
     p_i, p_o = line.internal_pressure, line.external_pressure
-    wall = line.effective_tension + p_i * a_i - p_o * a_o
+    wall = wall_tension(line.effective_tension, p_i, p_o, circle_area(d_i), circle_area(d_o))
     stresses = pipe_stresses(
         wall, moment, p_i, p_o, d_o, d_i, line.steel_area[element], line.second_moment[element]
     )
