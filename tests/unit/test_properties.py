@@ -226,7 +226,9 @@ def test_weight_continuation_keeps_the_line_weight():
     for lam in (0.0, 0.3, 0.75, 1.0):
         assert line_weight(_blended(arrays, lam, w_mean)) == pytest.approx(total, rel=1e-12)
     start = _blended(arrays, 0.0, w_mean)
-    assert weight_per_length(start) == pytest.approx(np.full(arrays.unstretched_length.size, w_mean))
+    assert weight_per_length(start) == pytest.approx(
+        np.full(arrays.unstretched_length.size, w_mean)
+    )
     assert not np.any(start.point_mass) and not np.any(start.point_volume)
     end = _blended(arrays, 1.0, w_mean)
     assert weight_per_length(end) == pytest.approx(weight_per_length(arrays), rel=1e-12)
