@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 from riser_cli._version import __version__
 
 if TYPE_CHECKING:
+    from riser_cli import numerics
     from riser_cli.api import RunResult, load_case, run, run_batch, vary
     from riser_cli.case.errors import CaseError
     from riser_cli.case.loader import LoadedCase
@@ -41,6 +42,7 @@ __all__ = [
     "RunResult",
     "__version__",
     "load_case",
+    "numerics",
     "run",
     "run_batch",
     "vary",
@@ -56,6 +58,7 @@ _LAZY = {
     "run": "riser_cli.api",
     "run_batch": "riser_cli.api",
     "vary": "riser_cli.api",
+    "numerics": "riser_cli.numerics",
 }
 
 
@@ -65,7 +68,8 @@ def __getattr__(name: str) -> Any:
         raise AttributeError(f"module 'riser_cli' has no attribute {name!r}")
     import importlib
 
-    value = getattr(importlib.import_module(module), name)
+    imported = importlib.import_module(module)
+    value = imported if module == f"riser_cli.{name}" else getattr(imported, name)
     globals()[name] = value
     return value
 

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 from riser_cli.case import CaseError, LoadedCase, Problem
 from riser_cli.case import load_case as _load_case_file
 from riser_cli.case.loader import load_case_text, resolve
+from riser_cli.case.yamlio import Marks
 from riser_cli.model.checks import DesignChecks
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.results import Assessment, CaseResults
@@ -75,6 +76,8 @@ def load_case(source: str | os.PathLike | Mapping[str, Any], name: str | None = 
     if isinstance(source, Mapping):
         raw = copy.deepcopy(dict(source))
         return resolve(raw, None, name or "<dict>")
+    if isinstance(source, str) and "\0" in source:
+        raise CaseError([Problem("a case file name cannot hold a NUL character")])
     if _is_yaml_text(source):
         return load_case_text(str(source), name or "<text>")
     if not isinstance(source, str | os.PathLike):
@@ -117,20 +120,60 @@ def vary(case: LoadedCase, changes: Mapping[str, Any]) -> LoadedCase:
 
     from riser_cli.case.paths import PathError, parse_path, set_path
 
+    if not isinstance(case, LoadedCase):
+        raise CaseError(
+            [
+                Problem(
+                    f"vary takes a loaded case, not {type(case).__name__}",
+                    hint="load it first: riser.vary(riser.load_case(path), {...})",
+                )
+            ]
+        )
+    if not isinstance(changes, Mapping):
+        raise CaseError(
+            [
+                Problem(
+                    f"the changes are a mapping of dotted paths to values, not "
+                    f"{type(changes).__name__}",
+                    hint='e.g. {"vessel.offset": 30.0}',
+                )
+            ]
+        )
     if not case.raw:
         raise CaseError(
             [Problem("this case holds no case-file data to vary", hint="load it with load_case")]
         )
     raw = copy.deepcopy(case.raw)
     problems: list[Problem] = []
+    varied = []
     for key, value in changes.items():
+        if not isinstance(key, str):
+            problems.append(Problem(f"{key!r} is not a dotted case path (a string)"))
+            continue
         try:
-            set_path(raw, parse_path(key), copy.deepcopy(value))
+            path = parse_path(key)
+            set_path(raw, path, copy.deepcopy(value))
+            varied.append(path)
         except PathError as exc:
             problems += [replace(p, file=p.file or case.source) for p in exc.problems]
     if problems:
         raise CaseError(problems)
-    return resolve(raw, case.marks, case.source)
+    return resolve(raw, _without(case.marks, varied), case.source)
+
+
+def _without(marks: Marks | None, varied: list[tuple]) -> Marks | None:
+    """The line marks of a case without those at and below the varied paths (their values are
+    no longer the file's, and a message must not point at a line that holds another value)."""
+    if marks is None:
+        return None
+
+    def kept(path: tuple) -> bool:
+        return not any(path[: len(v)] == v for v in varied)
+
+    return Marks(
+        values={p: line for p, line in marks.values.items() if kept(p)},
+        keys={p: line for p, line in marks.keys.items() if kept(p)},
+    )
 
 
 @dataclass(frozen=True)
@@ -194,8 +237,9 @@ class RunResult:
 
     @property
     def passed(self) -> bool:
-        """False when a design check failed or was not evaluated (``--fail-on-check``)."""
-        return self.laid_out.checks_passed
+        """False when a design check failed, or was not evaluated unless the case says
+        ``criteria: {not_evaluated: ignore}``: what ``riser run --fail-on-check`` exits 1 on."""
+        return not self.laid_out.failed_checks(self.case.case.criteria.not_evaluated)
 
     def write(self, directory: str | os.PathLike, plots: bool = True) -> list[Path]:
         """Write exactly the files ``riser run`` writes into ``directory``, as a whole.
@@ -211,7 +255,7 @@ class RunResult:
         """
         from riser_cli.pipeline import case_inputs, check_output_directory, write_results
 
-        check_output_directory(directory, case_inputs(self.case))
+        check_output_directory(directory, case_inputs(self.case), option="directory")
         files = write_results(self.laid_out, directory, plots=plots)
         self.written[:] = files
         self.__dict__.pop("summary", None)  # ``files`` changed
@@ -253,6 +297,8 @@ def run(
     from riser_cli.pipeline.run import assess_loaded, present_assessment
 
     loaded = case if isinstance(case, LoadedCase) else load_case(case)
+    if isinstance(only, str):
+        only = [only]
     assessed = assess_loaded(loaded, only, progress, step_progress)
     return RunResult(loaded, assessed, present_assessment(assessed))
 
@@ -304,6 +350,17 @@ def run_batch(
     from riser_cli.batch import run_batch as _run_batch
     from riser_cli.case.batch import BatchSource
 
+    if workers is not None and (
+        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+    ):
+        raise CaseError(
+            [
+                Problem(
+                    f"workers must be a whole number of at least 1, not {workers!r}",
+                    hint="give workers=1 for one process, or leave it out for the case's setting",
+                )
+            ]
+        )
     source: str | os.PathLike | BatchSource
     if isinstance(case, str | os.PathLike) and not _is_yaml_text(case):
         source = case
@@ -314,7 +371,7 @@ def run_batch(
         source = BatchSource(
             loaded=loaded,
             raw=loaded.raw,
-            marks=loaded.marks or _no_marks(),
+            marks=loaded.marks or Marks(),
             filename=loaded.source,
         )
     with tempfile.TemporaryDirectory(prefix="riser-batch-") as scratch:
@@ -334,16 +391,10 @@ def run_batch(
 
 
 def _is_yaml_text(source: object) -> bool:
-    """A string with a line break that is not the name of an existing file is YAML text."""
-    if not isinstance(source, str) or "\n" not in source:
+    """A string with a line break and a ``key:`` that names no existing file is YAML text."""
+    if not isinstance(source, str) or "\n" not in source or ":" not in source:
         return False
     try:
         return not os.path.lexists(source)
     except (OSError, ValueError):  # too long, or a NUL byte: not a file name
         return True
-
-
-def _no_marks() -> Any:
-    from riser_cli.case.yamlio import Marks
-
-    return Marks()

@@ -112,66 +112,61 @@ def _draw_contour(ax, series, x, y) -> None:
 
 
 def build_figure(figure: Figure, provenance: str):
-    """The matplotlib figure of one :class:`Figure` spec, laid out (the caller closes it)."""
-    import matplotlib
+    """The matplotlib figure of one :class:`Figure` spec, laid out.
 
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
+    Drawn on its own Agg canvas, outside pyplot: writing results leaves the caller's backend
+    (a notebook's inline plots) and pyplot's figure list alone, and nothing needs closing.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure as Canvas
     from matplotlib.layout_engine import ConstrainedLayoutEngine
 
-    fig, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI)
+    fig = Canvas(figsize=FIGSIZE, dpi=DPI)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
     # constrained layout sizes the axes to their labels; the rect leaves a strip at the
     # bottom for the provenance line, which the layout does not place
     fig.set_layout_engine(ConstrainedLayoutEngine(rect=(0.0, 0.025, 1.0, 0.975)))
-    try:
-        for series in figure.series:
-            _draw(ax, series, figure)
-        if figure.x_tick_labels:
-            ax.set_xticks(range(len(figure.x_tick_labels)))
-            ax.set_xticklabels(figure.x_tick_labels, rotation=30, ha="right", fontsize="small")
-        # limit lines: grey for one, distinct colours and dashes when several share a plot
-        many = len(figure.vertical_lines) + len(figure.horizontal_lines) > 1
-        for k, (value, label) in enumerate(figure.vertical_lines + figure.horizontal_lines):
-            colour = _LIMIT_COLOURS[k % len(_LIMIT_COLOURS)] if many else "0.4"
-            dash = _LIMIT_DASHES[k % len(_LIMIT_DASHES)] if many else ":"
-            if k < len(figure.vertical_lines):
-                ax.axvline(
-                    to_output(value, figure.x_quantity), color=colour, lw=0.9, ls=dash, label=label
-                )
-            else:
-                ax.axhline(
-                    to_output(value, figure.y_quantity), color=colour, lw=0.9, ls=dash, label=label
-                )
-        if figure.x_log:
-            ax.set_xscale("log")
-        ax.set_xlabel(_axis_label(figure.x_label, figure.x_quantity, "x"))
-        ax.set_ylabel(_axis_label(figure.y_label, figure.y_quantity, "y"))
-        ax.set_title(textwrap.fill(figure.title, _WRAP["title"]))
-        ax.grid(True, alpha=0.3)
-        if len(figure.series) > 1 or figure.vertical_lines or figure.horizontal_lines:
-            ax.legend(fontsize="small")
-        fig.text(0.01, 0.005, provenance[:110], fontsize=5, color="0.5")
-    except BaseException:
-        plt.close(fig)
-        raise
+    for series in figure.series:
+        _draw(ax, series, figure)
+    if figure.x_tick_labels:
+        ax.set_xticks(range(len(figure.x_tick_labels)))
+        ax.set_xticklabels(figure.x_tick_labels, rotation=30, ha="right", fontsize="small")
+    # limit lines: grey for one, distinct colours and dashes when several share a plot
+    many = len(figure.vertical_lines) + len(figure.horizontal_lines) > 1
+    for k, (value, label) in enumerate(figure.vertical_lines + figure.horizontal_lines):
+        colour = _LIMIT_COLOURS[k % len(_LIMIT_COLOURS)] if many else "0.4"
+        dash = _LIMIT_DASHES[k % len(_LIMIT_DASHES)] if many else ":"
+        if k < len(figure.vertical_lines):
+            ax.axvline(
+                to_output(value, figure.x_quantity), color=colour, lw=0.9, ls=dash, label=label
+            )
+        else:
+            ax.axhline(
+                to_output(value, figure.y_quantity), color=colour, lw=0.9, ls=dash, label=label
+            )
+    if figure.x_log:
+        ax.set_xscale("log")
+    ax.set_xlabel(_axis_label(figure.x_label, figure.x_quantity, "x"))
+    ax.set_ylabel(_axis_label(figure.y_label, figure.y_quantity, "y"))
+    ax.set_title(textwrap.fill(figure.title, _WRAP["title"]))
+    ax.grid(True, alpha=0.3)
+    if len(figure.series) > 1 or figure.vertical_lines or figure.horizontal_lines:
+        ax.legend(fontsize="small")
+    fig.text(0.01, 0.005, provenance[:110], fontsize=5, color="0.5")
     return fig
 
 
 def render_png(figure: Figure, provenance: str) -> bytes:
     """PNG bytes of one figure (the canvas of :data:`FIGSIZE` at :data:`DPI`)."""
-    from matplotlib import pyplot as plt
-
     fig = build_figure(figure, provenance)
-    try:
-        buffer = io.BytesIO()
-        fig.savefig(
-            buffer,
-            format="png",
-            metadata={"Software": provenance.split(" | ")[0], "Description": provenance},
-        )
-        return buffer.getvalue()
-    finally:
-        plt.close(fig)
+    buffer = io.BytesIO()
+    fig.savefig(
+        buffer,
+        format="png",
+        metadata={"Software": provenance.split(" | ")[0], "Description": provenance},
+    )
+    return buffer.getvalue()
 
 
 def write(results: CaseResults, out: OutputDirectory, plots: bool = True, **_options) -> None:

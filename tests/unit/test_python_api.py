@@ -30,6 +30,7 @@ PUBLIC = {
     "RunResult",
     "__version__",
     "load_case",
+    "numerics",
     "run",
     "run_batch",
     "vary",
@@ -314,3 +315,61 @@ def test_results_are_the_solvers_typed_results(api2j):
     assert isinstance(res.results["natural_frequency"], NaturalFrequencyResult)
     assert set(res.assessments) == {"properties", "static", "natural_frequency"}
     assert res.assessments["static"].envelopes  # what the design checks consumed
+
+
+@pytest.mark.parametrize(
+    ("call", "words"),
+    [
+        (lambda c: riser.vary(c, [("vessel.offset", 1.0)]), "mapping of dotted paths"),
+        (lambda c: riser.vary(API2J, {"vessel.offset": 1.0}), "takes a loaded case"),
+        (lambda c: riser.vary(c, {1: 2.0}), "not a dotted case path"),
+        (lambda c: riser.load_case("cases/a\0b.yaml"), "NUL"),
+        (lambda c: riser.run_batch(c, workers=0), "at least 1"),
+        (lambda c: riser.run_batch(c, workers="2"), "at least 1"),
+    ],
+)
+def test_wrong_arguments_are_case_errors_not_tracebacks(api2j, call, words):
+    with pytest.raises(riser.CaseError, match=words):
+        call(api2j)
+
+
+def test_a_varied_value_is_not_reported_at_the_line_of_the_value_it_replaced(api2j):
+    """The file's line of ``vessel.offset`` holds a valid value; a bad varied value must not
+    be reported as if that line were wrong."""
+    with pytest.raises(riser.CaseError) as caught:
+        riser.vary(api2j, {"vessel.offset": "abc"})
+    (problem,) = caught.value.problems
+    offset_line = api2j.marks.values[("vessel", "offset")]
+    assert problem.path == ("vessel", "offset") and problem.line != offset_line
+    # at most the line of the block it sits in (`vessel:`)
+    assert problem.line == api2j.marks.keys[("vessel",)]
+
+
+def test_only_takes_one_name_as_a_string(api2j):
+    res = riser.run(api2j, only="properties")
+    assert set(res.summary["analyses"]) == {"properties"}
+
+
+def test_passed_follows_the_case_on_checks_not_evaluated(api2j):
+    """The API 2J case has no yield strength: its von Mises check is not evaluated. With
+    ``criteria: {not_evaluated: ignore}`` only real failures count (as --fail-on-check)."""
+    raw = yaml.safe_load(API2J.read_text())
+    generous = {
+        f"{end}_{kind}_angle": "45 deg" for end in ("upper", "lower") for kind in ("mean", "max")
+    }
+    raw["criteria"] = {"api_rp_16q": {"mode": "drilling", **generous}, "not_evaluated": "ignore"}
+    ignoring = riser.run(raw, only=["static"])
+    entry = ignoring.summary["checks"]["api_rp_16q"]
+    assert entry["not_evaluated"] and entry["pass"] is True
+    assert ignoring.passed is True
+    raw["criteria"]["not_evaluated"] = "fail"
+    assert riser.run(raw, only=["static"]).passed is False
+
+
+def test_the_summary_lists_the_files_once_written(api2j, tmp_path):
+    res = riser.run(api2j, only=["properties"])
+    assert res.summary["files"] == []
+    first = res.write(tmp_path / "a", plots=False)
+    assert sorted(res.summary["files"]) == sorted(p.name for p in first)
+    again = res.write(tmp_path / "a", plots=False)  # a riser results directory: replaced
+    assert sorted(p.name for p in again) == sorted(p.name for p in first)
