@@ -21,7 +21,7 @@ from __future__ import annotations
 import copy
 import os
 import tempfile
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -39,13 +39,10 @@ if TYPE_CHECKING:
     import pandas as pd
 
     from riser_cli.pipeline.run import CaseAssessment
+    from riser_cli.pipeline.run import ProgressHook as AnalysisProgress
+    from riser_cli.pipeline.run import StepProgressHook as StepProgress
 
 __all__ = ["RunResult", "load_case", "run", "run_batch", "vary"]
-
-#: ``progress(case name, analysis, index, count)`` as each analysis starts.
-AnalysisProgress = Callable[[str, str, int, int], None]
-#: ``step_progress(analysis, done, total)`` while an analysis steps in time.
-StepProgress = Callable[[str, float, float], None]
 
 
 def load_case(source: str | os.PathLike | Mapping[str, Any], name: str | None = None) -> LoadedCase:

@@ -30,7 +30,7 @@ from riser_cli.model.criteria import ApiRp16qCriteria
 from riser_cli.model.environment import Environment
 from riser_cli.model.quantities import to_output
 from riser_cli.model.riser import Riser
-from riser_cli.physics.properties import effective_tension_at, length_in_air
+from riser_cli.physics.properties import circle_area, effective_tension_at, length_in_air
 
 CODE = "api_rp_16q"
 TITLE = "API RP 16Q drilling riser"
@@ -148,15 +148,15 @@ def tension_data(riser: Riser, environment: Environment, criteria: ApiRp16qCrite
             continue
         dry = length_in_air(riser.top.elevation, start, end)
         wet = (end - start) - dry
-        a_i = math.pi / 4.0 * section.inner_diameter**2
-        a_o = math.pi / 4.0 * section.outer_diameter**2
-        a_b = math.pi / 4.0 * section.buoyancy_diameter**2
+        a_i = float(circle_area(section.inner_diameter))
+        a_o = float(circle_area(section.outer_diameter))
+        a_b = float(circle_area(section.buoyancy_diameter))
         if criteria.buoyancy_sections is not None:
             buoyant = section.name in criteria.buoyancy_sections
         else:
             buoyant = section.buoyancy_diameter > section.outer_diameter
         bare = (
-            math.pi / 4.0 * criteria.bare_buoyancy_diameter**2
+            float(circle_area(criteria.bare_buoyancy_diameter))
             if criteria.bare_buoyancy_diameter is not None
             else a_o
         )
@@ -173,7 +173,7 @@ def tension_data(riser: Riser, environment: Environment, criteria: ApiRp16qCrite
     internal_area = (
         criteria.internal_area
         if criteria.internal_area is not None
-        else math.pi / 4.0 * bottom.inner_diameter**2
+        else float(circle_area(bottom.inner_diameter))
     )
     z = riser.bottom.elevation
     mud_height = max(0.0, riser.contents_surface_elevation - z)

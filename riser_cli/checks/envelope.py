@@ -21,13 +21,6 @@ from riser_cli.physics.properties import (
 from riser_cli.physics.stress import pipe_stresses
 
 
-def node_values(line: DiscreteRiser, per_element: np.ndarray) -> np.ndarray:
-    """Per-element values at the nodes: a node takes its element below, the last node the last."""
-    n_nodes = line.mesh.nodes.size
-    index = np.minimum(np.arange(n_nodes), line.mesh.n_elements - 1)
-    return np.asarray(per_element)[index]
-
-
 def governing_elements(line: DiscreteRiser) -> np.ndarray:
     """Per node, the adjacent element with the larger outer-fibre factor ``D_o / (2 I)``.
 

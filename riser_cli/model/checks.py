@@ -432,7 +432,7 @@ class FatigueSeaState:
 
 @dataclass(frozen=True)
 class FatigueAssessment:
-    """What an analysis hands to the fatigue section of the run (``AnalysisOutput.fatigue``).
+    """What an analysis hands to the fatigue verdict of the run (``Assessment.fatigue``).
 
     Attributes
     ----------

@@ -35,6 +35,7 @@ UNITS: dict[str, Unit] = {
     for unit in (
         Unit("", "-", 1.0),
         Unit("m", "m", 1.0),
+        Unit("mm", "mm", 1.0e-3),
         Unit("m2", "m²", 1.0),
         Unit("m4", "m⁴", 1.0),
         Unit("kg", "kg", 1.0),
@@ -106,6 +107,7 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("length", "m", "Length along the riser"),
         _q("outer_diameter", "m", "Outer diameter of the pipe wall"),
         _q("inner_diameter", "m", "Inner (bore) diameter"),
+        _q("wall_thickness", "mm", "Wall thickness of the pipe (fatigue thickness effect)"),
         _q("steel_area", "m2", "Wall cross-section area pi/4 (OD^2 - ID^2)"),
         _q("inner_area", "m2", "Bore area pi/4 ID^2"),
         _q("second_moment", "m4", "Second moment of area pi/64 (OD^4 - ID^4)"),

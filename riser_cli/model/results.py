@@ -381,11 +381,6 @@ class AnalysisOutput:
             fatigue=assessment.fatigue,
         )
 
-    @property
-    def assessment(self) -> Assessment:
-        """The typed part of this output."""
-        return Assessment(self.summary, self.envelopes, self.fatigue, self.warnings)
-
 
 @dataclass(frozen=True)
 class CaseResults:

@@ -9,7 +9,7 @@ drives the line:
 - :class:`FluidKinematics`: water velocity and acceleration at node positions and a time:
   :class:`CurrentKinematics` (statics) and :class:`WaveKinematics` (current plus the Airy
   kinematics of the sea state's components, a regular wave, a spectrum or the Fourier
-  components of a wave record, built up over the ramp; :func:`environment_inputs`);
+  components of a wave record, built up over the ramp; :func:`wave_kinematics`);
 - :class:`TopMotion`: position, velocity and acceleration of the hang-off point and the
   vessel's rotation in time: :class:`VesselTop`, the harmonic motion or the 6-DOF RAO motion at
   the hang-off lever arm (:mod:`riser_cli.physics.vessel_motion`), mean offset included.

@@ -9,6 +9,7 @@ import numpy as np
 from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.model.case import Case
 from riser_cli.model.checks import FatigueAssessment, FatigueCheck
+from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
     Block,
     Column,
@@ -51,7 +52,7 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
             + (
                 "each section's nominal wall"
                 if settings.thickness is None
-                else f"t = {settings.thickness * 1e3:g} mm"
+                else f"t = {to_output(settings.thickness, 'wall_thickness'):g} {unit_of('wall_thickness').label}"
             )
             + f", stress at {settings.circumferential_points} points around the wall, "
             "Palmgren-Miner damage of the worst point summed over the sea states. Spectral "

@@ -44,10 +44,10 @@ StepProgressHook = Callable[[str, float, float], None]
 
 
 def selected_analyses(loaded: LoadedCase, only: Sequence[str] | None) -> list[tuple[str, object]]:
-    """(name, settings) of the analyses to run; ``properties`` always first.
+    """(name, settings) of the analyses to run, in the order of the case's ``analyses:``.
 
-    ``only`` restricts the run to the analyses named; one the case does not list runs with its
-    default settings.
+    ``only`` restricts the run to the analyses named (``properties`` then runs first, whether
+    named or not); one the case does not list runs with its default settings.
     """
     case = loaded.case
     names = list(case.analyses.names())
@@ -132,13 +132,6 @@ class CaseAssessment:
     runs: tuple[AnalysisRun, ...]
     checks: DesignChecks
     checks_time_s: float = 0.0
-
-    def run_of(self, name: str) -> AnalysisRun:
-        """The run of analysis ``name``."""
-        for run in self.runs:
-            if run.name == name:
-                return run
-        raise KeyError(name)
 
 
 def _call(loaded: LoadedCase, name: str, step: Callable[..., Any], *args: Any) -> Any:
