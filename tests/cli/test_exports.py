@@ -84,14 +84,22 @@ def test_export_writes_the_same_workbook_from_the_directory(xlsx_results, tmp_pa
     target = tmp_path / "export.xlsx"
     result = runner.invoke(app, ["export", str(xlsx_results), "--xlsx", str(target)])
     assert result.exit_code == 0, result.output
-    _assert_workbook_matches_csvs(target, xlsx_results)
-    # the table sheets are the same XML as the run's workbook, byte for byte (the summary
-    # sheet, sheet1, may differ: the run writes it before its summary.json is final)
+    # the table sheets are the same XML as the run's workbook, byte for byte (which the test
+    # above compares with the CSVs); the summary sheet, sheet1, may differ: the run writes it
+    # before its summary.json is final, so it is compared with summary.json here
     ours, theirs = _sheets(target), _sheets(xlsx_results / "results.xlsx")
     assert ours.keys() == theirs.keys()
     for name in ours:
         if name != "xl/worksheets/sheet1.xml":
             assert ours[name] == theirs[name], name
+    book = load_workbook(target, read_only=True)
+    rows = dict(book["summary"].iter_rows(min_row=2, values_only=True))
+    summary = json.loads((xlsx_results / "summary.json").read_text())
+    key = "analyses.properties.top_effective_tension_kN"
+    assert rows[key] == summary["analyses"]["properties"]["top_effective_tension_kN"]
+    assert book.sheetnames == [
+        n for n in load_workbook(xlsx_results / "results.xlsx", read_only=True).sheetnames
+    ]
 
 
 def _sheets(path) -> dict[str, bytes]:
