@@ -1,39 +1,19 @@
 """The presentations of the frequency-domain and time-domain analyses and of the fatigue section
 hold no Markdown: emphasis, typed names, lists and tables are report blocks (Strong, Code,
-Notes, TextTable) that only the Markdown writer marks up."""
+Notes, TextTable) that only the Markdown writer marks up. The blocks, figures and tables are
+searched by tests/markup.py."""
 
 from __future__ import annotations
 
 import copy
-import re
-from collections.abc import Iterator
 
 import pytest
 
 from riser_cli.case import resolve
-from riser_cli.model.results import (
-    AnalysisOutput,
-    KeyFigures,
-    Notes,
-    Paragraph,
-    TableBlock,
-    Text,
-    TextTable,
-)
+from riser_cli.model.results import Notes, Paragraph
 from riser_cli.pipeline import run_loaded
 from tests.conftest import MINIMAL
-
-#: Markdown a string of a presentation must not carry: emphasis, inline code, list items,
-#: table rows, headings, links and images, and paragraphs glued into one string.
-MARKUP = {
-    "emphasis": re.compile(r"\*\*|__"),
-    "inline code": re.compile(r"`"),
-    "list item": re.compile(r"(^|\n)\s*([-*+]|\d+\.) "),
-    "table row": re.compile(r"(^|\n)\s*\|"),
-    "heading": re.compile(r"(^|\n)#{1,6} "),
-    "link or image": re.compile(r"\]\("),
-    "paragraph break": re.compile(r"\n\s*\n"),
-}
+from tests.markup import markup_found
 
 
 @pytest.fixture(scope="module")
@@ -60,54 +40,11 @@ def results():
     return run_loaded(resolve(doc))
 
 
-def _words(text: Text) -> Iterator[str]:
-    if isinstance(text, str):
-        yield text
-    else:
-        yield from (part if isinstance(part, str) else part.text for part in text)
-
-
-def strings(output: AnalysisOutput) -> Iterator[str]:
-    """Every string of a presentation that the report or a plot shows."""
-    for block in output.report:
-        if isinstance(block, Paragraph):
-            yield block.lead
-            yield from _words(block.text)
-        elif isinstance(block, Notes):
-            yield block.title
-            for item in block.items:
-                yield from _words(item)
-        elif isinstance(block, TextTable):
-            yield block.title
-            yield from block.headers
-            for row in block.rows:
-                for cell in row:
-                    yield from _words(cell)
-        elif isinstance(block, KeyFigures):
-            yield block.title
-            yield from (label for label, _, _ in block.rows)
-        elif isinstance(block, TableBlock):
-            yield block.title or ""
-    for table in output.tables:
-        yield table.title
-        yield table.description
-    for figure in output.figures:
-        yield from (figure.title, figure.x_label, figure.y_label)
-        yield from (series.label for series in figure.series)
-        yield from (label for _, label in figure.vertical_lines + figure.horizontal_lines)
-        yield from figure.x_tick_labels
-
-
 @pytest.mark.parametrize("name", ["frequency_domain", "time_domain", "fatigue"])
 def test_presentations_hold_no_markdown(results, name):
     output = results.fatigue_output if name == "fatigue" else results.output(name)
     assert output is not None and output.report
-    found = [
-        (what, text)
-        for text in strings(output)
-        for what, pattern in MARKUP.items()
-        if pattern.search(text)
-    ]
+    found = markup_found([output])
     assert not found, found
 
 

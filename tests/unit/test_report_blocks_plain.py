@@ -4,8 +4,7 @@ Only the Markdown writer (riser_cli/reports/markdown.py) marks text up: emphasis
 tables and lists are typed blocks and runs (Strong, Code, TextTable, Notes). Here every string
 of the report sections of the lumped-mass and operability analyses, of the summary, envelope
 and design-check sections and of the batch and Monte Carlo sections is searched for Markdown
-syntax: ``**``, backticks, table rows, list items, headings, images, or a line break (a
-paragraph break is a new block). The cases are small versions of the bundled ones that reach
+written by hand (tests/markup.py). The cases are small versions of the bundled ones that reach
 every branch of that layout: a failing code, one not evaluated, a case without criteria,
 dynamics in waves, failed batch variants, samples without an answer.
 """
@@ -14,7 +13,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import re
 from pathlib import Path
 
 import pytest
@@ -29,8 +27,6 @@ from riser_cli.case import load_case, resolve
 from riser_cli.case.batch import load_batch_case
 from riser_cli.model.analyses import MeshSettings, OperabilitySettings
 from riser_cli.model.results import (
-    Code,
-    KeyFigures,
     Notes,
     Paragraph,
     Strong,
@@ -41,48 +37,14 @@ from riser_cli.model.results import (
 from riser_cli.pipeline.run import assess_loaded, present_assessment, run_analysis
 from tests.batch_cases import BASE, matrix_case, monte_carlo_case
 from tests.conftest import CASES
-
-#: Markdown syntax inside one string: emphasis or code marks, an image or link, a line break,
-#: or a string that starts as a table row, a list item or a heading.
-MARKUP = re.compile(r"\*\*|`|!\[|\]\(|\n|^\s*(\||[-*+] |#)")
-
-
-def _texts(text) -> list[str]:
-    """The strings of a paragraph's text: a plain string, or the words of each run."""
-    if isinstance(text, str):
-        return [text]
-    out = []
-    for part in text:
-        assert isinstance(part, str | Strong | Code), part
-        out.append(part if isinstance(part, str) else part.text)
-    return out
-
-
-def block_strings(block) -> list[str]:
-    """Every string a report block shows."""
-    if isinstance(block, Paragraph):
-        return [block.lead, *_texts(block.text)]
-    if isinstance(block, Notes):
-        return [block.title, *(s for item in block.items for s in _texts(item))]
-    if isinstance(block, TextTable):
-        cells = [s for row in block.rows for cell in row for s in _texts(cell)]
-        return [block.title, *block.headers, *cells]
-    if isinstance(block, KeyFigures):
-        return [block.title, *(label for label, _, _ in block.rows)]
-    if isinstance(block, TableBlock):
-        return [block.title or ""]
-    return []
+from tests.markup import markup_found
 
 
 def assert_plain(outputs) -> int:
     """No string of the outputs' report blocks holds mark-up; returns the blocks seen."""
-    seen = 0
-    for output in outputs:
-        for block in output.report:
-            seen += 1
-            for text in block_strings(block):
-                assert not MARKUP.search(text), f"{output.name}: mark-up in {text!r}"
-    return seen
+    found = markup_found(outputs)
+    assert not found, found
+    return sum(len(output.report) for output in outputs)
 
 
 def _static_case(**criteria) -> dict:
