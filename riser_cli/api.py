@@ -9,11 +9,11 @@
     res.results["static"]   # the solver's typed result, SI arrays
     res.checks              # design checks and fatigue, typed
     res.write("results/x")  # the files ``riser run`` writes
-    table = riser.run_batch("cases/mining-riser-5000m-risk.yaml", workers=2)  # DataFrame
+    table = riser.run_batch("my-load-cases.yaml")   # a batch or Monte Carlo: DataFrame
 
 Every function validates as the command line does and raises :class:`CaseError` for bad
-input (the same messages ``riser`` prints); a solver that fails raises a subclass of
-:class:`AnalysisError`.
+input (the same messages ``riser`` prints); a solver that fails on a valid case raises
+:class:`AnalysisError` (or a subclass).
 """
 
 from __future__ import annotations
@@ -185,6 +185,8 @@ class RunResult:
         Every analysis' settings, typed solver result and assessment, and the checks.
     laid_out : CaseResults
         What the report writers render (tables, figures, report blocks).
+    written : list of Path
+        The files of the last :meth:`write` (empty before).
     """
 
     case: LoadedCase
