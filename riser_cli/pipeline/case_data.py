@@ -16,6 +16,7 @@ from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import AnalysisOutput, Block, Code, Inline, Paragraph, TextTable
 from riser_cli.model.riser import EndConnection
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion
+from riser_cli.pipeline.layout import with_unit
 
 NAME = "case"
 TITLE = "Case data"
@@ -27,7 +28,7 @@ def _g(value: float, digits: int = 4) -> str:
 
 def _value(value: float, quantity: str, digits: int = 4) -> str:
     """``value`` [SI] in the output unit of ``quantity``, with the unit's label (``12.5 kN``)."""
-    return f"{_g(to_output(value, quantity), digits)} {unit_of(quantity).label}"
+    return with_unit(value, quantity, digits)
 
 
 def _number(value: float, quantity: str, digits: int = 4) -> str:

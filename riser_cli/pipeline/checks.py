@@ -25,7 +25,6 @@ from riser_cli.checks.runner import TITLES, run_checks
 from riser_cli.model.case import Case
 from riser_cli.model.checks import CodeCheck, CriterionResult, DesignChecks, StationEnvelope
 from riser_cli.model.diagnostics import Diagnostic
-from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
     AnalysisOutput,
     Block,
@@ -43,19 +42,14 @@ from riser_cli.model.results import (
     Text,
     TextTable,
 )
-from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.layout import along_riser, with_unit
 
 NAME = "checks"
 TITLE = "Design checks"
 
 
 def _number(value: float | None, quantity: str) -> str:
-    if value is None or (isinstance(value, float) and not math.isfinite(value)):
-        return "–"
-    converted = float(to_output(value, quantity))
-    label = unit_of(quantity).label
-    unit = "" if label == "-" else f" {label}"
-    return f"{converted:.4g}{unit}"
+    return with_unit(value, quantity)
 
 
 def _verdict(passed: bool | None, reason: str = "") -> tuple[Inline, ...]:

@@ -10,8 +10,6 @@ of rows per analysis), ``flex_joint_angles.csv`` the angles.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from riser_cli.checks.api_rp_2rd import allowable_stress, von_mises_envelope
@@ -28,12 +26,11 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
-from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.layout import STYLES, along_riser, with_unit
 
 NAME = "envelopes"
 TITLE = "Response envelopes and limits"
 #: Line style of each analysis in turn (its min and max curves share it).
-_STYLES = ("-", "--", "-.", ":")
 #: Categories of the flex-joint angle chart.
 ANGLE_CATEGORIES = ("upper mean", "upper max", "lower mean", "lower max")
 
@@ -133,7 +130,7 @@ def _angle_limits(case: Case) -> tuple[tuple[float, str], ...]:
         if value is not None:
             lines.setdefault(round(float(value), 12), []).append(label)
     return tuple(
-        (value, f"API RP 16Q limit {math.degrees(value):.3g} deg ({', '.join(labels)})")
+        (value, f"API RP 16Q limit {with_unit(value, 'angle', 3)} ({', '.join(labels)})")
         for value, labels in sorted(lines.items())
     )
 
@@ -152,11 +149,15 @@ def present_envelopes(case: Case, outputs) -> AnalysisOutput | None:
         "Bending stress envelope",
         "bending_stress",
         "Largest bending stress",
-        [(e.analysis, bending_stress_of(e), e, _STYLES[i % 4]) for i, e in enumerate(response)],
+        [
+            (e.analysis, bending_stress_of(e), e, STYLES[i % len(STYLES)])
+            for i, e in enumerate(response)
+        ],
         by_arc_length=by_s,
     )
     von_mises = [
-        (e.analysis, von_mises_envelope(e), e, _STYLES[i % 4]) for i, e in enumerate(envelopes)
+        (e.analysis, von_mises_envelope(e), e, STYLES[i % len(STYLES)])
+        for i, e in enumerate(envelopes)
     ]
     reference = max(envelopes, key=lambda e: e.n_stations)
     for label, allowable in allowable_series(case, reference):
@@ -175,10 +176,10 @@ def present_envelopes(case: Case, outputs) -> AnalysisOutput | None:
         t_min = np.asarray(env.effective_tension_min, dtype=float)
         t_max = np.asarray(env.effective_tension_max, dtype=float)
         if np.allclose(t_min, t_max):
-            tension.append((env.analysis, t_min, env, _STYLES[i % 4]))
+            tension.append((env.analysis, t_min, env, STYLES[i % len(STYLES)]))
         else:
-            tension.append((f"{env.analysis} min", t_min, env, _STYLES[i % 4]))
-            tension.append((f"{env.analysis} max", t_max, env, _STYLES[i % 4]))
+            tension.append((f"{env.analysis} min", t_min, env, STYLES[i % len(STYLES)]))
+            tension.append((f"{env.analysis} max", t_max, env, STYLES[i % len(STYLES)]))
     figures += _curve_figures(
         case,
         f"{NAME}_tension",

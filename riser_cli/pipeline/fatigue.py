@@ -25,12 +25,11 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.pipeline.assess_fatigue import ENVIRONMENT_LABELS, METHOD_LABELS, NAME, TITLE
-from riser_cli.pipeline.layout import Line, along_riser
+from riser_cli.pipeline.layout import STYLES, Line, along_riser
 
 __all__ = ["NAME", "TITLE", "present_fatigue"]
 
 #: Line styles of the methods of one analysis in turn.
-_STYLES = ("-", "--", "-.", ":")
 
 
 def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
@@ -83,7 +82,7 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
                 label = f"{a.analysis} {label}"
             life = _finite(m.life)
             life = np.where(life > 0, life, np.nan)
-            life_lines.append((label, life, a.elevation, _STYLES[j % 4]))
+            life_lines.append((label, life, a.elevation, STYLES[j % len(STYLES)]))
     figures.append(
         along_riser(
             f"{NAME}_life",

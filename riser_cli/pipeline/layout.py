@@ -9,15 +9,32 @@ far from vertical (catenaries), whose elevation folds the stations together.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
 
+from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import Figure, Series
 
+
+def with_unit(value: float | None, quantity: str, digits: int = 4) -> str:
+    """``value`` [SI] in the output unit of ``quantity`` with its label, for report text
+    (``12.5 kN``, ``30 deg``; a dimensionless value alone; ``–`` for None or not finite).
+
+    The conversion is the units table's (:mod:`riser_cli.model.quantities`), as in the CSV
+    columns, so text and tables never disagree on a unit.
+    """
+    if value is None or not math.isfinite(float(value)):
+        return "–"
+    label = unit_of(quantity).label
+    number = f"{float(to_output(value, quantity)):.{digits}g}"
+    return number if label in ("", "-") else f"{number} {label}"
+
+
 #: Line styles in turn for the lines of one figure.
-STYLES = ("-", "--", ":", "-.")
+STYLES = ("-", "--", "-.", ":")
 
 #: (label, values [SI], elevation or arc length [m]) of one line; a fourth item is its style.
 Line = tuple[str, np.ndarray, np.ndarray] | tuple[str, np.ndarray, np.ndarray, str]

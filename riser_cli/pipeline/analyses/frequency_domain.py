@@ -33,7 +33,7 @@ from riser_cli.model.results import (
 from riser_cli.model.vessel import RAO_DOFS, HarmonicMotion, RaoMotion
 from riser_cli.physics.vessel_motion import interpolate_raos
 from riser_cli.pipeline.assess_fatigue import frequency_domain_fatigue
-from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.layout import STYLES, along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.frequency_domain import (
     FrequencyDomainError,
@@ -47,7 +47,6 @@ TITLE = "Frequency-domain dynamics"
 
 _ROTATIONS = ("roll", "pitch", "yaw")
 #: Line styles of the methods (and of the spectra's stations) in turn.
-_STYLES = ("-", "--", "-.", ":")
 
 
 def solve(
@@ -271,10 +270,10 @@ def _rao_table(case: Case, heading: float) -> tuple[Table, tuple[Figure, ...]] |
     for j, dof in enumerate(RAO_DOFS):
         columns.append(Column(f"{dof}_rao", amplitude[:, j]))
         columns.append(Column(f"{dof}_phase", phase[:, j]))
-    deg = math.degrees(heading)
+    at = with_unit(heading, "heading")
     out = Table(
         name="frequency_domain_raos",
-        title=f"Vessel RAOs at the wave heading {deg:.4g} deg",
+        title=f"Vessel RAOs at the wave heading {at}",
         description=f"Interpolated from the RAO table ({table.source}) at the wave heading; "
         "amplitude per unit wave amplitude, phase lag relative to the wave elevation at the "
         "RAO origin.",
@@ -288,7 +287,7 @@ def _rao_table(case: Case, heading: float) -> tuple[Table, tuple[Figure, ...]] |
     figures = (
         Figure(
             name="frequency_domain_rao_translations",
-            title=f"Translation RAOs at heading {deg:.4g} deg",
+            title=f"Translation RAOs at heading {at}",
             x_quantity="period",
             y_quantity="rao_translation",
             x_label="Wave period",
@@ -302,7 +301,7 @@ def _rao_table(case: Case, heading: float) -> tuple[Table, tuple[Figure, ...]] |
         ),
         Figure(
             name="frequency_domain_rao_rotations",
-            title=f"Rotation RAOs at heading {deg:.4g} deg",
+            title=f"Rotation RAOs at heading {at}",
             x_quantity="period",
             y_quantity="rao_rotation",
             x_label="Wave period",
@@ -316,7 +315,7 @@ def _rao_table(case: Case, heading: float) -> tuple[Table, tuple[Figure, ...]] |
         ),
         Figure(
             name="frequency_domain_rao_phases",
-            title=f"RAO phase lags at heading {deg:.4g} deg",
+            title=f"RAO phase lags at heading {at}",
             x_quantity="period",
             y_quantity="phase",
             x_label="Wave period",
@@ -338,14 +337,14 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
         motion = case.vessel.motion
         period = motion.period if isinstance(motion, HarmonicMotion) else float("nan")
         return f"Still water; the top connection moves harmonically with period {period:.4g} s."
-    heading = math.degrees(waves.heading)
+    heading = with_unit(waves.heading, "heading")
     comps = p.components
     if comps is None:
         raise ValueError("a frequency-domain problem with waves has wave components")
     if waves.is_regular:
         return (
             f"Regular Airy wave H = {waves.height:.4g} m, T = {waves.period:.4g} s, heading "
-            f"{heading:.4g} deg (wave number {comps.k[0]:.4g} rad/m)."
+            f"{heading} (wave number {comps.k[0]:.4g} rad/m)."
         )
     kind = {
         "jonswap": "JONSWAP",
@@ -360,7 +359,7 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
         gamma = f", gamma = {g:.3g}" + ("" if waves.gamma is not None else " (DNV-RP-C205 3.5.5.5)")
     return (
         f"{kind} sea Hs = {waves.height:.4g} m, Tp = {waves.period:.4g} s{gamma}, heading "
-        f"{heading:.4g} deg: {comps.omega.size} components ({waves.discretisation.replace('_', ' ')}, "
+        f"{heading}: {comps.omega.size} components ({waves.discretisation.replace('_', ' ')}, "
         f"{2 * math.pi / comps.omega.max():.3g} s to {2 * math.pi / comps.omega.min():.3g} s, seed "
         f"{waves.seed}), variance {comps.variance:.4g} m^2 (4 sqrt(m0) = {4 * math.sqrt(comps.variance):.4g} m)."
     )
@@ -396,7 +395,7 @@ def _motion_text(case: Case) -> str:
         return "The top connection does not move (no vessel motion)."
     if isinstance(motion, HarmonicMotion):
         parts = [
-            f"{name} {c.amplitude:.4g} m lagging {math.degrees(c.phase):.4g} deg"
+            f"{name} {c.amplitude:.4g} m lagging {with_unit(c.phase, 'phase')}"
             for name, c in (("surge", motion.surge), ("sway", motion.sway), ("heave", motion.heave))
             if c.amplitude > 0
         ]
@@ -443,7 +442,7 @@ def present(
                     f"{m.method} dynamic {extreme}",
                     m.envelope.extreme["bending_stress"],
                     z,
-                    _STYLES[i % 4],
+                    STYLES[i % len(STYLES)],
                 )
                 for i, m in enumerate(result.methods)
             ]
@@ -467,7 +466,7 @@ def present(
             f"{what} {extreme} along the riser",
             quantity,
             [
-                (m.method, m.envelope.extreme[key], z, _STYLES[i % 4])
+                (m.method, m.envelope.extreme[key], z, STYLES[i % len(STYLES)])
                 for i, m in enumerate(result.methods)
             ],
             label=label,
@@ -595,7 +594,9 @@ def present(
             x_label="Angular frequency",
             y_label="Bending stress spectrum",
             series=tuple(
-                Series(f"s = {s:.1f} m", comps.omega, sp["bending_stress"][j], _STYLES[j % 4])
+                Series(
+                    f"s = {s:.1f} m", comps.omega, sp["bending_stress"][j], STYLES[j % len(STYLES)]
+                )
                 for j, s in enumerate(sp["stations"])
             ),
         )

@@ -33,7 +33,7 @@ from riser_cli.model.results import (
 )
 from riser_cli.physics.mesh import Mesh
 from riser_cli.physics.properties import discretise, pipe_pressures
-from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
 
@@ -181,7 +181,7 @@ def _waves_text(case: Case, result: LumpedMassResult) -> str:
         "wheeler": "Wheeler, to the instantaneous surface",
     }[result.settings.stretching]
     return (
-        f" Waves: {sea}, heading {math.degrees(waves.heading):.4g} deg; stretching "
+        f" Waves: {sea}, heading {with_unit(waves.heading, 'heading')}; stretching "
         f"{stretching}; nodes below z = {result.wave_cutoff_depth:.4g} m, where the waves have "
         "decayed to 1e-3 of their surface kinematics, feel the current alone."
     )
