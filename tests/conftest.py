@@ -19,6 +19,28 @@ ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
 BUNDLED = sorted(CASES.glob("*.yaml"))
 
+#: A 100 m line of 50 kg/m, 0.1 m diameter, hanging free from a pin 10 m below MWL in 200 m of
+#: water (1025 kg/m^3, g = 9.80665 m/s^2): the lumped-mass tests' line (copy it before changing).
+HANGING = {
+    "name": "hanging",
+    "environment": {"water_depth": 200.0, "water_density": 1025.0, "gravity": 9.80665},
+    "riser": {
+        "top": {"elevation": -10.0, "connection": "pinned"},
+        "bottom": {"connection": "free"},
+        "sections": [
+            {
+                "length": 100.0,
+                "outer_diameter": 0.1,
+                "inner_diameter": 0.0,
+                "mass_per_length": 50.0,
+                "axial_stiffness": 1.0e8,
+                "bending_stiffness": 0.0,
+            }
+        ],
+    },
+    "analyses": {"lumped_mass": {"segments": 20, "duration": 0}},
+}
+
 #: A minimal valid case (SI numbers) that tests mutate.
 MINIMAL = {
     "name": "minimal",

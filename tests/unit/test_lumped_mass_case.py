@@ -19,29 +19,9 @@ from riser_cli.pipeline import run_case
 from riser_cli.pipeline.analyses.lumped_mass import assess
 from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.lumped_mass import solve_lumped_mass
-from tests.conftest import CASES
+from tests.conftest import CASES, HANGING
 
 G, RHO = 9.80665, 1025.0
-
-HANGING = {
-    "name": "hanging",
-    "environment": {"water_depth": 200.0, "water_density": RHO, "gravity": G},
-    "riser": {
-        "top": {"elevation": -10.0, "connection": "pinned"},
-        "bottom": {"connection": "free"},
-        "sections": [
-            {
-                "length": 100.0,
-                "outer_diameter": 0.1,
-                "inner_diameter": 0.0,
-                "mass_per_length": 50.0,
-                "axial_stiffness": 1.0e8,
-                "bending_stiffness": 0.0,
-            }
-        ],
-    },
-    "analyses": {"lumped_mass": {"segments": 20, "duration": 0}},
-}
 
 
 def _doc(**riser):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -12,7 +13,7 @@ from riser_cli.model.analyses import MeshSettings, PropertiesSettings
 from riser_cli.physics.mesh import build_mesh
 from riser_cli.physics.properties import discretise, section_properties
 from riser_cli.solvers.properties import solve_properties
-from tests.conftest import CASES
+from tests.conftest import CASES, HANGING
 
 # exact unit definitions (NIST): independent of pint
 FT, INCH, LB, LBF, G = 0.3048, 0.0254, 0.45359237, 4.4482216152605, 9.80665
@@ -155,42 +156,26 @@ def test_effective_tension_linear_between_nodes(minimal):
     )
 
 
-RHO_LINE = 1025.0
+RHO_LINE = HANGING["environment"]["water_density"]
 
 
 def attachment_line() -> dict:
     """A 100 m line of 50 kg/m, 0.1 m diameter, with a clump (2000 kg, 0.1 m^3), buoyancy
     modules spread over 60-80 m (1.5 m^3) and a tether (no weight)."""
-    return {
-        "name": "line with attachments",
-        "environment": {"water_depth": 200.0, "water_density": RHO_LINE, "gravity": G},
-        "riser": {
-            "top": {"elevation": -10.0, "connection": "pinned"},
-            "bottom": {"connection": "free"},
-            "sections": [
-                {
-                    "length": 100.0,
-                    "outer_diameter": 0.1,
-                    "inner_diameter": 0.0,
-                    "mass_per_length": 50.0,
-                    "axial_stiffness": 1.0e8,
-                    "bending_stiffness": 0.0,
-                }
-            ],
-            "attachments": [
-                {"type": "clump", "arc_length": 50, "mass": 2000, "volume": 0.1},
-                {"type": "buoy", "from": 60, "to": 80, "volume": 1.5},
-                {
-                    "type": "tether",
-                    "arc_length": 30,
-                    "anchor": [20, 0, -40],
-                    "stiffness": 1e5,
-                    "length": 15,
-                },
-            ],
+    line = copy.deepcopy(HANGING)
+    line["name"] = "line with attachments"
+    line["riser"]["attachments"] = [
+        {"type": "clump", "arc_length": 50, "mass": 2000, "volume": 0.1},
+        {"type": "buoy", "from": 60, "to": 80, "volume": 1.5},
+        {
+            "type": "tether",
+            "arc_length": 30,
+            "anchor": [20, 0, -40],
+            "stiffness": 1e5,
+            "length": 15,
         },
-        "analyses": {"lumped_mass": {"segments": 20, "duration": 0}},
-    }
+    ]
+    return line
 
 
 def test_line_weight_by_hand_and_by_segment():

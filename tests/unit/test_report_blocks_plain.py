@@ -36,7 +36,7 @@ from riser_cli.model.results import (
 )
 from riser_cli.pipeline.run import assess_loaded, present_assessment, run_analysis
 from tests.batch_cases import BASE, matrix_case, monte_carlo_case
-from tests.conftest import CASES
+from tests.conftest import CASES, HANGING
 from tests.markup import markup_found
 
 
@@ -85,29 +85,11 @@ def test_summary_envelope_and_check_sections_are_plain(yield_strength, criteria)
 
 def test_lumped_mass_section_is_plain():
     """A hanging line in a regular wave, a few seconds of dynamics."""
-    doc = {
-        "name": "hanging line in waves",
-        "environment": {
-            "water_depth": 200.0,
-            "waves": {"type": "regular", "height": 2.0, "period": 8.0},
-        },
-        "riser": {
-            "top": {"elevation": -5.0, "connection": "pinned"},
-            "bottom": {"connection": "free"},
-            "sections": [
-                {
-                    "length": 100.0,
-                    "outer_diameter": 0.1,
-                    "inner_diameter": 0.0,
-                    "mass_per_length": 50.0,
-                    "axial_stiffness": 1.0e8,
-                    "bending_stiffness": 0.0,
-                }
-            ],
-        },
-        "analyses": {
-            "lumped_mass": {"segments": 10, "duration": 2.0, "time_step": 0.1, "ramp_duration": 1.0}
-        },
+    doc = copy.deepcopy(HANGING)
+    doc["environment"]["waves"] = {"type": "regular", "height": 2.0, "period": 8.0}
+    doc["riser"]["top"]["elevation"] = -5.0
+    doc["analyses"] = {
+        "lumped_mass": {"segments": 10, "duration": 2.0, "time_step": 0.1, "ramp_duration": 1.0}
     }
     output = run_analysis(resolve(doc).case, "lumped_mass")
     assert assert_plain([output]) >= 4

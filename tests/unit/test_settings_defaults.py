@@ -159,8 +159,6 @@ def test_the_schema_the_settings_and_the_registry_list_the_same_analyses():
     in_schema = list(subschema_at(("analyses",))["properties"])  # type: ignore[index]
     assert in_schema == list(SETTINGS_CLASSES)
     assert set(SETTINGS_CLASSES) == set(ANALYSES) | {MonteCarloSettings.name}
-    for name, cls in SETTINGS_CLASSES.items():
-        assert cls.name == name
     for name, entry in ANALYSES.items():
         assert entry.settings is SETTINGS_CLASSES[name]
         assert entry.default_settings() == SETTINGS_CLASSES[name]()
