@@ -225,10 +225,25 @@ def _attachment(a: dict, index: int) -> Attachment:
     )
 
 
+def model_units(name: str, options: dict) -> dict:
+    """An analysis block in model units: the case file's conventions that are not SI (the
+    operability offset in percent of the depth, its iso-angle lines in degrees) converted."""
+    if name != "operability":
+        return options
+    out = dict(options)
+    if out.get("max_offset") is not None:
+        out["max_offset"] = float(out["max_offset"]) / 100.0
+    if out.get("iso_angles") is not None:
+        out["iso_angles"] = [float(a) * _DEG for a in out["iso_angles"]]
+    return out
+
+
 def build_analyses(analyses: dict) -> Analyses:
-    """Settings of every analysis listed, in order (each class builds itself from its block)."""
+    """Settings of every analysis listed, in order (each class builds itself from its block
+    in model units)."""
     return Analyses(
         items=tuple(
-            SETTINGS_CLASSES[name].from_options(opts or {}) for name, opts in analyses.items()
+            SETTINGS_CLASSES[name].from_options(model_units(name, opts or {}))
+            for name, opts in analyses.items()
         )
     )

@@ -680,13 +680,15 @@ class OperabilitySettings:
 
     @classmethod
     def from_options(cls, options: Options) -> Self:
-        """Settings of a normalised ``analyses.operability`` block: ``max_offset`` in percent
-        of the water depth, ``iso_angles`` in degrees (the case-file conventions)."""
+        """Settings of a normalised ``analyses.operability`` block in model units:
+        ``max_offset`` as a fraction of the water depth [-], ``iso_angles`` [rad] (the case
+        loader converts the case file's percent and degrees,
+        :func:`riser_cli.case.build.build_analyses`)."""
         d = cls()
         speeds = options.get("current_speeds")
         return cls(
             mesh=MeshSettings.from_options(options),
-            max_offset=_option(options, "max_offset", d.max_offset, lambda v: float(v) / 100.0),
+            max_offset=_option(options, "max_offset", d.max_offset, float),
             offset_points=_option(options, "offset_points", d.offset_points, int),
             current_speeds=_floats(speeds) if speeds else d.current_speeds,
             dynamics=_option(options, "dynamics", d.dynamics, bool),
@@ -694,7 +696,7 @@ class OperabilitySettings:
                 options,
                 "iso_angles",
                 d.iso_angles,
-                lambda v: tuple(math.radians(float(a)) for a in v),
+                _floats,
             ),
             method=_option(options, "method", d.method),
         )

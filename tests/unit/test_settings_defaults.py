@@ -24,6 +24,7 @@ import pytest
 
 from riser_cli.case import resolve
 from riser_cli.case.batch import build_batch
+from riser_cli.case.build import build_analyses
 from riser_cli.case.errors import Path
 from riser_cli.case.paths import set_path
 from riser_cli.case.schema import resolve_refs, subschema_at
@@ -70,7 +71,12 @@ class Block:
     expected: object
 
     def build(self, options: dict) -> object:
-        return self.cls.from_options(options)
+        """The settings the case loader builds from the block (its case-file conventions
+        converted to model units first)."""
+        if self.where[0] != "analyses":
+            return self.cls.from_options(options)
+        (settings,) = build_analyses({self.where[1]: options}).items
+        return settings
 
     def loaded(self) -> object:
         """The settings the case loader builds from a minimal case holding ``base`` only."""
@@ -194,7 +200,10 @@ def test_every_schema_default_is_the_default_of_the_field_it_feeds(block):
 
 def test_from_options_reads_the_case_file_conventions():
     """Operability angles in degrees and the offset in percent of the depth; the mesh keys."""
-    settings = OperabilitySettings.from_options({"max_offset": 10.0, "iso_angles": [90.0, 180.0]})
+    (settings,) = build_analyses(
+        {"operability": {"max_offset": 10.0, "iso_angles": [90.0, 180.0]}}
+    ).items
+    assert isinstance(settings, OperabilitySettings)
     assert settings.max_offset == pytest.approx(0.1)
     assert settings.iso_angles == pytest.approx((math.pi / 2, math.pi))
     refine = [{"from": 0.0, "to": 5.0, "element_length": 0.5}]
