@@ -112,7 +112,7 @@ def build_case(doc: dict) -> Case:
         description=doc.get("description", ""),
         environment=build_environment(doc["environment"]),
         vessel=build_vessel(doc.get("vessel", {})),
-        riser=build_riser(doc["riser"]),
+        riser=build_riser(doc["riser"], doc.get("vessel", {})),
         analyses=build_analyses(doc.get("analyses", {})),
         criteria=build_criteria(doc.get("criteria")),
         fatigue=build_fatigue(doc.get("fatigue")),
@@ -155,6 +155,7 @@ def build_environment(env: dict) -> Environment:
         current=current,
         waves=waves,
         seabed=seabed,
+        sea_temperature=env.get("sea_temperature", 277.15),
     )
 
 
@@ -182,8 +183,27 @@ def _end(end: dict) -> EndConnection:
     )
 
 
-def build_riser(riser: dict) -> Riser:
-    """Riser from its resolved dict."""
+def axial_restraint_stiffness(riser: dict, vessel: dict | None) -> float:
+    """Stiffness of the top's restraint against the riser's axial growth [N/m].
+
+    ``riser.axial_restraint: fixed`` holds the length (infinite); ``tensioner`` (the default)
+    is the vessel's tensioner: a linear one resists with what its dynamics see,
+    ``compensator_factor * stiffness``, a constant-tension one not at all (0). A free bottom
+    end lets the riser grow whatever holds the top (0).
+    """
+    if riser.get("bottom", {}).get("connection") == "free":
+        return 0.0
+    if riser.get("axial_restraint", "tensioner") == "fixed":
+        return math.inf
+    tensioner = (vessel or {}).get("tensioner") or {}
+    if tensioner.get("type", "constant") != "linear":
+        return 0.0
+    return float(tensioner.get("compensator_factor", 1.0)) * float(tensioner.get("stiffness", 0.0))
+
+
+def build_riser(riser: dict, vessel: dict | None = None) -> Riser:
+    """Riser from its resolved dict (``vessel``: the resolved vessel block, for the axial
+    restraint of a linear tensioner; None = no tensioner spring)."""
     sections = tuple(
         Section(
             name=s["name"],
@@ -209,6 +229,8 @@ def build_riser(riser: dict) -> Riser:
                 if s.get("lift_table")
                 else None
             ),
+            thermal_expansion=s.get("thermal_expansion", 1.17e-5),
+            poisson_ratio=s.get("poisson_ratio", 0.3),
         )
         for s in riser["sections"]
     )
@@ -225,6 +247,8 @@ def build_riser(riser: dict) -> Riser:
             added_mass_coefficient=riser["bottom_mass_added_mass_coefficient"],
         ),
         attachments=tuple(_attachment(a, i) for i, a in enumerate(riser.get("attachments", []))),
+        contents_temperature=riser.get("contents_temperature"),
+        axial_restraint_stiffness=axial_restraint_stiffness(riser, vessel),
     )
 
 

@@ -16,6 +16,7 @@ from riser_cli.model.criteria import (
     ApiRp16qCriteria,
     Criteria,
     DnvStF201Criteria,
+    EulerBucklingCriteria,
     FatigueSettings,
     Outputs,
     SeaState,
@@ -152,10 +153,15 @@ def build_criteria(criteria: dict | None) -> Criteria:
             fabrication_factor=d["fabrication_factor"],
             poisson_ratio=d["poisson_ratio"],
         )
+    e = criteria.get("euler_buckling")
+    euler = None
+    if e is not None:
+        euler = EulerBucklingCriteria(effective_length_factor=e["effective_length_factor"])
     return Criteria(
         api_rp_2rd=api_2rd,
         api_rp_16q=api_16q,
         dnv_st_f201=dnv,
+        euler_buckling=euler,
         not_evaluated=criteria.get("not_evaluated", "fail"),
     )
 

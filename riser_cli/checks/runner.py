@@ -9,15 +9,36 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from riser_cli.checks import api_rp_2rd, api_rp_16q, dnv_st_f201
+from riser_cli.checks import api_rp_2rd, api_rp_16q, dnv_st_f201, euler_buckling
 from riser_cli.model.case import Case
 from riser_cli.model.checks import CheckResult, CodeCheck, StationEnvelope
+from riser_cli.model.criteria import EulerBucklingCriteria
+from riser_cli.physics.properties import compression_point
 
 TITLES = {
     api_rp_2rd.CODE: api_rp_2rd.TITLE,
     api_rp_16q.CODE: api_rp_16q.TITLE,
     dnv_st_f201.CODE: dnv_st_f201.TITLE,
+    euler_buckling.CODE: euler_buckling.TITLE,
 }
+
+
+def in_static_compression(case: Case) -> bool:
+    """True when the static effective tension of a vertical riser is negative somewhere
+    (thermal load included); a line laid out between two points is left to its analyses."""
+    riser = case.riser
+    if riser.top.position is not None and riser.bottom.position is not None:
+        return False
+    return compression_point(riser, case.environment) is not None
+
+
+def checked_codes(case: Case) -> tuple[str, ...]:
+    """The codes of ``criteria:``, and the Euler buckling check whenever the static effective
+    tension is negative somewhere (effective compression is checked even unasked)."""
+    codes = case.criteria.codes()
+    if euler_buckling.CODE not in codes and in_static_compression(case):
+        codes += (euler_buckling.CODE,)
+    return codes
 
 
 def check_envelope(case: Case, code: str, envelope: StationEnvelope) -> CheckResult:
@@ -29,13 +50,17 @@ def check_envelope(case: Case, code: str, envelope: StationEnvelope) -> CheckRes
         return api_rp_16q.check(envelope, criteria, case.riser, case.environment)
     if code == dnv_st_f201.CODE:
         return dnv_st_f201.check(envelope, criteria)
+    if code == euler_buckling.CODE:
+        return euler_buckling.check(
+            envelope, criteria or EulerBucklingCriteria(), case.riser, case.environment
+        )
     raise KeyError(f"unknown design code {code!r}")
 
 
 def run_checks(case: Case, envelopes: Sequence[StationEnvelope]) -> tuple[CodeCheck, ...]:
-    """Every code of ``case.criteria`` against every envelope, in code order."""
+    """Every code of :func:`checked_codes` against every envelope, in code order."""
     out = []
-    for code in case.criteria.codes():
+    for code in checked_codes(case):
         results = tuple(check_envelope(case, code, env) for env in envelopes)
         out.append(CodeCheck(code=code, title=TITLES[code], results=results))
     return tuple(out)

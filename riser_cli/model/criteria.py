@@ -181,12 +181,28 @@ class DnvStF201Criteria:
 
 
 @dataclass(frozen=True)
+class EulerBucklingCriteria:
+    """Euler buckling of a stretch in effective compression (Euler 1744; Timoshenko & Gere
+    1961 sec. 2.1): ``|min T_eff| <= pi^2 EI / (K L_c)^2`` over the compressed length L_c.
+
+    Attributes
+    ----------
+    effective_length_factor : float
+        K [-]: 1 pinned-pinned (the default: the riser's end and the point of zero tension
+        hold the pipe laterally, not in rotation), 0.5 fixed-fixed, 0.7 fixed-pinned, 2 a
+        cantilever.
+    """
+
+    effective_length_factor: float = 1.0
+
+
+@dataclass(frozen=True)
 class Criteria:
     """The design codes a case is checked against (None = not checked).
 
     Attributes
     ----------
-    api_rp_2rd, api_rp_16q, dnv_st_f201 : criteria or None
+    api_rp_2rd, api_rp_16q, dnv_st_f201, euler_buckling : criteria or None
         The codes' limits; None = the code is not checked.
     not_evaluated : {"fail", "ignore"}
         What ``riser run --fail-on-check`` makes of a check (a code, one of its criteria, or
@@ -197,12 +213,15 @@ class Criteria:
     api_rp_2rd: ApiRp2rdCriteria | None = None
     api_rp_16q: ApiRp16qCriteria | None = None
     dnv_st_f201: DnvStF201Criteria | None = None
+    euler_buckling: EulerBucklingCriteria | None = None
     not_evaluated: Literal["fail", "ignore"] = "fail"
 
     def codes(self) -> tuple[str, ...]:
         """Keys of the codes asked for, in a fixed order."""
         return tuple(
-            name for name in ("api_rp_2rd", "api_rp_16q", "dnv_st_f201") if getattr(self, name)
+            name
+            for name in ("api_rp_2rd", "api_rp_16q", "dnv_st_f201", "euler_buckling")
+            if getattr(self, name)
         )
 
 

@@ -156,6 +156,8 @@ class Environment:
         Waves; None = no waves.
     seabed : Seabed
         Sea-floor contact properties.
+    sea_temperature : float
+        Ambient sea temperature [K]: the installed state of the riser's temperature load.
     """
 
     water_depth: float
@@ -164,3 +166,4 @@ class Environment:
     current: Current | None = None
     waves: Waves | None = None
     seabed: Seabed = Seabed()
+    sea_temperature: float = 277.15

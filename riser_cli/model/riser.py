@@ -109,6 +109,10 @@ class Section:
     lift_table : tuple of (A/D [-], C_L [-]) or None
         Cross-flow VIV lift coefficient against amplitude ratio for this section; None = the
         VIV analysis' table.
+    thermal_expansion : float
+        Linear thermal expansion coefficient of the wall alpha [1/K]; default carbon steel.
+    poisson_ratio : float
+        Poisson's ratio of the wall nu [-] (the end-cap / Poisson term of a restrained pipe).
     """
 
     name: str
@@ -130,6 +134,8 @@ class Section:
     axial_damping: float = 0.0
     strakes: Strakes | None = None
     lift_table: tuple[tuple[float, float], ...] | None = None
+    thermal_expansion: float = 1.17e-5
+    poisson_ratio: float = 0.3
 
 
 @dataclass(frozen=True)
@@ -232,6 +238,15 @@ class Riser:
     drag_amplification : tuple of (arc length [m], factor [-])
         VIV drag amplification Cd/Cd0 along the riser (linear between the points), set by the
         VIV analysis when ``analyses.viv.drag_amplification`` is on; empty = none.
+    contents_temperature : float or None
+        Operating temperature of the bore contents [K]; None = the installed (ambient)
+        temperature, no thermal load.
+    axial_restraint_stiffness : float
+        Stiffness of what holds the riser's length against axial growth at the top [N/m], in
+        series with the pipe (:func:`riser_cli.physics.properties.restraint_stiffness`):
+        ``inf`` for ends fixed to each other (``riser.axial_restraint: fixed``), the
+        tensioner's ``compensator_factor * stiffness`` for a linear tensioner, 0 for a
+        constant-tension tensioner or a free bottom end (no tension change from growth).
     """
 
     top_tension: float
@@ -243,6 +258,8 @@ class Riser:
     bottom_mass: BottomMass = BottomMass()
     attachments: tuple[Attachment, ...] = ()
     drag_amplification: tuple[tuple[float, float], ...] = ()
+    contents_temperature: float | None = None
+    axial_restraint_stiffness: float = 0.0
 
     @property
     def length(self) -> float:

@@ -47,11 +47,13 @@ from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError, SizeField
 from riser_cli.physics.properties import (
     Fluid,
     drag_amplification_at,
+    free_axial_strain,
     section_drag_coefficient,
     section_properties,
     series_axial_stiffness,
     submerged_line_weight,
     submerged_weight,
+    temperature_change,
 )
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import complex_raos, top_motion
@@ -565,6 +567,14 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
 
     def per_seg(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[seg_sec]
+
+    if riser.top.position is not None or riser.bottom.connection == "free":
+        # a line whose top is a position (not a tensioner force): the wall's free thermal
+        # growth lengthens the segments, and the statics between the fixed ends find the
+        # tension it makes (a tensioner's top gets the change in its force instead)
+        d_temp = temperature_change(riser, env)
+        if d_temp != 0.0:
+            L0 = L0 * (1.0 + per_seg([free_axial_strain(sec, env, d_temp) for sec in riser.sections]))
 
     secs = riser.sections
     ei = per_seg([p.bending_stiffness for p in props])

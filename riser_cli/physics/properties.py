@@ -7,7 +7,9 @@ Formulas (``docs/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-
 - mass per length for dynamics ``m = m_s + rho_c A_i + Ca rho_w pi/4 D_b^2``;
 - effective weight per length ``w = g (m_s + rho_c A_i - rho_w pi/4 D_b^2)``, and of a lumped
   item (bottom mass, clump, buoy) ``W = g (m - rho_w V)`` (:func:`submerged_weight`);
-- effective tension ``T(s) = T_top - integral_0^s w ds``.
+- effective tension ``T(s) = T_top + dT_op - integral_0^s w ds``, with ``dT_op`` the change
+  from the installed to the operating state of a riser whose ends restrain its axial growth
+  (:func:`operating_tension_change`; zero without a contents temperature or a restraint).
 
 The section geometry (:func:`circle_area`, :func:`tube_area`, :func:`tube_second_moment`), the
 pressures (:func:`pipe_pressures`) and the wall tension (:func:`wall_tension`) are functions of
@@ -307,6 +309,133 @@ def submerged_line_weight(riser: Riser, environment: Environment) -> float:
     return weight + float(submerged_weight(bm.mass, bm.volume, environment))
 
 
+def temperature_change(riser: Riser, environment: Environment) -> float:
+    """Rise of the wall temperature from the installed state to operation ``dT`` [K].
+
+    The wall takes the contents temperature (steady state, no insulation) and was installed
+    at the sea temperature; no contents temperature = no change.
+    """
+    if riser.contents_temperature is None:
+        return 0.0
+    return riser.contents_temperature - environment.sea_temperature
+
+
+def free_axial_strain(
+    section: Section,
+    environment: Environment,
+    delta_temperature: float,
+    delta_internal_pressure: float | np.ndarray = 0.0,
+    delta_external_pressure: float | np.ndarray = 0.0,
+) -> float | np.ndarray:
+    """Axial strain change of a pipe free to grow at constant effective tension [-].
+
+    ``d_eps = alpha dT + (1 - 2 nu) (dp_i A_i - dp_o A_o) / (E A_s)`` (Fyrileiv & Collberg
+    2005; Sparks 2007, the restrained pipe). Hooke's law for the wall with the Lame stresses,
+    ``eps_a = (sigma_a - nu (sigma_h + sigma_r)) / E + alpha dT`` where
+    ``sigma_h + sigma_r = 2 (p_i A_i - p_o A_o) / A_s`` at every radius; at constant
+    effective tension the wall tension ``A_s sigma_a`` changes by ``dp_i A_i - dp_o A_o``
+    (the end-cap load), so ``d_eps`` follows. EA stands for E A_s where the section
+    overrides the axial stiffness.
+
+    Parameters
+    ----------
+    section : Section
+        Pipe data (alpha [1/K], nu [-], the diameters and E or EA).
+    environment : Environment
+        For the section properties (water density, gravity).
+    delta_temperature : float
+        Wall temperature change dT [K].
+    delta_internal_pressure, delta_external_pressure : float or ndarray
+        Pressure changes dp_i, dp_o [Pa].
+
+    Returns
+    -------
+    float or ndarray
+        d_eps [-].
+    """
+    props = section_properties(section, 0.0, environment)
+    pressure = delta_internal_pressure * props.inner_area - delta_external_pressure * props.outer_area
+    return (
+        section.thermal_expansion * delta_temperature
+        + (1.0 - 2.0 * section.poisson_ratio) * pressure / props.axial_stiffness
+    )
+
+
+def restraint_stiffness(riser: Riser, environment: Environment) -> float:
+    """Axial stiffness that resists the riser's growth ``k_s`` [N/m]: the pipe and the top
+    restraint in series, ``k_s = 1 / (integral ds / EA + 1 / k_t)`` (springs in series carry
+    the same force, their extensions add up).
+
+    ``k_t = riser.axial_restraint_stiffness`` (inf: fixed ends, ``k_s = 1 / integral ds /
+    EA``; 0: constant tension, ``k_s = 0``).
+    """
+    k_t = riser.axial_restraint_stiffness
+    if k_t <= 0.0:
+        return 0.0
+    compliance = sum(
+        section.length / section_properties(section, 0.0, environment).axial_stiffness
+        for section in riser.sections
+    )
+    return 1.0 / (compliance + 1.0 / k_t)
+
+
+def operating_tension_change(
+    riser: Riser,
+    environment: Environment,
+    mesh: Mesh | None = None,
+    internal_pressure_change: np.ndarray | None = None,
+) -> float:
+    """Change of effective tension from the installed state to operation ``dT_op`` [N],
+    the same at every station (the ends hold the length, not each point).
+
+    ``dT_op = -k_s integral_0^L d_eps ds`` with ``k_s`` of :func:`restraint_stiffness` and
+    the free strain ``d_eps`` of :func:`free_axial_strain` (Fyrileiv & Collberg 2005): the
+    pipe would grow by ``integral d_eps ds`` at constant effective tension; the restraint
+    gives back ``-dT_op / k_s`` of it. A fully fixed uniform pipe gets
+    ``dT_op = -E A_s alpha dT - (1 - 2 nu) dp_i A_i``. The installed state is the sea
+    temperature with no surface pressure; the sea's pressure does not change.
+
+    Parameters
+    ----------
+    riser : Riser
+        Sections, contents temperature and the axial restraint.
+    environment : Environment
+        Sea temperature [K] (the installed state), water density and gravity.
+    mesh : Mesh, optional
+        Required with ``internal_pressure_change``.
+    internal_pressure_change : ndarray, optional
+        Change of the internal pressure from installation at the mesh's nodes [Pa]
+        (linear between them); None = none.
+
+    Returns
+    -------
+    float
+        [N]; negative (toward compression) for a hot or pressurised restrained riser.
+    """
+    k_s = restraint_stiffness(riser, environment)
+    if k_s == 0.0:
+        return 0.0
+    d_temp = temperature_change(riser, environment)
+    # thermal part: alpha dT is constant in a section, so the integral is exact per section
+    growth = sum(
+        float(free_axial_strain(section, environment, d_temp)) * section.length
+        for section in riser.sections
+    )
+    if internal_pressure_change is not None:
+        if mesh is None:
+            raise ValueError("internal_pressure_change needs the mesh it is given on")
+        dp = np.asarray(internal_pressure_change, dtype=float)
+        dp_mid = 0.5 * (dp[:-1] + dp[1:])  # exact for a pressure linear in each element
+        per_unit = np.array(
+            [
+                float(free_axial_strain(section, environment, 0.0, 1.0))
+                for section in riser.sections
+            ]
+        )
+        growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
+    return -k_s * growth
+
+
 def series_axial_stiffness(lengths: np.ndarray, axial_stiffness: np.ndarray) -> float:
     """Axial stiffness of pieces in series [N]: ``EA = L / sum(L_i / EA_i)`` (equal force in
     every piece, extensions adding up)."""
@@ -435,7 +564,8 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         per_element([p.dynamic_mass_submerged for p in props]),
         per_element([p.dynamic_mass_in_air for p in props]),
     )
-    tension = riser.top_tension - np.concatenate(([0.0], np.cumsum(w * mesh.element_lengths)))
+    top = riser.top_tension + operating_tension_change(riser, environment)
+    tension = top - np.concatenate(([0.0], np.cumsum(w * mesh.element_lengths)))
 
     p_in, p_out = pipe_pressures(z_nodes, riser, environment)
     # node areas: the element below the node, the last node takes the last element
@@ -473,8 +603,8 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
 
 def effective_tension_at(riser: Riser, environment: Environment, s: float) -> float:
     """Static effective tension at arc length ``s`` [N] (exact: w is constant between the
-    section ends and MWL)."""
-    tension = riser.top_tension
+    section ends and MWL), with the operating change of a restrained riser."""
+    tension = riser.top_tension + operating_tension_change(riser, environment)
     for a, b, index in breakpoints(riser):
         if s <= a:
             break
@@ -489,10 +619,11 @@ def compression_point(riser: Riser, environment: Environment) -> float | None:
     """First arc length where the static effective tension falls below zero, or None [m].
 
     Evaluated exactly at section ends and MWL (the tension is linear between them). A margin
-    of 1e-9 of the top tension absorbs round-off at the end of a free-hanging riser.
+    of 1e-9 of the top tension absorbs round-off at the end of a free-hanging riser. The
+    operating change of a restrained riser (:func:`operating_tension_change`) is included.
     """
     margin = 1e-9 * abs(riser.top_tension)
-    tension = riser.top_tension
+    tension = riser.top_tension + operating_tension_change(riser, environment)
     for a, b, index in breakpoints(riser):
         props = section_properties(riser.sections[index], riser.contents_density, environment)
         submerged = riser.top.elevation - 0.5 * (a + b) < 0.0

@@ -21,7 +21,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from riser_cli.checks.runner import TITLES, run_checks
+from riser_cli.checks.runner import TITLES, checked_codes, run_checks
 from riser_cli.model.case import Case
 from riser_cli.model.checks import CodeCheck, CriterionResult, DesignChecks, StationEnvelope
 from riser_cli.model.diagnostics import Diagnostic
@@ -316,7 +316,7 @@ def assess_checks(case: Case, envelopes: Sequence[StationEnvelope]) -> DesignChe
     Without criteria the result holds no codes. The fatigue is added by the run
     (:func:`riser_cli.pipeline.assess_fatigue.assess_fatigue`).
     """
-    if not case.criteria.codes():
+    if not checked_codes(case):
         return DesignChecks()
     checks = tuple(run_checks(case, list(envelopes)))
     summary = {check.code: check.summary() for check in checks}

@@ -67,7 +67,12 @@ from riser_cli.physics.lumped_line import (
     weight_per_length,
 )
 from riser_cli.physics.mesh_rules import touchdown_warnings
-from riser_cli.physics.properties import displaced_for_weight, pipe_pressures, wall_tension
+from riser_cli.physics.properties import (
+    displaced_for_weight,
+    operating_tension_change,
+    pipe_pressures,
+    wall_tension,
+)
 from riser_cli.physics.stress import pipe_stresses
 
 #: Called now and then while stepping: (fraction done 0..1, message).
@@ -619,7 +624,12 @@ def solve_lumped_mass(
     stress = _StressData(line, case)
     prescribed = line.prescribed()
     tensioner = case.vessel.tensioner
-    top_tension = case.riser.top_tension if line.top_mode == "tensioner" else 0.0
+    # a tensioner holds the operating tension, with the change of a restrained riser
+    top_tension = (
+        case.riser.top_tension + operating_tension_change(case.riser, case.environment)
+        if line.top_mode == "tensioner"
+        else 0.0
+    )
     # the statics see the current (the mean of the waves' kinematics is zero)
     current = CurrentKinematics(case.environment)
 

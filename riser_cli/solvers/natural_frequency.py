@@ -566,7 +566,8 @@ def solve_natural_frequency(
         Methods, number of modes, mesh, sweep and references.
     """
     ctx, warnings = _context(case, settings)
-    top_tension = ctx.riser.top_tension
+    # the operating top tension: a restrained riser's thermal change is in the line's tension
+    top_tension = ctx.line.top_tension
     weight = ctx.riser_weight
     ratio = top_tension / weight if weight > 0 else math.inf
     results, fe_modes = _run(ctx, settings.methods, top_tension, settings.modes, True)

@@ -18,6 +18,7 @@ from riser_cli.physics.properties import (
     SectionProperties,
     bottom_mass_weight,
     discretise,
+    operating_tension_change,
     section_properties,
     total_effective_weight,
 )
@@ -86,14 +87,22 @@ def solve_properties(case: Case, settings: PropertiesSettings) -> PropertiesResu
         low[-1] = False  # a free end carries only what hangs from it, zero with no bottom mass
     if low.any():
         s_low = mesh.nodes[low]
+        thermal = operating_tension_change(riser, env)
+        why = (
+            f", {thermal / 1e3:.1f} kN of it from the restrained thermal growth"
+            if thermal < 0.0
+            else ""
+        )
         warnings.append(
             Diagnostic(
                 "non-positive-effective-tension",
                 f"the effective tension is zero or negative from s = {s_low.min():.1f} m to "
-                f"s = {s_low.max():.1f} m (minimum {line.effective_tension.min() / 1e3:.1f} kN)",
+                f"s = {s_low.max():.1f} m (minimum {line.effective_tension.min() / 1e3:.1f} kN"
+                f"{why})",
                 "This warning appears because a riser in effective compression buckles; raise "
                 "the top tension or move buoyancy (API RP 16Q asks for positive tension "
-                "everywhere).",
+                "everywhere); the Euler buckling check (checks.euler_buckling) rates the "
+                "compressed length.",
                 source="properties",
             )
         )
