@@ -568,13 +568,13 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
     def per_seg(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[seg_sec]
 
-    if riser.top.position is not None or riser.bottom.connection == "free":
-        # a line whose top is a position (not a tensioner force): the wall's free thermal
-        # growth lengthens the segments, and the statics between the fixed ends find the
-        # tension it makes (a tensioner's top gets the change in its force instead)
-        d_temp = temperature_change(riser, env)
-        if d_temp != 0.0:
-            L0 = L0 * (1.0 + per_seg([free_axial_strain(sec, env, d_temp) for sec in riser.sections]))
+    # a line whose top is a position (not a tensioner force): the wall's free thermal growth
+    # lengthens the segments, and the statics between the fixed ends find the tension it
+    # makes (a tensioner's top gets the change in its force instead, properties.py)
+    growth = np.ones(L0.size)
+    d_temp = temperature_change(riser, env)
+    if d_temp != 0.0 and (riser.top.position is not None or riser.bottom.connection == "free"):
+        growth = 1.0 + per_seg([free_axial_strain(sec, env, d_temp) for sec in riser.sections])
 
     secs = riser.sections
     ei = per_seg([p.bending_stiffness for p in props])
@@ -657,6 +657,11 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
     down = np.array([0.0, 0.0, -1.0])
     directions = (down if vertical else None, down if vertical else None)
 
+    if np.any(growth != 1.0):
+        # the grown segments carry the same mass, contents and displaced volume as before
+        L0 = L0 * growth
+        mass, contents, area = mass / growth, contents / growth, area / growth
+        can, cat = can / growth, cat / growth
     sb = env.seabed
     arrays = LineArrays(
         unstretched_length=L0,
