@@ -76,6 +76,8 @@ _DIMENSION_NAMES = {
     "[mass] / [length] / [time]": "a damping per area",
     "[length] ** 3 * [mass] / [time] ** 2": "a bending stiffness (N*m^2)",
     "dimensionless": "a plain number (or an angle)",
+    "[temperature]": "a temperature",
+    "1 / [temperature]": "a thermal expansion coefficient (1/K)",
 }
 
 

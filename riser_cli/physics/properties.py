@@ -354,7 +354,9 @@ def free_axial_strain(
         d_eps [-].
     """
     props = section_properties(section, 0.0, environment)
-    pressure = delta_internal_pressure * props.inner_area - delta_external_pressure * props.outer_area
+    pressure = (
+        delta_internal_pressure * props.inner_area - delta_external_pressure * props.outer_area
+    )
     return (
         section.thermal_expansion * delta_temperature
         + (1.0 - 2.0 * section.poisson_ratio) * pressure / props.axial_stiffness
@@ -427,10 +429,7 @@ def operating_tension_change(
         dp = np.asarray(internal_pressure_change, dtype=float)
         dp_mid = 0.5 * (dp[:-1] + dp[1:])  # exact for a pressure linear in each element
         per_unit = np.array(
-            [
-                float(free_axial_strain(section, environment, 0.0, 1.0))
-                for section in riser.sections
-            ]
+            [float(free_axial_strain(section, environment, 0.0, 1.0)) for section in riser.sections]
         )
         growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
     return -k_s * growth

@@ -23,8 +23,11 @@ import pytest
 
 import riser_cli as riser
 from riser_cli.checks.euler_buckling import compressed_stretches, euler_load
-from riser_cli.model.analyses import LumpedMassSettings, NaturalFrequencySettings
-from riser_cli.model.analyses import PropertiesSettings
+from riser_cli.model.analyses import (
+    LumpedMassSettings,
+    NaturalFrequencySettings,
+    PropertiesSettings,
+)
 from riser_cli.physics.properties import operating_tension_change
 from riser_cli.solvers.lumped_mass import solve_lumped_mass
 from riser_cli.solvers.natural_frequency import solve_natural_frequency
@@ -187,9 +190,7 @@ def test_the_euler_check_of_a_uniformly_compressed_pinned_column_is_the_closed_f
     assert entry["max_utilisation"] == pytest.approx(0.6, rel=1e-6)
     assert entry["compressed_length_m"] == pytest.approx(100.0, rel=1e-9)
     assert entry["critical_load_kN"] == pytest.approx(p_cr / 1e3, rel=1e-9)
-    failed = riser.run(_column(1.2 * p_cr), only=["properties"]).checks.summary[
-        "euler_buckling"
-    ]
+    failed = riser.run(_column(1.2 * p_cr), only=["properties"]).checks.summary["euler_buckling"]
     assert failed["pass"] is False
     assert failed["max_utilisation"] == pytest.approx(1.2, rel=1e-6)
 
