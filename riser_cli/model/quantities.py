@@ -68,6 +68,8 @@ UNITS: dict[str, Unit] = {
         Unit("kN_m", "kN/m", 1.0e3),
         # 1 kN·m/deg = 1000 N·m per pi/180 rad
         Unit("kNm_deg", "kN·m/deg", 1.0e3 * 180.0 / math.pi),
+        # temperature (issue 17): absolute temperatures and their differences in kelvin
+        Unit("K", "K", 1.0),
     )
 }
 
@@ -281,6 +283,19 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("rotational_stiffness", "kNm_deg", "Rotational stiffness of a flex joint"),
         _q("mass", "t", "Mass of a lumped item (the bottom assembly)"),
         _q("volume", "m3", "Displaced volume of a lumped item"),
+        # temperature (issue 17)
+        _q("temperature", "K", "Absolute temperature (contents, sea)"),
+        _q("temperature_change", "K", "Rise of the wall temperature from installation"),
+        _q(
+            "restraint_stiffness",
+            "kN_m",
+            "Axial stiffness resisting the riser's growth: pipe and top restraint in series",
+        ),
+        _q(
+            "operating_tension_change",
+            "kN",
+            "Change of effective tension of a restrained riser from installation to operation",
+        ),
     )
 }
 

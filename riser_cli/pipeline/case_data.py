@@ -200,6 +200,19 @@ def riser_rows(case: Case) -> list[tuple[str, str]]:
             else "none (empty bore)",
         ),
     ]
+    if r.contents_temperature is not None:
+        restraint = (
+            "ends fixed"
+            if r.axial_restraint_stiffness == float("inf")
+            else f"top restraint {_value(r.axial_restraint_stiffness, 'restraint_stiffness')}"
+        )
+        rows.append(
+            (
+                "contents temperature",
+                f"{_value(r.contents_temperature, 'temperature', 5)}, sea "
+                f"{_value(case.environment.sea_temperature, 'temperature', 5)}; {restraint}",
+            )
+        )
     if r.bottom_mass.mass > 0 or r.bottom_mass.volume > 0:
         b = r.bottom_mass
         rows.append(

@@ -29,6 +29,7 @@ from riser_cli.model.analyses import (
     PropertiesSettings,
 )
 from riser_cli.physics.properties import operating_tension_change
+from riser_cli.pipeline.run import run_analysis
 from riser_cli.solvers.lumped_mass import solve_lumped_mass
 from riser_cli.solvers.natural_frequency import solve_natural_frequency
 from riser_cli.solvers.properties import solve_properties
@@ -149,6 +150,50 @@ def test_a_free_hanging_line_grows_without_tension_in_the_lumped_mass_statics():
     )
     drop = cold.position[-1, 2] - hot.position[-1, 2]
     assert drop == pytest.approx(ALPHA * 86.0 * 100.0, rel=1e-2)
+
+
+def test_a_taut_line_between_fixed_points_loses_e_a_alpha_dt_in_the_lumped_mass_statics():
+    """Fixed-fixed by the second model: a vertical line 99.9 m long between points 100 m apart
+    (pretensioned), heated by 30 K. The lumped-mass segments grow by alpha dT and the line's
+    own statics give the tension drop ``EA (l / L0) (1 / (1 + alpha dT) - 1)`` (its strain
+    measure ``(l - L0) / L0``; -E A_s alpha dT to first order), uniform along the line
+    (relative 1e-6: the Newton tolerance)."""
+    doc = copy.deepcopy(PIPE)
+    doc["riser"].pop("top_tension")
+    doc["riser"]["top"] = {"position": [0.0, 0.0, 0.0]}
+    doc["riser"]["bottom"] = {"position": [0.0, 0.0, -100.0]}
+    doc["riser"]["sections"][0]["length"] = 99.9
+    settings = LumpedMassSettings.from_options({"segments": 20, "duration": 0.0})
+    tension = []
+    for temperature in (None, "34 degC"):
+        d = copy.deepcopy(doc)
+        if temperature:
+            d["riser"]["contents_temperature"] = temperature
+        tension.append(
+            solve_lumped_mass(riser.load_case(d).case, settings).static.effective_tension
+        )
+    d_eps = ALPHA * 30.0
+    expected = E * A_S * (100.0 / 99.9) * (1.0 / (1.0 + d_eps) - 1.0)
+    assert expected == pytest.approx(-E * A_S * d_eps, rel=2e-3)
+    np.testing.assert_allclose(tension[1] - tension[0], expected, rtol=1e-6)
+
+
+def test_every_analysis_sees_the_thermal_change_of_a_fixed_riser():
+    """The tension the analyses start from: the static fe, the natural frequencies and the
+    lumped-mass tensioner (a vertical riser: its top force) all carry the operating top
+    tension ``top_tension - E A_s alpha dT`` of the properties (relative 1e-9; the lumped
+    line's statics to 1e-6)."""
+    case = _case("40 degC", axial_restraint="fixed", top_tension=1.5e6)
+    expected = 1.5e6 - E * A_S * ALPHA * 36.0
+    line = solve_properties(case, PropertiesSettings()).line
+    assert line.top_tension == pytest.approx(expected, rel=1e-9)
+    static = run_analysis(case, "static", present=False)
+    assert static.summary["top_effective_tension_kN"] == pytest.approx(expected / 1e3, rel=1e-9)
+    modes = solve_natural_frequency(case, NaturalFrequencySettings.from_options({"modes": 1}))
+    assert modes.top_tension == pytest.approx(expected, rel=1e-9)
+    settings = LumpedMassSettings.from_options({"segments": 20, "duration": 0.0})
+    lumped = solve_lumped_mass(case, settings).static
+    assert lumped.top_tension == pytest.approx(expected, rel=1e-6)
 
 
 # ----------------------------------------------------------------------------- Euler

@@ -19,7 +19,12 @@ from riser_cli.model.results import (
     Table,
     TableBlock,
 )
-from riser_cli.physics.properties import section_drag_coefficient
+from riser_cli.physics.properties import (
+    operating_tension_change,
+    restraint_stiffness,
+    section_drag_coefficient,
+    temperature_change,
+)
 from riser_cli.pipeline.layout import along_riser
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.properties import PropertiesResult, solve_properties
@@ -41,6 +46,20 @@ _INPUT_COLUMNS = frozenset(
         "structural_mass",
     }
 )
+
+
+def _thermal(case: Case) -> tuple[float, float, float, float] | None:
+    """(contents temperature [K], dT [K], k_s [N/m], dT_op [N]) of a case with a contents
+    temperature, else None."""
+    riser, env = case.riser, case.environment
+    if riser.contents_temperature is None:
+        return None
+    return (
+        riser.contents_temperature,
+        temperature_change(riser, env),
+        restraint_stiffness(riser, env),
+        operating_tension_change(riser, env),
+    )
 
 
 def solve(
@@ -83,6 +102,12 @@ def assess(
         summary_key("riser", "length"): float(case.riser.length),
         "tension_ratio": float(result.tension_ratio),
     }
+    thermal = _thermal(case)
+    if thermal is not None:
+        # only with a contents temperature: the summary of other cases is unchanged
+        summary[summary_key("", "operating_tension_change")] = float(
+            to_output(thermal[3], "operating_tension_change")
+        )
     envelopes = () if _laid_out(case) else (properties_envelope(line, case.riser),)
     return Assessment(summary=summary, envelopes=envelopes, warnings=result.warnings)
 
@@ -211,6 +236,30 @@ def present(
         ),
         FigureRef(figure.name),
     )
+    thermal = _thermal(case)
+    if thermal is not None:
+        contents, d_temp, k_s, change = thermal
+        report += (
+            Paragraph(
+                "The riser was installed at the sea temperature and operates with the wall at "
+                "the contents temperature. The ends resist its axial growth (thermal, and "
+                "Poisson / end-cap) with the stiffness k_s of the pipe and the top restraint "
+                "in series; the effective tension changes by dT_op = -k_s integral d_eps ds "
+                "everywhere (0 when the top holds a constant tension). The tensions above "
+                "include it; the top tension of the case is the installed one.",
+                lead="Temperature.",
+            ),
+            KeyFigures(
+                rows=(
+                    ("Contents temperature", contents, "temperature"),
+                    ("Sea temperature", case.environment.sea_temperature, "temperature"),
+                    ("Temperature rise dT", d_temp, "temperature_change"),
+                    ("Restraint stiffness k_s", k_s, "restraint_stiffness"),
+                    ("Change of effective tension dT_op", change, "operating_tension_change"),
+                    ("Installed top tension", case.riser.top_tension, "effective_tension"),
+                )
+            ),
+        )
     return Presentation(tables=(stations, per_section), figures=(figure,), report=report)
 
 
