@@ -269,3 +269,25 @@ def test_compressed_stretches_end_at_the_zero_crossings():
     assert (start, end, worst) == (pytest.approx(75.0), 100.0, 10)
     assert compressed_stretches(s, tension + 1.0e6) == []
     assert euler_load(2.0, 3.0, 0.5) == pytest.approx(math.pi**2 * 2.0 / 1.5**2)
+
+
+def test_the_pressure_part_is_the_poisson_end_cap_force_of_a_fixed_pipe():
+    """With a change of internal pressure dp_i (uniform, given at the nodes), a fully fixed
+    uniform pipe at constant temperature gets ``-(1 - 2 nu) dp_i A_i`` (hand calculation of the
+    Poisson / end-cap term, relative 1e-9); a pressure linear along the pipe gives the same with
+    its mean (the element integral is exact for it)."""
+    from riser_cli.model.analyses import MeshSettings
+    from riser_cli.physics.mesh import build_mesh
+
+    case = _case(axial_restraint="fixed")
+    mesh = build_mesh(case.riser, MeshSettings(elements=10))
+    a_i = math.pi / 4 * (OD - 2 * T) ** 2
+    dp = 30.0e6
+    uniform = operating_tension_change(case.riser, case.environment, mesh, np.full(11, dp))
+    assert uniform == pytest.approx(-(1 - 2 * 0.3) * dp * a_i, rel=1e-9)
+    linear = operating_tension_change(
+        case.riser, case.environment, mesh, np.linspace(0.0, 2 * dp, 11)
+    )
+    assert linear == pytest.approx(uniform, rel=1e-9)
+    with pytest.raises(ValueError, match="mesh"):
+        operating_tension_change(case.riser, case.environment, None, np.full(11, dp))
