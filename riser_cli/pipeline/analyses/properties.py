@@ -11,6 +11,7 @@ from riser_cli.model.case import Case
 from riser_cli.model.quantities import summary_key, to_output
 from riser_cli.model.results import (
     Assessment,
+    Block,
     Column,
     FigureRef,
     KeyFigures,
@@ -201,7 +202,7 @@ def present(
         label="Tension",
         limits=((0.0, "zero tension"),),
     )
-    report = (
+    report: tuple[Block, ...] = (
         Paragraph(
             "Derived properties follow the case-format formulas: dynamic mass "
             "m = m_s + rho_c A_i + Ca rho_w pi/4 D_b^2, effective weight "
