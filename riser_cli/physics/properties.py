@@ -334,8 +334,8 @@ def free_axial_strain(
     ``eps_a = (sigma_a - nu (sigma_h + sigma_r)) / E + alpha dT`` where
     ``sigma_h + sigma_r = 2 (p_i A_i - p_o A_o) / A_s`` at every radius; at constant
     effective tension the wall tension ``A_s sigma_a`` changes by ``dp_i A_i - dp_o A_o``
-    (the end-cap load), so ``d_eps`` follows. EA stands for E A_s where the section
-    overrides the axial stiffness.
+    (the end-cap load), so ``d_eps`` follows. A section that overrides the axial stiffness
+    has its EA in place of E A_s.
 
     Parameters
     ----------
