@@ -18,6 +18,7 @@ from riser_cli.case.criteria import (
     complete_criteria_defaults,
 )
 from riser_cli.case.sea import build_motion, build_waves
+from riser_cli.case.units import to_canonical
 from riser_cli.model.analyses import SETTINGS_CLASSES, Analyses
 from riser_cli.model.case import Case
 from riser_cli.model.environment import Current, CurrentProfile, Environment, Seabed
@@ -29,7 +30,7 @@ from riser_cli.model.riser import (
     Section,
     Strakes,
 )
-from riser_cli.model.vessel import Tensioner, Vessel
+from riser_cli.model.vessel import OffsetSet, Tensioner, Tlp, Vessel
 from riser_cli.physics.lumped_line import estimated_top_tension
 from riser_cli.physics.properties import free_hanging_top_tension, tube_area
 
@@ -101,7 +102,7 @@ def set_line_top_tension(doc: dict) -> None:
         return
     env = build_environment(doc["environment"])
     provisional = build_riser({**riser, "top_tension": 1.0})
-    vessel = build_vessel(doc.get("vessel", {}))
+    vessel = build_vessel(doc.get("vessel", {}), env.water_depth)
     riser["top_tension"] = estimated_top_tension(provisional, env, vessel)
 
 
@@ -111,7 +112,7 @@ def build_case(doc: dict) -> Case:
         name=doc["name"],
         description=doc.get("description", ""),
         environment=build_environment(doc["environment"]),
-        vessel=build_vessel(doc.get("vessel", {})),
+        vessel=build_vessel(doc.get("vessel", {}), doc["environment"]["water_depth"]),
         riser=build_riser(doc["riser"]),
         analyses=build_analyses(doc.get("analyses", {})),
         criteria=build_criteria(doc.get("criteria")),
@@ -158,15 +159,58 @@ def build_environment(env: dict) -> Environment:
     )
 
 
-def build_vessel(vessel: dict) -> Vessel:
-    """Vessel from its resolved dict."""
+def _length(value: float | str) -> float:
+    """A length [m] from a number or a unit string (keys under ``anyOf``, which the schema walk
+    does not convert)."""
+    return to_canonical(value, "m") if isinstance(value, str) else float(value)
+
+
+def _offset_magnitude(value: float | str, water_depth: float) -> float:
+    """An offset [m]: a length, or ``"5 %"`` of the water depth."""
+    if isinstance(value, str) and value.strip().endswith("%"):
+        return float(value.strip()[:-1]) / 100.0 * water_depth
+    return _length(value)
+
+
+def build_tensioner(tensioner: dict) -> Tensioner:
+    """Tensioner from its resolved dict; ``stroke_limit`` is one number for both ways or
+    ``{up, down}``."""
+    options = {k: v for k, v in tensioner.items() if k != "stroke_limit"}
+    limit = tensioner.get("stroke_limit")
+    if isinstance(limit, dict):
+        up = _length(limit["up"]) if "up" in limit else None
+        down = _length(limit["down"]) if "down" in limit else None
+    elif limit is not None:
+        up = down = _length(limit)
+    else:
+        up = down = None
+    return Tensioner(**options, stroke_limit_up=up, stroke_limit_down=down)
+
+
+def build_offsets(offsets: dict, water_depth: float) -> OffsetSet:
+    """The near/far/cross load-case set (offsets in m or % of the depth, heading in degrees)."""
+    magnitudes = {
+        key: _offset_magnitude(offsets[key], water_depth)
+        for key in ("near", "far", "cross")
+        if key in offsets
+    }
+    heading = offsets.get("heading")
+    return OffsetSet(**magnitudes, heading=None if heading is None else heading * _DEG)
+
+
+def build_vessel(vessel: dict, water_depth: float = math.inf) -> Vessel:
+    """Vessel from its resolved dict (``water_depth`` [m] for offsets in % of it)."""
     motion = build_motion(vessel["motion"]) if "motion" in vessel else None
-    tensioner = Tensioner(**vessel["tensioner"]) if "tensioner" in vessel else Tensioner()
+    tensioner = build_tensioner(vessel["tensioner"]) if "tensioner" in vessel else Tensioner()
+    tlp = vessel.get("tlp")
+    offsets = vessel.get("offsets")
     return Vessel(
         offset=vessel.get("offset", 0.0),
         offset_heading=vessel.get("offset_heading", 0.0) * _DEG,
         motion=motion,
         tensioner=tensioner,
+        tlp=Tlp(tendon_length=_length(tlp["tendon_length"])) if tlp else None,
+        offsets=build_offsets(offsets, water_depth) if offsets else None,
     )
 
 

@@ -470,6 +470,34 @@ def tension_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list
     return out
 
 
+def vessel_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Problem]:
+    """A TLP cannot move off further than its tendons reach (the set-down l - sqrt(l^2 - x^2)
+    needs x < l), at its offset or at any offset of the load-case set."""
+    vessel = case.vessel
+    if vessel.tlp is None:
+        return []
+    length = vessel.tlp.tendon_length
+    offsets = [(("vessel", "offset"), abs(vessel.offset))]
+    if vessel.offsets is not None:
+        offsets += [
+            (("vessel", "offsets", key), value)
+            for key in ("near", "far", "cross")
+            if (value := getattr(vessel.offsets, key)) is not None
+        ]
+    return [
+        Problem(
+            f"the offset {value:.6g} m is not below the TLP's tendon length {length:.6g} m",
+            path=path,
+            line=marks.line(path),
+            hint="check vessel.tlp.tendon_length and the offset (a TLP moves off by a few per "
+            "cent of the depth)",
+            file=filename,
+        )
+        for path, value in offsets
+        if value >= length
+    ]
+
+
 def load_warnings(doc: dict, raw: dict) -> list[Diagnostic]:
     """Physics doubts visible in the case itself."""
     out: list[Diagnostic] = []

@@ -24,6 +24,7 @@ from riser_cli.case.checks import (
     mesh_problems,
     structural_problems,
     tension_problems,
+    vessel_problems,
 )
 from riser_cli.case.criteria import criteria_problems
 from riser_cli.case.errors import CaseError, Problem
@@ -198,6 +199,7 @@ def resolve(
     case = build_case(doc)
     problems = mesh_problems(case, doc, marks, filename)
     problems += tension_problems(case, doc, marks, filename)
+    problems += vessel_problems(case, doc, marks, filename)
     if problems:
         raise CaseError(problems)
     warnings = tuple(load_warnings(doc, raw)) + tuple(consistency_warnings(case, doc))

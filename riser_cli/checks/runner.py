@@ -17,6 +17,8 @@ TITLES = {
     api_rp_2rd.CODE: api_rp_2rd.TITLE,
     api_rp_16q.CODE: api_rp_16q.TITLE,
     dnv_st_f201.CODE: dnv_st_f201.TITLE,
+    # not a code of `criteria:`: the pipeline checks vessel.tensioner.stroke_limit
+    "tensioner_stroke": "Tensioner stroke",
 }
 
 

@@ -278,6 +278,12 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("wave_height", "m", "Height of a regular wave, crest to trough"),
         _q("motion_amplitude", "m", "Amplitude of a harmonic motion of the vessel"),
         _q("tensioner_stiffness", "kN_m", "Heave stiffness of a linear tensioner"),
+        _q(
+            "tensioner_stroke",
+            "m",
+            "Riser top's vertical motion relative to the vessel at the tensioner, from neutral",
+        ),
+        _q("set_down", "m", "Set-down of a tension-leg platform at its offset"),
         _q("rotational_stiffness", "kNm_deg", "Rotational stiffness of a flex joint"),
         _q("mass", "t", "Mass of a lumped item (the bottom assembly)"),
         _q("volume", "m3", "Displaced volume of a lumped item"),

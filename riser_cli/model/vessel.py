@@ -114,11 +114,55 @@ class Tensioner:
     compensator_factor : float
         Moghiseh et al.'s compensator factor f [-]: the fraction of the stroke that reaches the
         spring, ``T(t) = top_tension - f * stiffness * heave(t)`` (1 = the bare spring).
+    stroke_limit_up, stroke_limit_down : float or None
+        Stroke the tensioner allows from its neutral position, the riser rising relative to
+        the vessel (up) and sinking (down) [m] (both positive); None = no stroke check
+        (``checks.tensioner_stroke``, docs/checks.md).
     """
 
     type: Literal["constant", "linear"] = "constant"
     stiffness: float = 0.0
     compensator_factor: float = 1.0
+    stroke_limit_up: float | None = None
+    stroke_limit_down: float | None = None
+
+    @property
+    def has_stroke_limit(self) -> bool:
+        """True when a stroke limit is given (either way)."""
+        return self.stroke_limit_up is not None or self.stroke_limit_down is not None
+
+
+@dataclass(frozen=True)
+class Tlp:
+    """A tension-leg platform: the vessel sets down as it moves off (tendon pivot geometry).
+
+    Attributes
+    ----------
+    tendon_length : float
+        Length of the tendons between their pivots [m] (physics/stroke.tlp_set_down).
+    """
+
+    tendon_length: float
+
+
+@dataclass(frozen=True)
+class OffsetSet:
+    """Near, far and cross offsets run as one load-case set (pipeline/load_cases.py).
+
+    Attributes
+    ----------
+    near, far, cross : float or None
+        Offset magnitudes [m]; None = that load case is not run. Far is along the reference
+        direction, near against it, cross perpendicular to it (+90 deg).
+    heading : float or None
+        Reference (far) direction [rad]; None = away from the anchor of a line given by end
+        positions, else the direction of the current, else of the waves, else +x.
+    """
+
+    near: float | None = None
+    far: float | None = None
+    cross: float | None = None
+    heading: float | None = None
 
 
 @dataclass(frozen=True)
@@ -135,9 +179,15 @@ class Vessel:
         Motion of the top connection; None = fixed at the mean offset.
     tensioner : Tensioner
         Tensioner model.
+    tlp : Tlp or None
+        The vessel is a TLP: it sets down with the offset; None = no set-down.
+    offsets : OffsetSet or None
+        Near, far and cross offsets run as one load-case set; None = the case's one offset.
     """
 
     offset: float = 0.0
     offset_heading: float = 0.0
     motion: HarmonicMotion | RaoMotion | None = None
     tensioner: Tensioner = Tensioner()
+    tlp: Tlp | None = None
+    offsets: OffsetSet | None = None

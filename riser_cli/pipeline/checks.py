@@ -218,6 +218,9 @@ def present_overview(
     return AnalysisOutput(name="overview", title="Summary", summary={}, report=tuple(blocks))
 
 
+#: Codes checked station by station, one result per envelope (the others: single values).
+STATION_CODES = ("api_rp_2rd", "api_rp_16q", "dnv_st_f201")
+
 #: Codes whose stress criteria need the sections' yield strength.
 YIELD_CODES = ("api_rp_2rd", "api_rp_16q", "dnv_st_f201")
 
@@ -352,6 +355,8 @@ def present_checks(
     # (label, utilisation, elevation, arc length) of each code and analysis
     lines: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]] = []
     for check in checks:
+        if check.code not in STATION_CODES:
+            continue  # a check of single values (the tensioner stroke): no station rows
         # run_checks gives one result per envelope, in order: the envelope knows the true z
         for env, result in zip(envelopes, check.results, strict=True):
             n = result.arc_length.size

@@ -31,6 +31,7 @@ from riser_cli.pipeline.failures import is_solver_failure, solver_failure
 from riser_cli.pipeline.fatigue import present_fatigue
 from riser_cli.pipeline.outputs import RESULT_MARKERS
 from riser_cli.pipeline.registry import Analysis
+from riser_cli.pipeline.stroke import assess_strokes, stroke_summary, with_stroke_check
 from riser_cli.reports import write_all
 from riser_cli.reports.atomic import UnsafeOutput
 
@@ -207,8 +208,15 @@ def assess_loaded(
         if profile:
             # one iteration: the analyses after VIV see its amplified drag (docs/viv.md)
             case = replace(case, riser=replace(case.riser, drag_amplification=profile))
+    strokes, stroke = assess_strokes(case, [(run.name, run.settings, run.result) for run in runs])
+    runs = [
+        _with_summary(run, stroke_summary(strokes[run.name])) if run.name in strokes else run
+        for run in runs
+    ]
     start = time.perf_counter()
     checks = assess_checks(case, [env for run in runs for env in run.assessment.envelopes])
+    if stroke is not None:
+        checks = with_stroke_check(checks, stroke)
     fatigue = assess_fatigue(
         case, [f for run in runs for f in run.assessment.fatigue], [run.name for run in runs]
     )
@@ -217,6 +225,12 @@ def assess_loaded(
             checks, fatigue=fatigue, summary={**checks.summary, "fatigue": fatigue.summary}
         )
     return CaseAssessment(loaded, tuple(runs), checks, time.perf_counter() - start)
+
+
+def _with_summary(run: AnalysisRun, extra: dict) -> AnalysisRun:
+    """``run`` with keys added to its assessment's summary."""
+    assessment = replace(run.assessment, summary={**run.assessment.summary, **extra})
+    return replace(run, assessment=assessment)
 
 
 def _viv_first(chosen: list[tuple[str, Any]]) -> list[tuple[str, Any]]:

@@ -247,6 +247,10 @@ class TimeDomainResult:
         A flex-joint top turned by the vessel (roll, pitch): the mean (of the vector) and the
         largest angle across the joint, riser slope minus the vessel's [rad]; None otherwise
         (the vessel vertical: the joint angle is the riser's inclination).
+    vessel_vertical : (float, float, float) or None
+        Lowest, highest and mean vertical motion of the vessel at the hang-off point over the
+        statistics window [m]: the ramped heave, minus a TLP's set-down at the top's offset
+        (the tensioner stroke, physics/stroke.py); None without a window.
     warnings : tuple of Diagnostic
     decay : DecayEstimate or None
         The estimated decay of the start-up transient (the default window, or a window
@@ -277,6 +281,7 @@ class TimeDomainResult:
     highest_angular_frequency: float | None = None
     mean_end_angles: tuple[float, float] = (math.nan, math.nan)
     top_joint_angle: tuple[float, float] | None = None
+    vessel_vertical: tuple[float, float, float] | None = None
     warnings: tuple[Diagnostic, ...] = ()
     decay: DecayEstimate | None = None
     transient: TransientCheck | None = None
@@ -680,9 +685,13 @@ def solve_time_domain(
     ramp = timing.ramp
     cache: dict = {"t": None}
     no_rotation = (np.zeros(2), np.zeros(2), np.zeros(2))
+    # a TLP sets down as it moves off (physics/stroke.py): the vessel's vertical motion at the
+    # hang-off point is its heave minus the set-down at the top's horizontal position
+    tendon = case.vessel.tlp.tendon_length if case.vessel.tlp is not None else None
 
     def prescribed(t: float):
-        """Top position, velocity and acceleration (2,) each, alpha(t) and the ramp r(t)."""
+        """Top position, velocity and acceleration (2,) each, alpha(t), the ramp r(t), the
+        vessel's rotation (three) and its vertical motion at the hang-off point [m]."""
         if cache["t"] == t:
             return cache["value"]
         r, dr, ddr = smooth_ramp(t, ramp)
@@ -700,7 +709,11 @@ def solve_time_domain(
             rotation = (r * th, dr * th + r * th_v, ddr * th + 2.0 * dr * th_v + r * th_a)
         else:
             rotation = no_rotation
+        vertical = heave
+        if tendon is not None:
+            vertical -= tendon - math.sqrt(max(tendon**2 - float(u_top @ u_top), 0.0))
         value = (u_top, v_top, a_top, tension.factor(heave, heave_acc), r) + rotation
+        value += (vertical,)
         cache["t"], cache["value"] = t, value
         return value
 
@@ -723,7 +736,7 @@ def solve_time_domain(
         forces of the fluid acceleration, the lift and the prescribed top motion."""
         if loads_at["t"] == t:
             return loads_at["fluid"], loads_at["force"]
-        u_top, v_top, a_top, alpha, r, th, th_v, th_a = prescribed(t)
+        u_top, v_top, a_top, alpha, r, th, th_v, th_a, _ = prescribed(t)
         if from_rest:
             np.multiply(current, r, out=fluid)
         else:
@@ -1056,6 +1069,7 @@ class _Recorder:
         # signed slopes (x, y) of the two end nodes: the mean angle vector of the flex joints
         self.stats_end_slopes = RunningStatistics((2, 2))
         self.alpha_stats = RunningStatistics(())
+        self.vertical_stats = RunningStatistics(())
         dt = timing.time_step
         interval = settings.history_interval
         if interval is None:
@@ -1091,6 +1105,7 @@ class _Recorder:
         # rows: the tracked quantities first (statistics of block[:, :5]), then slopes, moments
         self.block = np.zeros((block, 9, n_nodes))
         self.block_alpha = np.zeros(block)
+        self.block_vertical = np.zeros(block)
         self.block_time = np.zeros(block)
         self.block_flags = np.zeros((block, 3), dtype=bool)
         self.filled = 0
@@ -1124,6 +1139,7 @@ class _Recorder:
         np.abs(pairs[n_nodes : 2 * n_nodes], out=row[_ANGLE])
         np.abs(pairs[2 * n_nodes :], out=row[_MOMENT])
         self.block_alpha[j] = alpha
+        self.block_vertical[j] = value[8]
         self.block_time[j] = t
         if self.turning == "flex_joint" and in_window:
             across = mapped[n_nodes] - value[5]  # the top node's slope minus the vessel's
@@ -1169,6 +1185,7 @@ class _Recorder:
             self.stats_end_slopes.update_many(blk[w, _SX : _SY + 1][:, :, [0, -1]])
             self.stats_magnitude.update_many(blk[w, _ANGLE : _VM + 1])
             self.alpha_stats.update_many(alpha[w])
+            self.vertical_stats.update_many(self.block_vertical[:b][w])
         for column, times, rows, nodes in (
             (1, self.history_times, self.history_rows, self.history_nodes),
             (2, self.snapshot_times, self.snapshot_rows, slice(None)),
@@ -1260,6 +1277,15 @@ class _Recorder:
             top_joint_angle=(
                 (float(np.hypot(*self.joint_mean.mean)), float(self.joint_magnitude.maximum))
                 if self.turning == "flex_joint" and self.joint_magnitude.count
+                else None
+            ),
+            vessel_vertical=(
+                (
+                    float(self.vertical_stats.minimum),
+                    float(self.vertical_stats.maximum),
+                    float(self.vertical_stats.mean),
+                )
+                if self.vertical_stats.count
                 else None
             ),
         )
