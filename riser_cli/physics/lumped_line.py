@@ -54,6 +54,7 @@ from riser_cli.physics.properties import (
     submerged_weight,
 )
 from riser_cli.physics.sea_state import WaveComponents, wave_components
+from riser_cli.physics.stroke import vessel_set_down
 from riser_cli.physics.vessel_motion import complex_raos, top_motion
 
 if TYPE_CHECKING:
@@ -491,7 +492,8 @@ def lumped_nodes(
 def end_positions(case: Case) -> tuple[np.ndarray, np.ndarray]:
     """Mean top and bottom positions [m]: given positions, else the near-vertical layout.
 
-    The vessel's mean offset moves the top along ``offset_heading``.
+    The vessel's mean offset moves the top along ``offset_heading``; a TLP's set-down at that
+    offset (:func:`riser_cli.physics.stroke.tlp_set_down`) lowers it.
     """
     return _end_positions(case.riser, case.vessel)
 
@@ -510,6 +512,8 @@ def _end_positions(riser: Riser, vessel: Vessel) -> tuple[np.ndarray, np.ndarray
         if riser.bottom.position is not None
         else np.array([0.0, 0.0, riser.bottom.elevation])
     )
+    # a TLP moves on its tendons: the hang-off point sinks as it moves off
+    offset[2] = -vessel_set_down(vessel)
     return top + offset, bottom
 
 

@@ -62,10 +62,15 @@ def tlp_set_down_rate(tendon_length: float, offset: float) -> float:
 
 
 def vessel_set_down(vessel: Vessel, offset: float | None = None) -> float:
-    """The vessel's set-down [m] at ``offset`` (default its mean offset); 0 unless a TLP."""
+    """The vessel's set-down [m] at ``offset`` (default its mean offset); 0 unless a TLP.
+
+    An offset beyond the tendons (refused by the case layer) gives the whole tendon length.
+    """
     if vessel.tlp is None:
         return 0.0
-    return tlp_set_down(vessel.tlp.tendon_length, vessel.offset if offset is None else offset)
+    x = abs(vessel.offset if offset is None else offset)
+    length = vessel.tlp.tendon_length
+    return length if x >= length else tlp_set_down(length, x)
 
 
 def projection_shortening(arc_length: np.ndarray, slope: np.ndarray) -> float:

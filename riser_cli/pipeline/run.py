@@ -15,7 +15,7 @@ from riser_cli._version import __version__
 from riser_cli.case import LoadedCase, load_case
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.model.case import Case
-from riser_cli.model.checks import DesignChecks
+from riser_cli.model.checks import CodeCheck, DesignChecks
 from riser_cli.model.errors import AnalysisError
 from riser_cli.model.results import AnalysisOutput, Assessment, CaseResults
 from riser_cli.pipeline.analyses import ANALYSES
@@ -29,8 +29,21 @@ from riser_cli.pipeline.checks import assess_checks, present_checks, present_ove
 from riser_cli.pipeline.envelopes import present_envelopes
 from riser_cli.pipeline.failures import is_solver_failure, solver_failure
 from riser_cli.pipeline.fatigue import present_fatigue
+from riser_cli.pipeline.load_cases import (
+    OFFSET_FREE,
+    OffsetLoadCase,
+    case_of,
+    offset_load_cases,
+    present_load_cases,
+    renamed_envelope,
+    renamed_presentation,
+    run_name,
+    with_governing_load_cases,
+)
 from riser_cli.pipeline.outputs import RESULT_MARKERS
 from riser_cli.pipeline.registry import Analysis
+from riser_cli.pipeline.stroke import CODE as STROKE_CODE
+from riser_cli.pipeline.stroke import TITLE as STROKE_TITLE
 from riser_cli.pipeline.stroke import assess_strokes, stroke_summary, with_stroke_check
 from riser_cli.reports import write_all
 from riser_cli.reports.atomic import UnsafeOutput
@@ -130,12 +143,16 @@ class CaseAssessment:
         Design codes and fatigue, typed.
     checks_time_s : float
         Time the design checks took [s].
+    load_cases : tuple of OffsetLoadCase
+        The offsets of a load-case set (``vessel.offsets``), whose runs are named
+        ``<analysis>_<load case>``; empty for a case run once.
     """
 
     loaded: LoadedCase
     runs: tuple[AnalysisRun, ...]
     checks: DesignChecks
     checks_time_s: float = 0.0
+    load_cases: tuple[OffsetLoadCase, ...] = ()
 
 
 def _call(loaded: LoadedCase, name: str, step: Callable[..., Any], *args: Any) -> Any:
@@ -183,9 +200,29 @@ def assess_loaded(
     """Solve and assess the analyses of a loaded case, then run its design checks and fatigue.
 
     Nothing is laid out: this is what batches and Monte Carlo call. ``step_progress`` goes to
-    the analyses that step in time (``reports_progress``).
+    the analyses that step in time (``reports_progress``). A case with ``vessel.offsets`` runs
+    as a load-case set (:mod:`riser_cli.pipeline.load_cases`).
     """
-    case = loaded.case
+    load_cases = offset_load_cases(loaded.case)
+    if load_cases:
+        return _assess_load_case_set(loaded, load_cases, only, progress, step_progress)
+    runs = _run_analyses(loaded, loaded.case, only, progress, step_progress)
+    runs, stroke = _with_strokes(loaded.case, runs)
+    start = time.perf_counter()
+    checks = _design_checks(loaded.case, runs, stroke)
+    return CaseAssessment(loaded, tuple(runs), checks, time.perf_counter() - start)
+
+
+def _run_analyses(
+    loaded: LoadedCase,
+    case: Case,
+    only: Sequence[str] | None,
+    progress: ProgressHook | None,
+    step_progress: StepProgressHook | None,
+) -> list[AnalysisRun]:
+    """Solve and assess every analysis of the run on ``case`` (the loaded case or one load
+    case of its set), VIV's amplified drag handed on."""
+    loaded_case = case
     runs: list[AnalysisRun] = []
     chosen = _viv_first(selected_analyses(loaded, only))
     for index, (name, settings) in enumerate(chosen):
@@ -207,13 +244,24 @@ def assess_loaded(
         profile = getattr(assessment, "drag_profile", ())
         if profile:
             # one iteration: the analyses after VIV see its amplified drag (docs/viv.md)
-            case = replace(case, riser=replace(case.riser, drag_amplification=profile))
+            case = replace(
+                loaded_case, riser=replace(loaded_case.riser, drag_amplification=profile)
+            )
+    return runs
+
+
+def _with_strokes(case: Case, runs: list[AnalysisRun]) -> tuple[list[AnalysisRun], Any]:
+    """The runs with their stroke keys, and the stroke check (None without a limit)."""
     strokes, stroke = assess_strokes(case, [(run.name, run.settings, run.result) for run in runs])
     runs = [
         _with_summary(run, stroke_summary(strokes[run.name])) if run.name in strokes else run
         for run in runs
     ]
-    start = time.perf_counter()
+    return runs, stroke
+
+
+def _design_checks(case: Case, runs: Sequence[AnalysisRun], stroke: Any) -> DesignChecks:
+    """The codes of ``criteria:`` on every envelope, the stroke check and the fatigue."""
     checks = assess_checks(case, [env for run in runs for env in run.assessment.envelopes])
     if stroke is not None:
         checks = with_stroke_check(checks, stroke)
@@ -224,7 +272,71 @@ def assess_loaded(
         checks = replace(
             checks, fatigue=fatigue, summary={**checks.summary, "fatigue": fatigue.summary}
         )
-    return CaseAssessment(loaded, tuple(runs), checks, time.perf_counter() - start)
+    return checks
+
+
+def _renamed_run(run: AnalysisRun, label: str) -> AnalysisRun:
+    """A run of one load case under its set name (``static_far``): summary, envelopes,
+    fatigue and laid-out files carry the load case."""
+    entry = run.entry
+    present = entry.present
+
+    def present_renamed(case: Case, settings: Any, result: Any, assessment: Any):
+        return renamed_presentation(present(case, settings, result, assessment), label)
+
+    renamed = replace(
+        entry,
+        name=run_name(entry.name, label),
+        title=f"{entry.title} ({label} offset)",
+        present=present_renamed,
+    )
+    assessment = replace(
+        run.assessment,
+        envelopes=tuple(renamed_envelope(env, label) for env in run.assessment.envelopes),
+        fatigue=tuple(
+            replace(f, analysis=run_name(f.analysis, label)) for f in run.assessment.fatigue
+        ),
+    )
+    return replace(run, entry=renamed, assessment=assessment)
+
+
+def _assess_load_case_set(
+    loaded: LoadedCase,
+    load_cases: Sequence[OffsetLoadCase],
+    only: Sequence[str] | None,
+    progress: ProgressHook | None,
+    step_progress: StepProgressHook | None,
+) -> CaseAssessment:
+    """Every analysis on each offset of the set, then the checks on all of them together."""
+    runs: list[AnalysisRun] = []
+    stroke_results = []
+    for number, item in enumerate(load_cases):
+        case = case_of(loaded.case, item)
+        own, stroke = _with_strokes(
+            case, _run_analyses(loaded, case, only, progress, step_progress)
+        )
+        for run in own:
+            if run.name in OFFSET_FREE:
+                if number == 0:
+                    runs.append(replace(run, case=None))
+                continue
+            runs.append(_renamed_run(run, item.label))
+        if stroke is not None:
+            names = {run.name for run in own}
+            stroke_results += [
+                replace(r, analysis=run_name(r.analysis, item.label)) if r.analysis in names else r
+                for r in stroke.results
+                if r.analysis in names or number == 0
+            ]
+    merged = None
+    if stroke_results:
+        merged = CodeCheck(code=STROKE_CODE, title=STROKE_TITLE, results=tuple(stroke_results))
+    start = time.perf_counter()
+    checks = _design_checks(loaded.case, runs, merged)
+    checks = replace(checks, summary=with_governing_load_cases(checks.summary, load_cases))
+    return CaseAssessment(
+        loaded, tuple(runs), checks, time.perf_counter() - start, tuple(load_cases)
+    )
 
 
 def _with_summary(run: AnalysisRun, extra: dict) -> AnalysisRun:
@@ -280,6 +392,10 @@ def present_assessment(assessed: CaseAssessment, summary_only: bool = False) -> 
             FATIGUE_TITLE,
             Assessment(checks.fatigue.summary, warnings=checks.fatigue.warnings),
             present_fatigue(case, checks.fatigue) if full else None,
+        )
+    if assessed.load_cases:
+        outputs += (
+            present_load_cases(case, assessed.load_cases, outputs, assessed.checks.summary, full),
         )
     envelope_output = present_envelopes(case, outputs) if full else None
     n_warnings = len(loaded.warnings) + sum(
