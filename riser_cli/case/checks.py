@@ -471,12 +471,10 @@ def tension_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list
 
 
 def vessel_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Problem]:
-    """A TLP cannot move off further than its tendons reach (the set-down l - sqrt(l^2 - x^2)
-    needs x < l), at its offset or at any offset of the load-case set."""
+    """The offsets of the load-case set are magnitudes (not negative), and a TLP cannot move off
+    further than its tendons reach (the set-down l - sqrt(l^2 - x^2) needs x < l), at its
+    offset or at any offset of the set."""
     vessel = case.vessel
-    if vessel.tlp is None:
-        return []
-    length = vessel.tlp.tendon_length
     offsets = [(("vessel", "offset"), abs(vessel.offset))]
     if vessel.offsets is not None:
         offsets += [
@@ -484,7 +482,21 @@ def vessel_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[
             for key in ("near", "far", "cross")
             if (value := getattr(vessel.offsets, key)) is not None
         ]
-    return [
+    out = [
+        Problem(
+            f"the offset {value:.6g} m is negative",
+            path=path,
+            line=marks.line(path),
+            hint="give the magnitude: near, far and cross set the direction",
+            file=filename,
+        )
+        for path, value in offsets[1:]
+        if value < 0.0
+    ]
+    if vessel.tlp is None:
+        return out
+    length = vessel.tlp.tendon_length
+    return out + [
         Problem(
             f"the offset {value:.6g} m is not below the TLP's tendon length {length:.6g} m",
             path=path,
