@@ -475,7 +475,7 @@ def vessel_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[
     further than its tendons reach (the set-down l - sqrt(l^2 - x^2) needs x < l), at its
     offset or at any offset of the set."""
     vessel = case.vessel
-    offsets = [(("vessel", "offset"), abs(vessel.offset))]
+    offsets: list[tuple[tuple[str, ...], float]] = [(("vessel", "offset"), abs(vessel.offset))]
     if vessel.offsets is not None:
         offsets += [
             (("vessel", "offsets", key), value)

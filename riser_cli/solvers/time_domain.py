@@ -712,8 +712,7 @@ def solve_time_domain(
         vertical = heave
         if tendon is not None:
             vertical -= tendon - math.sqrt(max(tendon**2 - float(u_top @ u_top), 0.0))
-        value = (u_top, v_top, a_top, tension.factor(heave, heave_acc), r) + rotation
-        value += (vertical,)
+        value = (u_top, v_top, a_top, tension.factor(heave, heave_acc), r, *rotation, vertical)
         cache["t"], cache["value"] = t, value
         return value
 
