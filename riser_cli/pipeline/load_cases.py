@@ -6,8 +6,8 @@ case runs on each. The set is one run: its analyses appear as ``<analysis>_<load
 (``static_far``, ``time_domain_near``) in summary.json and the report, the design checks run
 on all their envelopes together, so the governing analysis of each check names the offset that
 governs (``checks.<code>.governing_load_case``), and :func:`present_load_cases` lays the
-offsets' key figures and envelopes side by side. ``properties`` does not depend on the offset:
-it runs once, under its own name.
+offsets' key figures and envelopes side by side. The analyses of :data:`OFFSET_FREE` do not
+depend on the offset: they run once, under their own name.
 
 Directions: far is along the reference heading (``vessel.offsets.heading``; by default away
 from the bottom end of a line given by end positions, so that the line straightens, else
@@ -43,8 +43,9 @@ NAME = "load_cases"
 TITLE = "Load-case set: near, far and cross offsets"
 #: The load cases in the order they run.
 LABELS = ("near", "far", "cross")
-#: Analyses that do not depend on the offset: run once, under their own name.
-OFFSET_FREE = ("properties",)
+#: Analyses that do not depend on the offset: run once, under their own name (the natural
+#: frequencies of the small-deflection beam do not see the offset; operability sweeps its own).
+OFFSET_FREE = ("properties", "natural_frequency", "operability")
 
 
 @dataclass(frozen=True)

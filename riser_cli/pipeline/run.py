@@ -219,12 +219,13 @@ def _run_analyses(
     only: Sequence[str] | None,
     progress: ProgressHook | None,
     step_progress: StepProgressHook | None,
+    skip: Sequence[str] = (),
 ) -> list[AnalysisRun]:
     """Solve and assess every analysis of the run on ``case`` (the loaded case or one load
-    case of its set), VIV's amplified drag handed on."""
+    case of its set) but those in ``skip``, VIV's amplified drag handed on."""
     loaded_case = case
     runs: list[AnalysisRun] = []
-    chosen = _viv_first(selected_analyses(loaded, only))
+    chosen = [(n, s) for n, s in _viv_first(selected_analyses(loaded, only)) if n not in skip]
     for index, (name, settings) in enumerate(chosen):
         if progress:
             progress(case.name, name, index, len(chosen))
@@ -312,15 +313,16 @@ def _assess_load_case_set(
     stroke_results = []
     for number, item in enumerate(load_cases):
         case = case_of(loaded.case, item)
+        # the analyses that do not depend on the offset run with the first load case only
+        skip = OFFSET_FREE if number else ()
         own, stroke = _with_strokes(
-            case, _run_analyses(loaded, case, only, progress, step_progress)
+            case, _run_analyses(loaded, case, only, progress, step_progress, skip)
         )
         for run in own:
             if run.name in OFFSET_FREE:
-                if number == 0:
-                    runs.append(replace(run, case=None))
-                continue
-            runs.append(_renamed_run(run, item.label))
+                runs.append(replace(run, case=None))
+            else:
+                runs.append(_renamed_run(run, item.label))
         if stroke is not None:
             names = {run.name for run in own}
             stroke_results += [

@@ -38,7 +38,7 @@ CASE = {
             }
         ],
     },
-    "analyses": {"static": {"elements": 100}},
+    "analyses": {"static": {"elements": 100}, "natural_frequency": {"modes": 3, "elements": 50}},
     "criteria": {"api_rp_2rd": {}},
 }
 
@@ -55,6 +55,8 @@ def test_every_analysis_runs_once_per_offset_in_its_direction(run):
         "static_far",
         "static_cross",
     ]
+    # the natural frequencies do not depend on the offset: one run, under its own name
+    assert [k for k in analyses if k.startswith("natural")] == ["natural_frequency"]
     offsets = analyses["load_cases"]
     assert {k: v["heading_deg"] for k, v in offsets.items()} == pytest.approx(
         {"near": 225.0, "far": 45.0, "cross": 135.0}
