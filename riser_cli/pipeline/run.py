@@ -15,7 +15,7 @@ from riser_cli._version import __version__
 from riser_cli.case import LoadedCase, load_case
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.model.case import Case
-from riser_cli.model.checks import CodeCheck, DesignChecks
+from riser_cli.model.checks import CheckResult, CodeCheck, DesignChecks
 from riser_cli.model.errors import AnalysisError
 from riser_cli.model.results import AnalysisOutput, Assessment, CaseResults
 from riser_cli.pipeline.analyses import ANALYSES
@@ -297,8 +297,20 @@ def _renamed_run(run: AnalysisRun, label: str) -> AnalysisRun:
         fatigue=tuple(
             replace(f, analysis=run_name(f.analysis, label)) for f in run.assessment.fatigue
         ),
+        # a warning of one offset's run says which offset it comes from
+        warnings=tuple(
+            replace(w, source=run_name(w.source, label)) if w.source == entry.name else w
+            for w in run.assessment.warnings
+        ),
     )
     return replace(run, entry=renamed, assessment=assessment)
+
+
+def _renamed_result(result: CheckResult, label: str) -> CheckResult:
+    """A check result of one load case under its set name, its notes too."""
+    name = run_name(result.analysis, label)
+    notes = tuple(n.replace(f"{result.analysis}:", f"{name}:", 1) for n in result.notes)
+    return replace(result, analysis=name, notes=notes)
 
 
 def _assess_load_case_set(
@@ -326,7 +338,7 @@ def _assess_load_case_set(
         if stroke is not None:
             names = {run.name for run in own}
             stroke_results += [
-                replace(r, analysis=run_name(r.analysis, item.label)) if r.analysis in names else r
+                _renamed_result(r, item.label) if r.analysis in names else r
                 for r in stroke.results
                 if r.analysis in names or number == 0
             ]
