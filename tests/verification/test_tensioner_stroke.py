@@ -6,7 +6,9 @@
   string: its top sinks by the shortening of its vertical projection, 1/2 integral (H / T)^2
   ds with the horizontal tension H = X / integral ds / T, and a linear tensioner's tension
   change -k h stretches it back by C dT (C = L / EA).
-- The heave-only dynamic stroke of the time domain against the frequency domain on one case.
+- The heave-only dynamic stroke of the time domain against the frequency domain on one case,
+  and the dynamic set-down of a TLP surging about its offset (exact in the time domain,
+  linearised in the frequency domain).
 """
 
 from __future__ import annotations
@@ -183,3 +185,33 @@ def test_heave_only_stroke_time_domain_against_frequency_domain():
     for key in ("max_stroke_up_m", "max_stroke_down_m"):
         assert td[key] == pytest.approx(fd[key], rel=0.005)
     assert summary["checks"]["tensioner_stroke"]["status"] == "pass"
+
+
+def test_a_tlp_surging_about_its_offset_sets_down_in_both_dynamic_analyses():
+    """A TLP (tendons 200 m) at 20 m offset surging 6 m along it, no heave: the time domain
+    follows the set-down exactly, its stroke range sd(26) - sd(14) = 1.20660 m (within 0.2 %:
+    the crest sampled at T/100); the frequency domain linearises it, 2 a x / sqrt(l^2 - x^2)
+    = 1.20605 m (exact); the two agree within 0.2 %."""
+    doc = _vertical(
+        offset=20.0,
+        tlp={"tendon_length": 200.0},
+        motion={"type": "harmonic", "period": 10.0, "surge": {"amplitude": 6.0}},
+    )
+    doc["analyses"] = {
+        "frequency_domain": {"elements": 30},
+        "time_domain": {"elements": 30, "duration": 60.0, "time_step": 0.1},
+    }
+    summary = riser.run(doc).summary
+    fd, td = summary["analyses"]["frequency_domain"], summary["analyses"]["time_domain"]
+    exact = tlp_set_down(200.0, 26.0) - tlp_set_down(200.0, 14.0)
+    linear = 2.0 * 6.0 * 20.0 / math.sqrt(200.0**2 - 20.0**2)
+    assert exact == pytest.approx(1.20660, abs=1e-5)
+    assert linear == pytest.approx(1.20605, abs=1e-5)
+    # the range is up + down while the extremes straddle the neutral position: check that
+    for run in (fd, td):
+        assert run["max_stroke_up_m"] > 0 and run["max_stroke_down_m"] > 0
+    fd_range = fd["max_stroke_up_m"] + fd["max_stroke_down_m"]
+    td_range = td["max_stroke_up_m"] + td["max_stroke_down_m"]
+    assert fd_range == pytest.approx(linear, rel=1e-9)
+    assert td_range == pytest.approx(exact, rel=2e-3)
+    assert td_range == pytest.approx(fd_range, rel=2e-3)
