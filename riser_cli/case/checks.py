@@ -470,6 +470,46 @@ def tension_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list
     return out
 
 
+def vessel_problems(case: Case, doc: dict, marks: Marks, filename: str) -> list[Problem]:
+    """The offsets of the load-case set are magnitudes (not negative), and a TLP cannot move off
+    further than its tendons reach (the set-down l - sqrt(l^2 - x^2) needs x < l), at its
+    offset or at any offset of the set."""
+    vessel = case.vessel
+    offsets: list[tuple[tuple[str, ...], float]] = [(("vessel", "offset"), abs(vessel.offset))]
+    if vessel.offsets is not None:
+        offsets += [
+            (("vessel", "offsets", key), value)
+            for key in ("near", "far", "cross")
+            if (value := getattr(vessel.offsets, key)) is not None
+        ]
+    out = [
+        Problem(
+            f"the offset {value:.6g} m is negative",
+            path=path,
+            line=marks.line(path),
+            hint="give the magnitude: near, far and cross set the direction",
+            file=filename,
+        )
+        for path, value in offsets[1:]
+        if value < 0.0
+    ]
+    if vessel.tlp is None:
+        return out
+    length = vessel.tlp.tendon_length
+    return out + [
+        Problem(
+            f"the offset {value:.6g} m is not below the TLP's tendon length {length:.6g} m",
+            path=path,
+            line=marks.line(path),
+            hint="check vessel.tlp.tendon_length and the offset (a TLP moves off by a few per "
+            "cent of the depth)",
+            file=filename,
+        )
+        for path, value in offsets
+        if value >= length
+    ]
+
+
 def load_warnings(doc: dict, raw: dict) -> list[Diagnostic]:
     """Physics doubts visible in the case itself."""
     out: list[Diagnostic] = []

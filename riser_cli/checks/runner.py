@@ -20,6 +20,8 @@ TITLES = {
     api_rp_16q.CODE: api_rp_16q.TITLE,
     dnv_st_f201.CODE: dnv_st_f201.TITLE,
     euler_buckling.CODE: euler_buckling.TITLE,
+    # not a code of `criteria:`: the pipeline checks vessel.tensioner.stroke_limit
+    "tensioner_stroke": "Tensioner stroke",
 }
 
 
