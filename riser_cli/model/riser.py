@@ -109,6 +109,16 @@ class Section:
     lift_table : tuple of (A/D [-], C_L [-]) or None
         Cross-flow VIV lift coefficient against amplitude ratio for this section; None = the
         VIV analysis' table.
+    corrosion_allowance : float
+        Corrosion allowance t_corr [m], taken off the bore side of the wall for the strength
+        checks (stresses, DNV-ST-F201 t1 and t2, API RP 2RD); weight, buoyancy and stiffness
+        stay on the nominal wall.
+    fabrication_tolerance : float
+        Fabrication (mill) tolerance of the wall as a length t_fab [m] (DNV-ST-F201 t1).
+    fabrication_tolerance_fraction : float
+        The same as a fraction of the nominal wall [-] (API 5L / DNV-ST-F101 write 0.125 for
+        seamless pipe); the tolerance is ``fabrication_tolerance + fraction * t`` (the case
+        layer sets at most one of the two).
     """
 
     name: str
@@ -130,6 +140,22 @@ class Section:
     axial_damping: float = 0.0
     strakes: Strakes | None = None
     lift_table: tuple[tuple[float, float], ...] | None = None
+    corrosion_allowance: float = 0.0
+    fabrication_tolerance: float = 0.0
+    fabrication_tolerance_fraction: float = 0.0
+
+    @property
+    def wall_thickness(self) -> float:
+        """Nominal wall thickness ``t = (OD - ID) / 2`` [m]."""
+        return 0.5 * (self.outer_diameter - self.inner_diameter)
+
+    @property
+    def fabrication_allowance(self) -> float:
+        """Fabrication tolerance as a length ``t_fab`` [m] (either form of the case)."""
+        return self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.wall_thickness
+
+
+TopTensionKind = Literal["effective", "wall"]
 
 
 @dataclass(frozen=True)
@@ -232,6 +258,19 @@ class Riser:
     drag_amplification : tuple of (arc length [m], factor [-])
         VIV drag amplification Cd/Cd0 along the riser (linear between the points), set by the
         VIV analysis when ``analyses.viv.drag_amplification`` is on; empty = none.
+    internal_pressure : float
+        Operating (surface) pressure of the contents [Pa] at ``pressure_elevation``; the
+        contents' hydrostatic head adds to it below and is taken off above
+        (:func:`riser_cli.physics.properties.pipe_pressures`).
+    pressure_elevation : float or None
+        Reference elevation of the given pressures [m]; None = the top of the riser.
+    design_pressure, shut_in_pressure, incidental_pressure : float or None
+        The other load cases' pressures at the same reference elevation [Pa]; None = not
+        given (incidental: 1.1 x design by default, DNV-ST-F201).
+    top_tension_kind : {"effective", "wall"}
+        How the case gave the top tension: ``top_tension`` is always the effective tension at
+        s = 0; with ``wall`` the case layer converted the given wall tension once
+        (:func:`riser_cli.physics.properties.effective_from_wall_tension`).
     """
 
     top_tension: float
@@ -243,6 +282,12 @@ class Riser:
     bottom_mass: BottomMass = BottomMass()
     attachments: tuple[Attachment, ...] = ()
     drag_amplification: tuple[tuple[float, float], ...] = ()
+    internal_pressure: float = 0.0
+    pressure_elevation: float | None = None
+    design_pressure: float | None = None
+    shut_in_pressure: float | None = None
+    incidental_pressure: float | None = None
+    top_tension_kind: TopTensionKind = "effective"
 
     @property
     def length(self) -> float:

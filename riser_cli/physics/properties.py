@@ -158,21 +158,85 @@ def displaced_for_weight(
     return (mass - weight / environment.gravity) / environment.water_density
 
 
+def contents_column(elevation: np.ndarray, riser: Riser, environment: Environment) -> np.ndarray:
+    """Hydrostatic pressure of the contents column ``rho_c g max(0, z_c - z)`` [Pa] below its
+    free surface ``z_c`` (zero above it: a gas cap weighs nothing)."""
+    z = np.asarray(elevation, dtype=float)
+    return (
+        riser.contents_density
+        * environment.gravity
+        * np.maximum(0.0, riser.contents_surface_elevation - z)
+    )
+
+
+def contents_head(elevation: np.ndarray, riser: Riser, environment: Environment) -> np.ndarray:
+    """Contents pressure at ``z`` relative to the reference elevation of the given pressures
+    [Pa]: ``p_col(z) - p_col(z_ref)`` (negative above the reference), or ``p_col(z)`` when the
+    pressures are given at the top (``pressure_elevation`` None).
+
+    Every load case's bore pressure is ``max(0, p_ref + head)`` (:func:`pipe_pressures`).
+    """
+    column = contents_column(elevation, riser, environment)
+    if riser.pressure_elevation is None:
+        return column
+    reference = contents_column(np.array([riser.pressure_elevation]), riser, environment)[0]
+    return column - reference
+
+
+#: The bore pressure's load cases (DNV-ST-F201 sec. 3 B: local operating, design, incidental
+#: pressure; shut-in), and ``minimum``: no pressure at the reference (the column alone).
+PRESSURE_CASES = ("operating", "design", "incidental", "shut_in", "minimum")
+
+
+def reference_pressure(riser: Riser, load_case: str = "operating", incidental_factor=1.1) -> float:
+    """Contents pressure of a load case at the reference elevation [Pa].
+
+    ``design`` falls back on the operating pressure, ``incidental`` on ``incidental_factor``
+    times the design pressure (DNV-ST-F201 sec. 3 B 300: 1.1 unless given), ``shut_in`` on
+    the design pressure, ``minimum`` is zero (a depressurised riser, the contents column left).
+    """
+    design = riser.internal_pressure if riser.design_pressure is None else riser.design_pressure
+    if load_case == "operating":
+        return riser.internal_pressure
+    if load_case == "design":
+        return design
+    if load_case == "incidental":
+        if riser.incidental_pressure is not None:
+            return riser.incidental_pressure
+        return incidental_factor * design
+    if load_case == "shut_in":
+        return design if riser.shut_in_pressure is None else riser.shut_in_pressure
+    if load_case == "minimum":
+        return 0.0
+    raise ValueError(f"unknown pressure load case {load_case!r}; one of {PRESSURE_CASES}")
+
+
 def pipe_pressures(
-    elevation: np.ndarray, riser: Riser, environment: Environment
+    elevation: np.ndarray,
+    riser: Riser,
+    environment: Environment,
+    load_case: str = "operating",
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Internal and external pressure at elevations ``z`` [Pa]: the contents column
-    ``p_i = rho_c g max(0, z_c - z)`` below its free surface ``z_c``, and the sea
-    ``p_o = rho_w g max(0, -z)`` below MWL (hydrostatics; API RP 2RD).
+    """Internal and external pressure at elevations ``z`` [Pa] (hydrostatics; API RP 2RD).
+
+    Internal: the load case's pressure ``p_ref`` at the reference elevation
+    (:func:`reference_pressure`) plus the contents' head below it, less above it, never below
+    zero, ``p_i = max(0, p_ref + p_col(z) - p_col(z_ref))`` with the column
+    ``p_col = rho_c g max(0, z_c - z)`` below the free surface ``z_c``
+    (:func:`contents_head`); without a surface pressure this is the column alone. External:
+    the sea, ``p_o = rho_w g max(0, -z)`` below MWL.
 
     Parameters
     ----------
     elevation : ndarray
         z of the points, up from MWL [m].
     riser : Riser
-        Contents density [kg/m^3] and the elevation of its free surface [m].
+        Contents density [kg/m^3], its free surface [m], the pressures [Pa] and their
+        reference elevation [m].
     environment : Environment
         Water density [kg/m^3] and gravity [m/s^2].
+    load_case : str
+        One of :data:`PRESSURE_CASES` (``operating``: the pressure every analysis runs with).
 
     Returns
     -------
@@ -181,8 +245,38 @@ def pipe_pressures(
     z = np.asarray(elevation, dtype=float)
     g = environment.gravity
     p_out = environment.water_density * g * np.maximum(0.0, -z)
-    p_in = riser.contents_density * g * np.maximum(0.0, riser.contents_surface_elevation - z)
+    p_ref = reference_pressure(riser, load_case)
+    if p_ref == 0.0 and riser.pressure_elevation is None:
+        return contents_column(z, riser, environment), p_out  # the column alone, as given
+    p_in = np.maximum(0.0, p_ref + contents_head(z, riser, environment))
     return p_in, p_out
+
+
+def effective_from_wall_tension(
+    wall: float, riser: Riser, environment: Environment, section: Section | None = None
+) -> float:
+    """Effective top tension of a given top wall tension [N]:
+    ``T_eff = T_wall - p_i A_i + p_o A_o`` at the top with the operating pressures
+    (Sparks 1984), the inverse of :func:`wall_tension`.
+
+    Parameters
+    ----------
+    wall : float
+        True wall tension at s = 0 [N].
+    riser : Riser
+        The riser (its first section's areas, the pressures at the top elevation).
+    environment : Environment
+        Water density [kg/m^3] and gravity [m/s^2].
+    section : Section or None
+        The section at the top; None = the riser's first.
+    """
+    top = riser.sections[0] if section is None else section
+    p_in, p_out = pipe_pressures(np.array([riser.top.elevation]), riser, environment)
+    return float(
+        wall
+        - p_in[0] * circle_area(top.inner_diameter)
+        + p_out[0] * circle_area(top.outer_diameter)
+    )
 
 
 def wall_tension(
@@ -352,7 +446,10 @@ class DiscreteRiser:
     effective_tension, wall_tension : ndarray
         Per node [N].
     internal_pressure, external_pressure : ndarray
-        Per node [Pa].
+        Per node [Pa] (the operating load case).
+    corrosion_allowance, fabrication_tolerance : ndarray or None
+        Per element [m]: the wall the strength checks take off (corrosion on the bore side;
+        the fabrication tolerance as a length); None = none.
     """
 
     mesh: Mesh
@@ -374,6 +471,16 @@ class DiscreteRiser:
     wall_tension: np.ndarray
     internal_pressure: np.ndarray
     external_pressure: np.ndarray
+    corrosion_allowance: np.ndarray | None = None
+    fabrication_tolerance: np.ndarray | None = None
+
+    @property
+    def strength_inner_diameter(self) -> np.ndarray:
+        """Bore of the corroded wall ``ID + 2 t_corr`` per element [m] (the strength checks'
+        wall; the nominal ``inner_diameter`` without a corrosion allowance)."""
+        if self.corrosion_allowance is None:
+            return self.inner_diameter
+        return self.inner_diameter + 2.0 * self.corrosion_allowance
 
     @property
     def top_tension(self) -> float:
@@ -468,7 +575,20 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         wall_tension=wall,
         internal_pressure=p_in,
         external_pressure=p_out,
+        corrosion_allowance=_per_section_or_none(
+            [section.corrosion_allowance for section in sections], sec
+        ),
+        fabrication_tolerance=_per_section_or_none(
+            [section.fabrication_allowance for section in sections], sec
+        ),
     )
+
+
+def _per_section_or_none(values: list[float], element_section: np.ndarray) -> np.ndarray | None:
+    """Per-element array of a per-section value, or None when it is zero everywhere."""
+    if not any(values):
+        return None
+    return np.asarray(values, dtype=float)[element_section]
 
 
 def effective_tension_at(riser: Riser, environment: Environment, s: float) -> float:

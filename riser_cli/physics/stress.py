@@ -1,20 +1,23 @@
 """Pipe stresses from tension, bending moment and pressures (API RP 2RD; Lame thick wall).
 
-At each station, for a plain pipe of outer and inner diameters D_o, D_i:
+At each station, for a plain pipe of outer and inner diameters D_o, D_i (radii r_o, r_i):
 
-- bending stress at the outer fibre ``sigma_b = M D_o / (2 I)`` (Kirk et al. 1979 eq 33);
+- bending stress ``sigma_b = M r / I`` at radius r: ``M D_o / (2 I)`` at the outer fibre
+  (Kirk et al. 1979 eq 33), ``M D_i / (2 I)`` at the inner;
 - axial (wall tension) stress ``sigma_a = T_wall / A_s`` (Kirk et al. 1979 eq 44 uses the
-  effective tension of an unpressurised pipe);
-- Lame thick-wall hoop and radial stress at the outer fibre (r = D_o / 2), where the
-  combination governs for tension plus bending:
+  effective tension of an unpressurised pipe), the same across the wall;
+- Lame thick-wall hoop and radial stress at radius r (Timoshenko & Goodier 1970 sec. 30):
   ``sigma_h = (p_i r_i^2 - p_o r_o^2) / (r_o^2 - r_i^2) + (p_i - p_o) r_i^2 r_o^2 / ((r_o^2 - r_i^2) r^2)``,
-  ``sigma_r = -p_o`` at r = r_o (and -p_i at r = r_i);
+  ``sigma_r`` the same with the second term subtracted: ``-p_o`` at r_o, ``-p_i`` at r_i;
 - von Mises ``sigma_vm = sqrt(((s_a - s_h)^2 + (s_h - s_r)^2 + (s_r - s_a)^2) / 2)`` with the
   axial stress on the tension side of the bending, ``s_a = sigma_a + |sigma_b|``, and on the
-  compression side ``sigma_a - |sigma_b|``; the larger is reported (API RP 2RD 1998 sec. 4).
+  compression side ``sigma_a - |sigma_b|``, at the outer and at the inner fibre; the largest
+  of the four governs (API RP 2RD 1998 sec. 4.2). Bending is largest at the outer fibre, the
+  hoop stress of an internal overpressure at the inner one, so either may govern.
 
 Wall tension from effective tension: ``T_wall = T_eff + p_i A_i - p_o A_o`` (see
-:mod:`riser_cli.physics.properties`).
+:mod:`riser_cli.physics.properties`). A corroded wall (the strength checks') is passed as its
+own bore diameter, area and second moment.
 """
 
 from __future__ import annotations
@@ -26,13 +29,33 @@ import numpy as np
 
 @dataclass(frozen=True)
 class PipeStresses:
-    """Stresses at stations [Pa] (arrays of one shape)."""
+    """Stresses at stations [Pa] (arrays of one shape).
+
+    Attributes
+    ----------
+    bending : ndarray
+        Bending stress magnitude at the outer fibre [Pa].
+    axial : ndarray
+        ``T_wall / A_s`` [Pa].
+    hoop, radial : ndarray
+        Lame stresses at the outer fibre [Pa].
+    von_mises : ndarray
+        The larger of the two fibres' von Mises stresses [Pa] (the one that governs).
+    hoop_inner, radial_inner : ndarray or None
+        Lame stresses at the inner fibre [Pa].
+    von_mises_outer, von_mises_inner : ndarray or None
+        Each fibre's von Mises stress, the worse side of the bending [Pa].
+    """
 
     bending: np.ndarray
     axial: np.ndarray
     hoop: np.ndarray
     radial: np.ndarray
     von_mises: np.ndarray
+    hoop_inner: np.ndarray | None = None
+    radial_inner: np.ndarray | None = None
+    von_mises_outer: np.ndarray | None = None
+    von_mises_inner: np.ndarray | None = None
 
 
 def lame_stresses(p_inner, p_outer, d_outer, d_inner, radius=None):
@@ -76,7 +99,7 @@ def pipe_stresses(
     steel_area,
     second_moment,
 ) -> PipeStresses:
-    """Bending, axial, hoop, radial and von Mises stress at the outer fibre.
+    """Bending, axial, hoop, radial and von Mises stress at the outer and inner fibres.
 
     Parameters
     ----------
@@ -87,14 +110,41 @@ def pipe_stresses(
     p_inner, p_outer : array_like
         Internal and external pressure [Pa].
     d_outer, d_inner : array_like
-        Diameters [m].
+        Diameters [m] (the corroded bore for the strength checks).
     steel_area, second_moment : array_like
-        A_s [m^2] and I [m^4].
+        A_s [m^2] and I [m^4] of the same wall.
+
+    Returns
+    -------
+    PipeStresses
+        ``von_mises`` is the larger of the two fibres' (module docstring).
     """
-    bending = np.abs(bending_moment) * np.asarray(d_outer) / (2.0 * np.asarray(second_moment))
+    d_o, d_i = np.asarray(d_outer, dtype=float), np.asarray(d_inner, dtype=float)
+    p_i, p_o = np.asarray(p_inner, dtype=float), np.asarray(p_outer, dtype=float)
+    moment, twice_inertia = np.abs(bending_moment), 2.0 * np.asarray(second_moment)
+    bending = moment * d_o / twice_inertia
     axial = np.asarray(wall_tension) / np.asarray(steel_area)
-    hoop, radial = lame_stresses(np.asarray(p_inner), np.asarray(p_outer), d_outer, d_inner)
-    vm = np.maximum(
+    hoop, radial = lame_stresses(p_i, p_o, d_o, d_i)
+    inner_radius = np.where(d_i > 0.0, d_i, d_o) / 2.0  # a solid line: no inner fibre
+    hoop_in, radial_in = lame_stresses(p_i, p_o, d_o, d_i, radius=inner_radius)
+    vm_out = np.maximum(
         von_mises(axial + bending, hoop, radial), von_mises(axial - bending, hoop, radial)
     )
-    return PipeStresses(bending=bending, axial=axial, hoop=hoop, radial=radial, von_mises=vm)
+    bending_in = moment * d_i / twice_inertia
+    vm_in = np.maximum(
+        von_mises(axial + bending_in, hoop_in, radial_in),
+        von_mises(axial - bending_in, hoop_in, radial_in),
+    )
+    # a solid line (D_i = 0) has no inner fibre: the centre's stress is the axial one
+    vm_in = np.where(d_i > 0.0, vm_in, 0.0)
+    return PipeStresses(
+        bending=bending,
+        axial=axial,
+        hoop=hoop,
+        radial=radial,
+        von_mises=np.maximum(vm_out, vm_in),
+        hoop_inner=hoop_in,
+        radial_inner=radial_in,
+        von_mises_outer=vm_out,
+        von_mises_inner=vm_in,
+    )
