@@ -10,12 +10,19 @@ resolved case (the case-format convention) and become radians in the model.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from riser_cli.case.criteria import (
     build_criteria,
     build_fatigue,
     build_outputs,
     complete_criteria_defaults,
+)
+from riser_cli.case.pressure import (
+    PRESSURE_KEYS,
+    complete_pressure_defaults,
+    fabrication_tolerance_of,
+    pressure_value,
 )
 from riser_cli.case.sea import build_motion, build_waves
 from riser_cli.model.analyses import SETTINGS_CLASSES, Analyses
@@ -31,7 +38,11 @@ from riser_cli.model.riser import (
 )
 from riser_cli.model.vessel import Tensioner, Vessel
 from riser_cli.physics.lumped_line import estimated_top_tension
-from riser_cli.physics.properties import free_hanging_top_tension, tube_area
+from riser_cli.physics.properties import (
+    effective_from_wall_tension,
+    free_hanging_top_tension,
+    tube_area,
+)
 
 _DEG = math.pi / 180.0
 
@@ -77,6 +88,7 @@ def complete_defaults(doc: dict) -> None:
         # properties always runs, first
         doc["analyses"] = {"properties": {}, **analyses}
     complete_criteria_defaults(doc)
+    complete_pressure_defaults(doc)
 
 
 def set_free_hanging_tension(doc: dict) -> None:
@@ -106,13 +118,19 @@ def set_line_top_tension(doc: dict) -> None:
 
 
 def build_case(doc: dict) -> Case:
-    """The typed :class:`Case` of a resolved case dict."""
+    """The typed :class:`Case` of a resolved case dict (a top wall tension converted to the
+    effective tension once, :func:`riser_cli.physics.properties.effective_from_wall_tension`)."""
+    environment = build_environment(doc["environment"])
+    riser = build_riser(doc["riser"])
+    if riser.top_tension_kind == "wall":
+        effective = effective_from_wall_tension(riser.top_tension, riser, environment)
+        riser = replace(riser, top_tension=effective)
     return Case(
         name=doc["name"],
         description=doc.get("description", ""),
-        environment=build_environment(doc["environment"]),
+        environment=environment,
         vessel=build_vessel(doc.get("vessel", {})),
-        riser=build_riser(doc["riser"]),
+        riser=riser,
         analyses=build_analyses(doc.get("analyses", {})),
         criteria=build_criteria(doc.get("criteria")),
         fatigue=build_fatigue(doc.get("fatigue")),
@@ -209,10 +227,23 @@ def build_riser(riser: dict) -> Riser:
                 if s.get("lift_table")
                 else None
             ),
+            corrosion_allowance=s.get("corrosion_allowance", 0.0),
+            fabrication_tolerance=fabrication_tolerance_of(s.get("fabrication_tolerance"))[0],
+            fabrication_tolerance_fraction=fabrication_tolerance_of(
+                s.get("fabrication_tolerance")
+            )[1],
         )
         for s in riser["sections"]
     )
+    pressures: dict = {}
+    for key, field in PRESSURE_KEYS:
+        if key in riser:
+            pressures[field], elevation = pressure_value(riser[key])
+            if elevation is not None:
+                pressures["pressure_elevation"] = elevation
     return Riser(
+        **pressures,
+        top_tension_kind=riser.get("top_tension_kind", "effective"),
         top_tension=riser["top_tension"],
         top=_end(riser["top"]),
         bottom=_end(riser["bottom"]),

@@ -27,6 +27,7 @@ from riser_cli.case.checks import (
 )
 from riser_cli.case.criteria import criteria_problems
 from riser_cli.case.errors import CaseError, Problem
+from riser_cli.case.pressure import pressure_problems
 from riser_cli.case.schema import normalise, range_problems, schema_problems
 from riser_cli.case.sea import (
     consistency_warnings,
@@ -190,6 +191,7 @@ def resolve(
     complete_defaults(doc)
     problems = structural_problems(doc, marks, filename)
     problems += criteria_problems(doc, marks, filename)
+    problems += pressure_problems(doc, marks, filename)
     problems += batch_problems(doc, raw, marks, filename)
     if problems:
         raise CaseError(problems)

@@ -264,6 +264,12 @@ def _translate(error, marks, filename: str, original: object = None) -> list[Pro
                 f"e.g. {_example(unit)}",
             )
         ]
+    if kind == "anyOf" and unit is None and error.context:
+        # a value of two forms (a quantity or a mapping): the reasons of the branch of its
+        # kind (best_match picks it), not "is not valid under any of the given schemas"
+        best = jsonschema.exceptions.best_match(error.context)
+        if best is not None:
+            return _translate(best, marks, filename, original)
     if kind == "type":
         wanted = error.validator_value
         names: list[str] = wanted if isinstance(wanted, list) else [wanted]
@@ -360,6 +366,14 @@ def _normalise(value: object, schema: dict, defaults: bool) -> object:
                 return to_canonical(value, schema["x-unit"] or "dimensionless")
             except UnitProblem:
                 return value
+        return value
+    if "anyOf" in schema and "properties" not in schema:
+        # a quantity or a mapping (a pressure, or {pressure, elevation}): the branch of the
+        # value's kind converts it
+        for branch in schema["anyOf"]:
+            branch = resolve_refs(branch)
+            if isinstance(value, dict) == ("properties" in branch):
+                return _normalise(value, branch, defaults)
         return value
     types = schema.get("type")
     types = types if isinstance(types, list) else [types]

@@ -21,7 +21,7 @@ import numpy as np
 from riser_cli.model.checks import CheckResult, CriterionResult, StationEnvelope
 from riser_cli.model.criteria import ApiRp2rdCriteria
 from riser_cli.model.quantities import to_output
-from riser_cli.physics.properties import tube_area, tube_second_moment
+from riser_cli.physics.properties import circle_area, tube_area, tube_second_moment
 from riser_cli.physics.stress import pipe_stresses
 
 CODE = "api_rp_2rd"
@@ -62,30 +62,53 @@ def moment_limit(outer_diameter, inner_diameter, sigma_allow):
     return section_modulus(outer_diameter, inner_diameter) * sigma_allow
 
 
-def von_mises_envelope(env: StationEnvelope) -> np.ndarray:
-    """Largest von Mises stress at each station [Pa].
+def design_internal_pressure(env: StationEnvelope) -> np.ndarray:
+    """Bore pressure of the API RP 2RD check at each station [Pa]: the design pressure where
+    the riser gives one (API RP 2RD sec. 4.2: the design load cases take the design
+    pressure), the operating pressure of the analysis otherwise."""
+    if env.design_pressure is None:
+        return np.asarray(env.internal_pressure, dtype=float)
+    return env.bore_pressure(env.design_pressure)
 
-    ``env.von_mises_max`` when the analysis gives it; otherwise the larger of the outer-fibre
-    von Mises stresses with the minimum and maximum wall tension, each with the maximum
-    bending moment (conservative where the extremes do not coincide).
+
+def von_mises_envelope(env: StationEnvelope) -> np.ndarray:
+    """Largest von Mises stress at each station [Pa], both fibres
+    (:func:`riser_cli.physics.stress.pipe_stresses`).
+
+    ``env.von_mises_max`` when the analysis gives it and the check's wall and pressure are the
+    analysis' (nominal wall, operating pressure); otherwise the larger of the von Mises
+    stresses with the minimum and maximum wall tension, each with the maximum bending moment
+    (conservative where the extremes do not coincide), on the corroded wall (bore
+    ``ID + 2 t_corr``) with the design pressure. The wall tension follows the pressure and
+    the bore: ``T_wall = T_eff + p_i A_i - p_o A_o`` with the check's ``p_i`` and ``A_i``.
     """
-    if env.von_mises_max is not None:
+    corroded = env.corrosion_allowance is not None
+    if env.von_mises_max is not None and env.design_pressure is None and not corroded:
         return np.asarray(env.von_mises_max, dtype=float)
-    d_o, d_i = env.outer_diameter, env.inner_diameter
+    d_o = np.asarray(env.outer_diameter, dtype=float)
+    d_i = env.strength_inner_diameter
+    p_i = design_internal_pressure(env)
+    if env.design_pressure is None and not corroded:
+        walls = (env.wall_tension_min, env.wall_tension_max)
+    else:
+        shift = p_i * circle_area(d_i) - np.asarray(env.internal_pressure) * circle_area(
+            np.asarray(env.inner_diameter, dtype=float)
+        )
+        walls = (env.wall_tension_min + shift, env.wall_tension_max + shift)
     area = steel_area(d_o, d_i)
     inertia = tube_second_moment(d_o, d_i)
     low, high = (
         pipe_stresses(
             wall,
             env.bending_moment_max,
-            env.internal_pressure,
+            p_i,
             env.external_pressure,
             d_o,
             d_i,
             area,
             inertia,
         ).von_mises
-        for wall in (env.wall_tension_min, env.wall_tension_max)
+        for wall in walls
     )
     return np.maximum(low, high)
 
@@ -111,10 +134,21 @@ def check(env: StationEnvelope, criteria: ApiRp2rdCriteria) -> CheckResult:
     notes = []
     if not np.isfinite(np.asarray(env.yield_strength, float)).all():
         notes.append("stations without a yield_strength are not checked")
+    if env.design_pressure is not None:
+        notes.append(
+            "bore pressure: the design pressure "
+            f"{env.design_pressure / 1e6:.6g} MPa at the reference elevation with the contents' "
+            "head (von Mises from the tension and moment extremes)"
+        )
+    if env.corrosion_allowance is not None:
+        notes.append(
+            "stresses on the corroded wall (bore ID + 2 t_corr, corrosion allowance up to "
+            f"{float(np.max(env.corrosion_allowance)) * 1e3:.6g} mm)"
+        )
     figures = {}
     if index is not None:
         criterion = replace(criterion, value=float(vm[index]), limit=float(sigma_allow[index]))
-        d_o, d_i = env.outer_diameter[index], env.inner_diameter[index]
+        d_o, d_i = env.outer_diameter[index], env.strength_inner_diameter[index]
         s_a = float(sigma_allow[index])
         figures = {
             "design_factor": criteria.cf,

@@ -130,16 +130,22 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
     s = np.asarray(env.arc_length, dtype=float)
     d = np.asarray(env.outer_diameter, float)
     t = 0.5 * (d - np.asarray(env.inner_diameter, float))
-    t1 = t - c.fabrication_tolerance - c.corrosion_allowance
-    t2 = t - c.corrosion_allowance
+    # the sections' own allowances, or the criteria's case-wide ones (never both: case layer)
+    t_corr = c.corrosion_allowance if env.corrosion_allowance is None else env.corrosion_allowance
+    t_fab = (
+        c.fabrication_tolerance if env.fabrication_tolerance is None else env.fabrication_tolerance
+    )
+    t1 = t - t_fab - t_corr
+    t2 = t - t_corr
     smys = np.asarray(env.yield_strength, float)
     smts = smys if c.tensile_strength is None else np.full_like(smys, c.tensile_strength)
     f_y = (smys - c.yield_derating) * c.alpha_u
     f_u = (smts - c.tensile_derating) * c.alpha_u
     p_e = np.asarray(env.external_pressure, float)
-    p_column = np.asarray(env.internal_pressure, float)
-    p_ld = c.design_pressure + p_column
-    p_li = c.incidental_factor * c.design_pressure + p_column
+    p_design, p_incidental = reference_pressures(env, c)
+    p_ld = env.bore_pressure(p_design)
+    p_li = env.bore_pressure(p_incidental)
+    p_min = env.bore_pressure(0.0)  # depressurised: the contents column alone
     gsc, gm = c.safety_factor, c.gamma_m
 
     # design loads: functional part times gamma_F, the rest times gamma_E
@@ -162,10 +168,14 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
     p_c = collapse_pressure(
         d, t2, youngs_modulus, c.poisson_ratio, f_y, c.ovality, c.fabrication_factor
     )
-    external = combined_external(m_d, t_ed, p_e, p_column, m_k, t_k, p_c, gsc, gm)
+    external = combined_external(m_d, t_ed, p_e, p_min, m_k, t_k, p_c, gsc, gm)
     combined = np.where(net > 0.0, internal, external)
     p_b1 = burst_resistance(d, t1, f_y, f_u)
     burst = np.maximum(p_li - p_e, 0.0) * gm * gsc / p_b1
+    p_c1 = collapse_pressure(
+        d, t1, youngs_modulus, c.poisson_ratio, f_y, c.ovality, c.fabrication_factor
+    )
+    collapse = collapse_utilisation(p_e, p_min, p_c1, gm, gsc)
     notes = []
     slender = (net <= 0.0) & (d / t2 >= 45.0)
     if slender.any():
@@ -192,15 +202,60 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
         passed=_passed(burst),
         note=NO_YIELD if not np.isfinite(burst).any() else "",
     )
+    collapse_item = CriterionResult(
+        name="collapse",
+        description="(p_e - p_min) <= p_c(t1) / (gamma_m gamma_SC)",
+        utilisation=collapse,
+        passed=_passed(collapse),
+        note=NO_YIELD if not np.isfinite(collapse).any() else "",
+    )
     i = comb.governing_index
     if i is not None:
         comb = replace(comb, value=float(combined[i]), limit=1.0)
+    if p_design or p_incidental:
+        notes.append(
+            f"bore pressures: design {p_design / 1e6:.6g} MPa and incidental "
+            f"{p_incidental / 1e6:.6g} MPa at the reference elevation, with the contents' head"
+        )
+    if env.corrosion_allowance is not None or env.fabrication_tolerance is not None:
+        notes.append("t1 and t2 from each section's corrosion allowance and fabrication tolerance")
+    figures: dict[str, float] = {"safety_class_factor": gsc}
+    if p_design or p_incidental:
+        figures["design_pressure_MPa"] = p_design / 1e6
+        figures["incidental_pressure_MPa"] = p_incidental / 1e6
     return CheckResult(
         code=CODE,
         title=TITLE,
         analysis=env.analysis,
         arc_length=s,
-        criteria=(comb, burst_item),
-        figures={"safety_class_factor": gsc},
+        criteria=(comb, burst_item, collapse_item),
+        figures=figures,
         notes=tuple(notes),
     )
+
+
+def reference_pressures(env: StationEnvelope, criteria: DnvStF201Criteria) -> tuple[float, float]:
+    """Design and incidental contents pressure at the reference elevation [Pa].
+
+    Design: the riser's ``design_pressure``, else the criteria's (at the top; the case layer
+    refuses the two given apart), else the operating pressure. Incidental: the riser's
+    ``incidental_pressure``, else ``incidental_factor`` (1.1) times the design pressure
+    (DNV-ST-F201 sec. 3 B 300: p_inc = 1.1 p_d unless the pressure control system says
+    otherwise).
+    """
+    if env.design_pressure is not None:
+        design = env.design_pressure
+    elif criteria.design_pressure:
+        design = criteria.design_pressure
+    else:
+        design = env.operating_pressure
+    if env.incidental_pressure is not None:
+        return design, env.incidental_pressure
+    return design, criteria.incidental_factor * design
+
+
+def collapse_utilisation(p_e, p_min, p_c, gamma_m: float, gamma_sc: float) -> np.ndarray:
+    """Hoop buckling (collapse) utilisation ``(p_e - p_min) gamma_m gamma_SC / p_c(t1)`` [-]
+    (DNV-ST-F201 sec. 5 D 400; zero under a net internal overpressure)."""
+    net = np.maximum(np.asarray(p_e, float) - np.asarray(p_min, float), 0.0)
+    return net * gamma_m * gamma_sc / np.asarray(p_c, float)

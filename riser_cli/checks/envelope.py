@@ -116,7 +116,26 @@ def properties_envelope(line: DiscreteRiser, riser: Riser, analysis: str = "prop
         functional_effective_tension=line.effective_tension,
         functional_bending_moment=zero,
         youngs_modulus=e_by_section[line.mesh.element_section][el],
+        **pressure_fields(line, riser, el),
     )
+
+
+def pressure_fields(line: DiscreteRiser, riser: Riser, element: np.ndarray) -> dict:
+    """The load-case pressures and wall allowances of an envelope at the nodes of ``line``,
+    with the sections of ``element`` per node (keyword arguments of
+    :class:`~riser_cli.model.checks.StationEnvelope`)."""
+
+    def at_nodes(values: np.ndarray | None) -> np.ndarray | None:
+        return None if values is None else np.asarray(values, dtype=float)[element]
+
+    return {
+        "contents_head": line.contents_head,
+        "operating_pressure": riser.internal_pressure,
+        "design_pressure": riser.design_pressure,
+        "incidental_pressure": riser.incidental_pressure,
+        "corrosion_allowance": at_nodes(line.corrosion_allowance),
+        "fabrication_tolerance": at_nodes(line.fabrication_tolerance),
+    }
 
 
 def response_envelope(
@@ -172,4 +191,10 @@ def response_envelope(
         bottom_angle_max=bottom_angle_max,
         youngs_modulus=base.youngs_modulus,
         bending_stress_max=bending_stress_max,
+        contents_head=base.contents_head,
+        operating_pressure=base.operating_pressure,
+        design_pressure=base.design_pressure,
+        incidental_pressure=base.incidental_pressure,
+        corrosion_allowance=base.corrosion_allowance,
+        fabrication_tolerance=base.fabrication_tolerance,
     )

@@ -73,6 +73,20 @@ class StationEnvelope:
         True z of each station in the static (mean) position [m], for analyses that solve the
         line's shape (catenaries, lazy waves); None = a near-vertical riser, whose station at
         arc length s sits at ``top.elevation - s`` (see :meth:`station_elevation`).
+    contents_head : ndarray or None
+        Contents pressure relative to the reference elevation of the riser's pressures [Pa]
+        (:func:`riser_cli.physics.properties.contents_head`): a load case of reference
+        pressure p_ref has the bore pressure ``max(0, p_ref + contents_head)``; None = the
+        ``internal_pressure`` less ``operating_pressure`` (an envelope built by hand).
+    operating_pressure : float
+        Operating contents pressure at the reference elevation [Pa] (``internal_pressure``
+        includes it).
+    design_pressure, incidental_pressure : float or None
+        The riser's design and incidental pressures at the reference elevation [Pa]; None =
+        not given (the codes' fallbacks, docs/checks.md).
+    corrosion_allowance, fabrication_tolerance : ndarray or None
+        Wall taken off by the strength checks at each station [m] (corrosion on the bore side;
+        the fabrication tolerance as a length, DNV t1); None = the criteria's case-wide values.
     """
 
     analysis: str
@@ -97,6 +111,29 @@ class StationEnvelope:
     youngs_modulus: np.ndarray | None = None
     bending_stress_max: np.ndarray | None = None
     elevation: np.ndarray | None = None
+    contents_head: np.ndarray | None = None
+    operating_pressure: float = 0.0
+    design_pressure: float | None = None
+    incidental_pressure: float | None = None
+    corrosion_allowance: np.ndarray | None = None
+    fabrication_tolerance: np.ndarray | None = None
+
+    def bore_pressure(self, reference: float) -> np.ndarray:
+        """Bore pressure at the stations of a load case whose pressure at the reference
+        elevation is ``reference`` [Pa]: ``max(0, reference + contents_head)``."""
+        head = self.contents_head
+        if head is None:
+            head = np.asarray(self.internal_pressure, dtype=float) - self.operating_pressure
+        return np.maximum(0.0, reference + np.asarray(head, dtype=float))
+
+    @property
+    def strength_inner_diameter(self) -> np.ndarray:
+        """Bore of the corroded wall ``ID + 2 t_corr`` at each station [m] (the nominal bore
+        without a corrosion allowance)."""
+        d_i = np.asarray(self.inner_diameter, dtype=float)
+        if self.corrosion_allowance is None:
+            return d_i
+        return d_i + 2.0 * np.asarray(self.corrosion_allowance, dtype=float)
 
     @property
     def n_stations(self) -> int:

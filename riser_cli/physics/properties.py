@@ -450,6 +450,9 @@ class DiscreteRiser:
     corrosion_allowance, fabrication_tolerance : ndarray or None
         Per element [m]: the wall the strength checks take off (corrosion on the bore side;
         the fabrication tolerance as a length); None = none.
+    contents_head : ndarray or None
+        Per node, the contents pressure relative to the pressures' reference elevation [Pa]
+        (:func:`contents_head`; a load case's bore pressure is ``max(0, p_ref + head)``).
     """
 
     mesh: Mesh
@@ -473,6 +476,7 @@ class DiscreteRiser:
     external_pressure: np.ndarray
     corrosion_allowance: np.ndarray | None = None
     fabrication_tolerance: np.ndarray | None = None
+    contents_head: np.ndarray | None = None
 
     @property
     def strength_inner_diameter(self) -> np.ndarray:
@@ -581,6 +585,7 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         fabrication_tolerance=_per_section_or_none(
             [section.fabrication_allowance for section in sections], sec
         ),
+        contents_head=contents_head(z_nodes, riser, environment),
     )
 
 

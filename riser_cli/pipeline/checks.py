@@ -226,7 +226,7 @@ def yield_strength_warning(case: Case) -> Diagnostic | None:
     """The warning of a case whose criteria need a yield strength that no section has.
 
     Without ``yield_strength`` the von Mises checks (API RP 2RD, API RP 16Q) and the DNV-ST-F201
-    combined-loading and burst checks have no capacity: they are not evaluated, which must not
+    combined-loading, burst and collapse checks have no capacity: they are not evaluated, which must not
     read as a pass.
     """
     codes = [c for c in case.criteria.codes() if c in YIELD_CODES]
@@ -238,7 +238,7 @@ def yield_strength_warning(case: Case) -> Diagnostic | None:
     affected = {
         "api_rp_2rd": "API RP 2RD von Mises",
         "api_rp_16q": "API RP 16Q von Mises",
-        "dnv_st_f201": "DNV-ST-F201 combined loading and burst",
+        "dnv_st_f201": "DNV-ST-F201 combined loading, burst and collapse",
     }
     return Diagnostic(
         "no-yield-strength",

@@ -112,7 +112,7 @@ def test_missing_yield_strength_warns_at_the_top_and_the_stress_checks_are_not_e
         assert f"check NOT EVALUATED {code} case.yaml: no section has a yield_strength" in (
             result.stdout
         )
-    assert set(checks["dnv_st_f201"]["not_evaluated"]) == {"combined_loading", "burst"}
+    assert set(checks["dnv_st_f201"]["not_evaluated"]) == {"combined_loading", "burst", "collapse"}
     report = (tmp_path / "a" / "report.md").read_text()
     summary_section = report.split("## Summary", 1)[1].split("\n## ", 1)[0]
     assert "**Warning:** no section of the riser has a yield_strength" in summary_section
