@@ -31,6 +31,8 @@ PRESSURE_KEYS = (
 
 #: Relative difference under which two given values of one datum agree.
 _AGREE = 1e-9
+#: Two reference elevations closer than this agree [m] (unit round-off, "-295.2756 ft").
+_SAME_ELEVATION = 1e-3
 
 
 def pressure_value(entry: object) -> tuple[float, float | None]:
@@ -53,7 +55,10 @@ def fabrication_tolerance_of(value: object) -> tuple[float, float]:
         return 0.0, 0.0
     if isinstance(value, int | float):
         return 0.0, float(value)
-    text = str(value)
+    text = str(value).strip()
+    for suffix in ("%", "percent"):
+        if text.endswith(suffix):  # the case's units read a percent as a plain number
+            return 0.0, to_canonical(text[: -len(suffix)], "dimensionless") / 100.0
     try:
         return 0.0, to_canonical(text, "dimensionless")
     except UnitProblem:
@@ -97,7 +102,7 @@ def pressure_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
             continue
         if reference is None:
             reference = (key, elevation)
-        elif abs(reference[1] - elevation) > 1e-9 * max(1.0, abs(elevation)):
+        elif abs(reference[1] - elevation) > _SAME_ELEVATION:
             add(
                 f"{key} is given at elevation {elevation:g} m, {reference[0]} at "
                 f"{reference[1]:g} m: the pressures share one reference elevation",

@@ -267,7 +267,8 @@ def _translate(error, marks, filename: str, original: object = None) -> list[Pro
     if kind == "anyOf" and unit is None and error.context:
         # a value of two forms (a quantity or a mapping): the reasons of the branch of its
         # kind (best_match picks it), not "is not valid under any of the given schemas"
-        best = jsonschema.exceptions.best_match(error.context)
+        deeper = [e for e in error.context if len(e.absolute_path) > len(path)]
+        best = jsonschema.exceptions.best_match(deeper or error.context)
         if best is not None:
             return _translate(best, marks, filename, original)
     if kind == "type":

@@ -145,7 +145,7 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
     p_design, p_incidental = reference_pressures(env, c)
     p_ld = env.bore_pressure(p_design)
     p_li = env.bore_pressure(p_incidental)
-    p_min = env.bore_pressure(0.0)  # depressurised: the contents column alone
+    p_min = env.minimum_internal_pressure  # depressurised: the contents column alone
     gsc, gm = c.safety_factor, c.gamma_m
 
     # design loads: functional part times gamma_F, the rest times gamma_E

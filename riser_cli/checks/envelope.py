@@ -129,7 +129,8 @@ def pressure_fields(line: DiscreteRiser, riser: Riser, element: np.ndarray) -> d
         return None if values is None else np.asarray(values, dtype=float)[element]
 
     return {
-        "contents_head": line.contents_head,
+        "contents_column": line.contents_column,
+        "reference_column": line.reference_column,
         "operating_pressure": riser.internal_pressure,
         "design_pressure": riser.design_pressure,
         "incidental_pressure": riser.incidental_pressure,
@@ -191,7 +192,8 @@ def response_envelope(
         bottom_angle_max=bottom_angle_max,
         youngs_modulus=base.youngs_modulus,
         bending_stress_max=bending_stress_max,
-        contents_head=base.contents_head,
+        contents_column=base.contents_column,
+        reference_column=base.reference_column,
         operating_pressure=base.operating_pressure,
         design_pressure=base.design_pressure,
         incidental_pressure=base.incidental_pressure,

@@ -73,11 +73,15 @@ class StationEnvelope:
         True z of each station in the static (mean) position [m], for analyses that solve the
         line's shape (catenaries, lazy waves); None = a near-vertical riser, whose station at
         arc length s sits at ``top.elevation - s`` (see :meth:`station_elevation`).
-    contents_head : ndarray or None
-        Contents pressure relative to the reference elevation of the riser's pressures [Pa]
-        (:func:`riser_cli.physics.properties.contents_head`): a load case of reference
-        pressure p_ref has the bore pressure ``max(0, p_ref + contents_head)``; None = the
-        ``internal_pressure`` less ``operating_pressure`` (an envelope built by hand).
+    contents_column : ndarray or None
+        Hydrostatic pressure of the contents column alone at each station [Pa]
+        (:func:`riser_cli.physics.properties.contents_column`; the minimum internal pressure
+        p_min: the riser depressurised, full of its contents); None = ``internal_pressure``
+        less ``operating_pressure`` (an envelope built by hand).
+    reference_column : float
+        The column's pressure at the reference elevation of the riser's pressures [Pa] (0 at
+        the top): a load case of pressure p_ref there has the bore pressure
+        ``max(0, p_ref - reference_column + contents_column)``.
     operating_pressure : float
         Operating contents pressure at the reference elevation [Pa] (``internal_pressure``
         includes it).
@@ -111,7 +115,8 @@ class StationEnvelope:
     youngs_modulus: np.ndarray | None = None
     bending_stress_max: np.ndarray | None = None
     elevation: np.ndarray | None = None
-    contents_head: np.ndarray | None = None
+    contents_column: np.ndarray | None = None
+    reference_column: float = 0.0
     operating_pressure: float = 0.0
     design_pressure: float | None = None
     incidental_pressure: float | None = None
@@ -120,11 +125,17 @@ class StationEnvelope:
 
     def bore_pressure(self, reference: float) -> np.ndarray:
         """Bore pressure at the stations of a load case whose pressure at the reference
-        elevation is ``reference`` [Pa]: ``max(0, reference + contents_head)``."""
-        head = self.contents_head
-        if head is None:
-            head = np.asarray(self.internal_pressure, dtype=float) - self.operating_pressure
-        return np.maximum(0.0, reference + np.asarray(head, dtype=float))
+        elevation is ``reference`` [Pa]: ``max(0, reference - reference_column + column)``
+        (:func:`riser_cli.physics.properties.pipe_pressures`)."""
+        return np.maximum(0.0, reference - self.reference_column + self.minimum_internal_pressure)
+
+    @property
+    def minimum_internal_pressure(self) -> np.ndarray:
+        """The contents column alone at each station [Pa] (DNV-ST-F201 p_min: depressurised)."""
+        column = self.contents_column
+        if column is None:
+            column = np.asarray(self.internal_pressure, dtype=float) - self.operating_pressure
+        return np.asarray(column, dtype=float)
 
     @property
     def strength_inner_diameter(self) -> np.ndarray:

@@ -169,6 +169,14 @@ def contents_column(elevation: np.ndarray, riser: Riser, environment: Environmen
     )
 
 
+def reference_column(riser: Riser, environment: Environment) -> float:
+    """The contents column's pressure at the reference elevation of the riser's pressures
+    [Pa]; 0 when they are given at the top (``pressure_elevation`` None)."""
+    if riser.pressure_elevation is None:
+        return 0.0
+    return float(contents_column(np.array([riser.pressure_elevation]), riser, environment)[0])
+
+
 def contents_head(elevation: np.ndarray, riser: Riser, environment: Environment) -> np.ndarray:
     """Contents pressure at ``z`` relative to the reference elevation of the given pressures
     [Pa]: ``p_col(z) - p_col(z_ref)`` (negative above the reference), or ``p_col(z)`` when the
@@ -179,8 +187,7 @@ def contents_head(elevation: np.ndarray, riser: Riser, environment: Environment)
     column = contents_column(elevation, riser, environment)
     if riser.pressure_elevation is None:
         return column
-    reference = contents_column(np.array([riser.pressure_elevation]), riser, environment)[0]
-    return column - reference
+    return column - reference_column(riser, environment)
 
 
 #: The bore pressure's load cases (DNV-ST-F201 sec. 3 B: local operating, design, incidental
@@ -450,9 +457,11 @@ class DiscreteRiser:
     corrosion_allowance, fabrication_tolerance : ndarray or None
         Per element [m]: the wall the strength checks take off (corrosion on the bore side;
         the fabrication tolerance as a length); None = none.
-    contents_head : ndarray or None
-        Per node, the contents pressure relative to the pressures' reference elevation [Pa]
-        (:func:`contents_head`; a load case's bore pressure is ``max(0, p_ref + head)``).
+    contents_column : ndarray or None
+        Per node, the contents column alone [Pa] (:func:`contents_column`).
+    reference_column : float
+        The column at the pressures' reference elevation [Pa] (:func:`reference_column`): a
+        load case's bore pressure is ``max(0, p_ref - reference_column + contents_column)``.
     """
 
     mesh: Mesh
@@ -476,7 +485,8 @@ class DiscreteRiser:
     external_pressure: np.ndarray
     corrosion_allowance: np.ndarray | None = None
     fabrication_tolerance: np.ndarray | None = None
-    contents_head: np.ndarray | None = None
+    contents_column: np.ndarray | None = None
+    reference_column: float = 0.0
 
     @property
     def strength_inner_diameter(self) -> np.ndarray:
@@ -585,7 +595,8 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         fabrication_tolerance=_per_section_or_none(
             [section.fabrication_allowance for section in sections], sec
         ),
-        contents_head=contents_head(z_nodes, riser, environment),
+        contents_column=contents_column(z_nodes, riser, environment),
+        reference_column=reference_column(riser, environment),
     )
 
 

@@ -1040,6 +1040,19 @@ class _Recorder:
             line.inner_diameter[node_elem],
         )
         self.hoop, self.radial = hoop, radial
+        # the inner fibre (less bending, more hoop stress under an internal overpressure):
+        # its largest von Mises stress follows from the moment's and the axial stress's
+        # extremes after the run (physics.stress.pipe_stresses), nothing per step
+        self._node_elem = node_elem
+        d_in = line.inner_diameter[node_elem]
+        self.stress_factor_inner = d_in / (2.0 * line.second_moment[node_elem])
+        self.hoop_inner, self.radial_inner = lame_stresses(
+            line.internal_pressure,
+            line.external_pressure,
+            line.outer_diameter[node_elem],
+            d_in,
+            radius=np.where(d_in > 0.0, d_in, line.outer_diameter[node_elem]) / 2.0,
+        )
         self.profile = tension.profile
         self.static_tension = line.effective_tension
         self.static_axial = line.wall_tension / self.steel_area
@@ -1194,6 +1207,26 @@ class _Recorder:
         out[:, 8] = self.static_wall[nodes][None, :] + change
         return out
 
+    def _with_inner_fibre(self, outer: Envelope, env: dict) -> Envelope:
+        """The von Mises envelope with its maximum raised to the inner fibre's where that
+        governs: ``vm^2`` grows with ``|M|`` and is convex in the axial stress, so the inner
+        fibre's largest value over the run is at the largest moment and an extreme of the axial
+        stress (exact for a constant axial stress; conservative otherwise, where the extremes
+        need not coincide). Mean and standard deviation stay the outer fibre's."""
+        bending = env["bending_moment"].maximum * self.stress_factor_inner
+        a = self.alpha_stats
+        axial = [self.static_axial]
+        if not self.constant_axial and a.count:
+            axial = [self.static_axial + x * self.axial_profile for x in (a.minimum, a.maximum)]
+        inner = np.max(
+            [von_mises_bending(x, bending, self.hoop_inner, self.radial_inner) for x in axial],
+            axis=0,
+        )
+        inner = np.where(self.line.inner_diameter[self._node_elem] > 0.0, inner, 0.0)
+        if not np.any(inner > outer.maximum):
+            return outer
+        return Envelope(outer.minimum, np.maximum(outer.maximum, inner), outer.mean, outer.std)
+
     def result(self, stats: IntegrationStats, wall: float, stable, omega_max) -> TimeDomainResult:
         self.flush()
         env = {}
@@ -1208,6 +1241,7 @@ class _Recorder:
                     for i, q in enumerate(names)
                 }
             )
+        env["von_mises_stress"] = self._with_inner_fibre(env["von_mises_stress"], env)
         m = env["bending_moment"]
         k = self.stress_factor
         env["bending_stress"] = Envelope(m.minimum * k, m.maximum * k, m.mean * k, m.std * k)

@@ -32,7 +32,7 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.physics.mesh import Mesh
-from riser_cli.physics.properties import contents_head, discretise, pipe_pressures
+from riser_cli.physics.properties import contents_column, discretise, pipe_pressures
 from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
@@ -227,7 +227,7 @@ def check_envelope(case: Case, result: LumpedMassResult) -> StationEnvelope:
         envelope,
         internal_pressure=p_in,
         external_pressure=p_out,
-        contents_head=contents_head(z, case.riser, case.environment),
+        contents_column=contents_column(z, case.riser, case.environment),
         functional_effective_tension=st.effective_tension,
         # plots and tables put the stations at their true static z, not top z - s
         elevation=z,

@@ -18,8 +18,14 @@ from riser_cli.model.results import (
     Presentation,
     Table,
     TableBlock,
+    TextTable,
 )
-from riser_cli.physics.properties import section_drag_coefficient
+from riser_cli.physics.properties import (
+    circle_area,
+    pipe_pressures,
+    reference_pressure,
+    section_drag_coefficient,
+)
 from riser_cli.pipeline.layout import along_riser
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.properties import PropertiesResult, solve_properties
@@ -187,6 +193,7 @@ def present(
         KeyFigures(
             rows=(
                 ("Top effective tension", tension[0], "effective_tension"),
+                ("Top wall tension", line.wall_tension[0], "wall_tension"),
                 ("Bottom effective tension", tension[-1], "effective_tension"),
                 ("Minimum effective tension", tension.min(), "effective_tension"),
                 ("Effective weight of the riser", result.riser_weight, "weight"),
@@ -211,7 +218,59 @@ def present(
         ),
         FigureRef(figure.name),
     )
-    return Presentation(tables=(stations, per_section), figures=(figure,), report=report)
+    pressures = () if laid_out else _pressure_cases(case, line)
+    return Presentation(
+        tables=(stations, per_section), figures=(figure,), report=report + pressures
+    )
+
+
+def _pressure_cases(case: Case, line) -> tuple:
+    """The contents pressure of each load case at the reference, the top and the bottom, and
+    the wall tension at the top with it (a report table, when the case gives a pressure)."""
+    riser = case.riser
+    given = {
+        "operating": True,
+        "design": riser.design_pressure is not None,
+        "shut_in": riser.shut_in_pressure is not None,
+        "incidental": riser.incidental_pressure is not None,
+    }
+    if riser.internal_pressure == 0.0 and not any(list(given.values())[1:]):
+        return ()
+    ends = np.array([line.elevation[0], line.elevation[-1]])
+    inner_top = circle_area(line.inner_diameter[0])
+    rows = []
+    for load_case, shown in given.items():
+        if not shown:
+            continue
+        p_in, _ = pipe_pressures(ends, riser, case.environment, load_case)
+        wall_top = line.wall_tension[0] + (p_in[0] - line.internal_pressure[0]) * inner_top
+        rows.append(
+            (
+                load_case.replace("_", "-"),
+                f"{reference_pressure(riser, load_case) / 1e6:.4g} MPa",
+                f"{p_in[0] / 1e6:.4g} MPa",
+                f"{p_in[1] / 1e6:.4g} MPa",
+                f"{to_output(wall_top, 'wall_tension'):.6g} kN",
+            )
+        )
+    where = (
+        "the top"
+        if riser.pressure_elevation is None
+        else f"z = {riser.pressure_elevation:g} m"
+    )
+    return (
+        TextTable(
+            headers=(
+                "load case",
+                f"pressure at {where}",
+                "at the top",
+                "at the bottom",
+                "top wall tension",
+            ),
+            rows=tuple(rows),
+            title="Contents pressure by load case (effective tension unchanged)",
+        ),
+    )
 
 
 ANALYSIS = Analysis(
