@@ -227,11 +227,7 @@ def build_riser(riser: dict) -> Riser:
                 if s.get("lift_table")
                 else None
             ),
-            corrosion_allowance=s.get("corrosion_allowance", 0.0),
-            fabrication_tolerance=fabrication_tolerance_of(s.get("fabrication_tolerance"))[0],
-            fabrication_tolerance_fraction=fabrication_tolerance_of(
-                s.get("fabrication_tolerance")
-            )[1],
+            **_wall_allowances(s),
         )
         for s in riser["sections"]
     )
@@ -257,6 +253,17 @@ def build_riser(riser: dict) -> Riser:
         ),
         attachments=tuple(_attachment(a, i) for i, a in enumerate(riser.get("attachments", []))),
     )
+
+
+def _wall_allowances(section: dict) -> dict:
+    """The section's corrosion allowance and fabrication tolerance (a length and a fraction
+    of the wall, one of them zero) as :class:`Section` keywords."""
+    length, fraction = fabrication_tolerance_of(section.get("fabrication_tolerance"))
+    return {
+        "corrosion_allowance": section.get("corrosion_allowance", 0.0),
+        "fabrication_tolerance": length,
+        "fabrication_tolerance_fraction": fraction,
+    }
 
 
 def _attachment(a: dict, index: int) -> Attachment:

@@ -122,8 +122,7 @@ def pressure_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
         add(
             "top_tension_kind: wall needs the top wall tension in top_tension",
             ("riser", "top_tension_kind"),
-            "give top_tension, or leave out top_tension_kind (a computed top tension is "
-            "effective)",
+            "give top_tension, or leave out top_tension_kind (a computed top tension is effective)",
         )
     dnv = (doc.get("criteria") or {}).get("dnv_st_f201")
     if isinstance(dnv, dict):
@@ -136,8 +135,7 @@ def pressure_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
                     f"criteria.dnv_st_f201.design_pressure ({code_pressure:g} Pa at the top) "
                     f"contradicts riser.design_pressure ({own:g} Pa{where})",
                     ("criteria", "dnv_st_f201", "design_pressure"),
-                    "give the design pressure once, as riser.design_pressure (every code "
-                    "takes it)",
+                    "give the design pressure once, as riser.design_pressure (every code takes it)",
                 )
         if code_pressure and reference is not None and "design_pressure" not in riser:
             add(
@@ -149,14 +147,14 @@ def pressure_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
         for key in ("fabrication_tolerance", "corrosion_allowance"):
             if not dnv.get(key):
                 continue
-            own = [
+            per_section = [
                 index
                 for index, section in enumerate(riser["sections"])
                 if section.get(key) not in (None, 0, 0.0)
             ]
-            if own:
+            if per_section:
                 add(
-                    f"criteria.dnv_st_f201.{key} and riser.sections[{own[0]}].{key} are both "
+                    f"criteria.dnv_st_f201.{key} and riser.sections[{per_section[0]}].{key} are both "
                     "given",
                     ("criteria", "dnv_st_f201", key),
                     f"give {key} per section (every strength check takes it) or only here "

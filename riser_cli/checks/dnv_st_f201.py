@@ -1,4 +1,4 @@
-"""DNV-ST-F201 (= DNV-OS-F201 2010, sec. 5 C/D) LRFD combined loading and burst of riser pipe.
+"""DNV-ST-F201 (= DNV-OS-F201 2010, sec. 5 C/D) LRFD combined loading, burst and collapse.
 
 All equations are [M] in standards.md 2.2 (recalled from the standard, no readable copy seen);
 the factors are configurable (:class:`riser_cli.model.criteria.DnvStF201Criteria`).
@@ -21,8 +21,17 @@ Capacities: ``M_k = f_y alpha_c (D - t2)^2 t2``, ``T_k = f_y alpha_c pi (D - t2)
 ``p_b(t) = 2/sqrt(3) 2t/(D - t) min(f_y, f_u/1.15)``; burst check
 ``(p_li - p_e) <= p_b(t1) / (gamma_m gamma_SC)``; collapse pressure from
 ``(p_c - p_el)(p_c^2 - p_p^2) = p_c p_el p_p f0 D/t`` with ``p_el = 2E (t/D)^3 / (1 - nu^2)``
-and ``p_p = f_y alpha_fab 2t/D``. The utilisation reported is the left-hand side of each
-inequality (1 = at the limit), and of the burst check the ratio of its two sides.
+and ``p_p = f_y alpha_fab 2t/D``; hoop buckling (collapse, sec. 5 D 400)
+``(p_e - p_min) <= p_c(t1) / (gamma_m gamma_SC)``. The utilisation reported is the left-hand
+side of each combined inequality (1 = at the limit), and of the burst and collapse checks the
+ratio of their two sides.
+
+Pressures (docs/checks.md): the local design pressure ``p_ld`` and incidental pressure
+``p_li`` are those load cases' pressures at the reference elevation plus the contents' head
+(:meth:`StationEnvelope.bore_pressure`; design: the riser's, else the criteria's, else the
+operating pressure; incidental: the riser's, else ``incidental_factor`` x design); ``p_min``
+is the contents column alone. Walls ``t1 = t - t_fab - t_corr``, ``t2 = t - t_corr`` per
+station from the sections' allowances, or the criteria's case-wide ones.
 """
 
 from __future__ import annotations
@@ -124,7 +133,7 @@ NO_YIELD = "no section has a yield_strength"
 
 
 def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
-    """DNV-ST-F201 combined loading and burst of one analysis, per station."""
+    """DNV-ST-F201 combined loading, burst and collapse of one analysis, per station."""
     c = criteria
     youngs_modulus = 2.07e11 if env.youngs_modulus is None else env.youngs_modulus
     s = np.asarray(env.arc_length, dtype=float)

@@ -140,10 +140,12 @@ class DnvStF201Criteria:
     yield_derating, tensile_derating : float
         Temperature derating of f_y and f_u [Pa].
     fabrication_tolerance, corrosion_allowance : float
-        t_fab and t_corr [m]: t1 = t - t_fab - t_corr (burst), t2 = t - t_corr (combined).
+        t_fab and t_corr [m]: t1 = t - t_fab - t_corr (burst, collapse), t2 = t - t_corr
+        (combined); case-wide values of this check, used where the sections give none.
     design_pressure : float
         Internal design pressure at the top of the contents column [Pa] (added to the
-        contents' hydrostatic pressure).
+        contents' hydrostatic pressure); ``riser.design_pressure`` takes precedence (the case
+        layer refuses the two given apart), 0 = not given.
     incidental_factor : float
         p_inc / p_d [-] (1.1) [M].
     ovality : float

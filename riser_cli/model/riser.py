@@ -152,7 +152,9 @@ class Section:
     @property
     def fabrication_allowance(self) -> float:
         """Fabrication tolerance as a length ``t_fab`` [m] (either form of the case)."""
-        return self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.wall_thickness
+        return (
+            self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.wall_thickness
+        )
 
 
 TopTensionKind = Literal["effective", "wall"]

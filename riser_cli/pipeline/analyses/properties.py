@@ -253,11 +253,7 @@ def _pressure_cases(case: Case, line) -> tuple:
                 f"{to_output(wall_top, 'wall_tension'):.6g} kN",
             )
         )
-    where = (
-        "the top"
-        if riser.pressure_elevation is None
-        else f"z = {riser.pressure_elevation:g} m"
-    )
+    where = "the top" if riser.pressure_elevation is None else f"z = {riser.pressure_elevation:g} m"
     return (
         TextTable(
             headers=(

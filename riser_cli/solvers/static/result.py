@@ -202,6 +202,10 @@ def station_result(
         hoop=s_below.hoop,
         radial=s_below.radial,
         von_mises=np.maximum(s_below.von_mises, s_above.von_mises),
+        hoop_inner=s_below.hoop_inner,
+        radial_inner=s_below.radial_inner,
+        von_mises_outer=np.maximum(s_below.von_mises_outer, s_above.von_mises_outer),
+        von_mises_inner=np.maximum(s_below.von_mises_inner, s_above.von_mises_inner),
     )
     dofs = np.empty((2 * n_nodes, 2))
     dofs[0::2] = displacement
