@@ -77,7 +77,9 @@ def test_dynamic_response_governs_the_checks():
     """Still water, no current, no offset: the static state has no bending, and a 2 m
     harmonic surge of the top at 8 s bends the riser. The frequency-domain envelope is the
     mean (T = 500 kN, no moment) plus the dynamic amplitude, so every code's governing
-    analysis is frequency_domain. At the governing station the API RP 2RD utilisation equals
+    analysis is frequency_domain, but for DNV-ST-F201's collapse of the empty pipe (net external
+    pressure alone, the same in every analysis: the first analysis, properties, governs it) and
+    then the dynamic response governs DNV's combined loading. At the governing station the API RP 2RD utilisation equals
     the von Mises stress of T_wall/A_s (T_wall = T - p_o A_o) +/- the bending-stress amplitude
     of frequency_domain.csv, with the Lame stresses of the hydrostatic pressure p_o = rho g z,
     over 2/3 x 552 MPa (hand formula,
@@ -86,12 +88,29 @@ def test_dynamic_response_governs_the_checks():
     loaded = resolve(_surging(2.0))
     results = run_loaded(loaded)
     checks = results.checks
-    for code in ("api_rp_2rd", "api_rp_16q", "dnv_st_f201"):
+    for code in ("api_rp_2rd", "api_rp_16q"):
         assert checks[code]["governing_analysis"] == "frequency_domain", code
     fd = results.output("frequency_domain")
     static = results.output("static")
     (env,) = fd.envelopes
     (static_env,) = static.envelopes
+    dnv = checks["dnv_st_f201"]
+    if dnv["governing_analysis"] != "frequency_domain":
+        assert dnv["governing_criterion"] == "collapse"
+        criteria = loaded.case.criteria.dnv_st_f201
+        assert isinstance(criteria, DnvStF201Criteria)
+        by_analysis = {
+            e.analysis: {c.name: c for c in dnv_st_f201.check(e, criteria).criteria}
+            for e in (env, static_env)
+        }
+        fd_dnv, static_dnv = by_analysis["frequency_domain"], by_analysis["static"]
+        assert fd_dnv["collapse"].max_utilisation == pytest.approx(
+            static_dnv["collapse"].max_utilisation, rel=1e-12
+        )
+        assert (
+            fd_dnv["combined_loading"].max_utilisation
+            > static_dnv["combined_loading"].max_utilisation
+        )
     assert np.allclose(env.effective_tension_min, T) and np.allclose(env.effective_tension_max, T)
     table = fd.tables[0]
     amplitude = np.asarray(table.column("bending_stress_amplitude_MPa").values)

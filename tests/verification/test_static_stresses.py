@@ -13,7 +13,11 @@ densities written out below (not the code's section properties):
 - bending stress ``sigma_b = M D_o / (2 I)`` (Kirk et al. 1979 eq 33);
 - Lame hoop stress at the outer radius, written in the form that follows from Lame at r = r_o,
   ``sigma_h = (2 p_i r_i^2 - p_o (r_o^2 + r_i^2)) / (r_o^2 - r_i^2)``, and radial ``-p_o``;
-- von Mises of (sigma_a +- sigma_b, sigma_h, sigma_r), the larger side (API RP 2RD).
+- Lame hoop stress at the inner radius ``sigma_h,i = (p_i (r_o^2 + r_i^2) - 2 p_o r_o^2) /
+  (r_o^2 - r_i^2)``, radial ``-p_i``, bending ``M D_i / (2 I)`` there;
+- von Mises of (sigma_a +- sigma_b, sigma_h, sigma_r) at both fibres, the largest (API RP
+  2RD): near the bottom, where the mud's overpressure is largest and the moment small, the
+  inner fibre's.
 
 The effective tension column itself is checked against ``T_top - w_air min(s, 12) - w_wet
 max(0, s - 12)``. Tolerance 1e-9 relative (with an absolute floor of 1e-9 of the column's
@@ -130,10 +134,16 @@ def test_static_csv_stresses_by_hand(tmp_path, contents_surface):
     close("hoop_stress_MPa", hoop, 1e-6)
     radial = -p_o
     close("radial_stress_MPa", radial, 1e-6)
-    vm = np.maximum(
+    vm_outer = np.maximum(
         _von_mises(axial + bending, hoop, radial), _von_mises(axial - bending, hoop, radial)
     )
-    close("von_mises_stress_MPa", vm, 1e-6)
+    hoop_in = (p_i * (R_O**2 + R_I**2) - 2 * p_o * R_O**2) / (R_O**2 - R_I**2)
+    bending_in = moment * (2 * R_I) / (2 * I_2)
+    vm_inner = np.maximum(
+        _von_mises(axial + bending_in, hoop_in, -p_i), _von_mises(axial - bending_in, hoop_in, -p_i)
+    )
+    close("von_mises_stress_MPa", np.maximum(vm_outer, vm_inner), 1e-6)
+    assert (vm_inner > vm_outer).any() and (vm_outer > vm_inner).any()  # both fibres govern
     # the premise: the stations see bending, both pressures and (second case) no mud at the top
     assert bending.max() > 5e6 and p_o.max() > 2e6 and p_i.max() > 2e6
     assert (p_i[0] == 0.0) and (contents_surface is None or p_i[z > -40.0].max() == 0.0)
