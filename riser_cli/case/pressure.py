@@ -118,6 +118,18 @@ def pressure_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
                     ("riser", key),
                     f"write {key}: {{pressure: ..., elevation: {reference[1]:g}}}",
                 )
+    given = {key: pressure_value(riser[key])[0] for key, _ in PRESSURE_KEYS if key in riser}
+    for low, high in (
+        ("internal_pressure", "design_pressure"),
+        ("design_pressure", "incidental_pressure"),
+    ):
+        if low in given and high in given and given[high] < given[low]:
+            add(
+                f"{high} ({given[high]:g} Pa) is below {low} ({given[low]:g} Pa)",
+                ("riser", high),
+                "DNV-ST-F201: operating <= design <= incidental pressure; check the values "
+                "and their units",
+            )
     if riser.get("top_tension_kind") == "wall" and "top_tension" not in riser:
         add(
             "top_tension_kind: wall needs the top wall tension in top_tension",

@@ -135,7 +135,7 @@ def pressure_fields(line: DiscreteRiser, riser: Riser, element: np.ndarray) -> d
         "design_pressure": riser.design_pressure,
         "incidental_pressure": riser.incidental_pressure,
         "corrosion_allowance": at_nodes(line.corrosion_allowance),
-        "fabrication_tolerance": at_nodes(line.fabrication_tolerance),
+        "fabrication_tolerance": line.fabrication_allowance(element),
     }
 
 

@@ -145,16 +145,14 @@ class Section:
     fabrication_tolerance_fraction: float = 0.0
 
     @property
-    def wall_thickness(self) -> float:
+    def nominal_wall(self) -> float:
         """Nominal wall thickness ``t = (OD - ID) / 2`` [m]."""
         return 0.5 * (self.outer_diameter - self.inner_diameter)
 
     @property
     def fabrication_allowance(self) -> float:
         """Fabrication tolerance as a length ``t_fab`` [m] (either form of the case)."""
-        return (
-            self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.wall_thickness
-        )
+        return self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.nominal_wall
 
 
 TopTensionKind = Literal["effective", "wall"]

@@ -456,7 +456,10 @@ class DiscreteRiser:
         Per node [Pa] (the operating load case).
     corrosion_allowance, fabrication_tolerance : ndarray or None
         Per element [m]: the wall the strength checks take off (corrosion on the bore side;
-        the fabrication tolerance as a length); None = none.
+        the fabrication tolerance given as a length); None = none.
+    fabrication_tolerance_fraction : ndarray or None
+        Per element, the fabrication tolerance given as a fraction of the local nominal wall
+        [-]; None = none.
     contents_column : ndarray or None
         Per node, the contents column alone [Pa] (:func:`contents_column`).
     reference_column : float
@@ -485,6 +488,7 @@ class DiscreteRiser:
     external_pressure: np.ndarray
     corrosion_allowance: np.ndarray | None = None
     fabrication_tolerance: np.ndarray | None = None
+    fabrication_tolerance_fraction: np.ndarray | None = None
     contents_column: np.ndarray | None = None
     reference_column: float = 0.0
 
@@ -495,6 +499,18 @@ class DiscreteRiser:
         if self.corrosion_allowance is None:
             return self.inner_diameter
         return self.inner_diameter + 2.0 * self.corrosion_allowance
+
+    def fabrication_allowance(self, element: np.ndarray) -> np.ndarray | None:
+        """Fabrication tolerance as a length at the given elements [m]: the length given plus
+        the fraction given times the local nominal wall; None = none given."""
+        if self.fabrication_tolerance is None and self.fabrication_tolerance_fraction is None:
+            return None
+        out = np.zeros(np.asarray(element).shape)
+        if self.fabrication_tolerance is not None:
+            out = out + self.fabrication_tolerance[element]
+        if self.fabrication_tolerance_fraction is not None:
+            out = out + self.fabrication_tolerance_fraction[element] * self.wall_thickness[element]
+        return out
 
     @property
     def top_tension(self) -> float:
@@ -593,7 +609,10 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
             [section.corrosion_allowance for section in sections], sec
         ),
         fabrication_tolerance=_per_section_or_none(
-            [section.fabrication_allowance for section in sections], sec
+            [section.fabrication_tolerance for section in sections], sec
+        ),
+        fabrication_tolerance_fraction=_per_section_or_none(
+            [section.fabrication_tolerance_fraction for section in sections], sec
         ),
         contents_column=contents_column(z_nodes, riser, environment),
         reference_column=reference_column(riser, environment),

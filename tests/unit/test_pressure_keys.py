@@ -114,6 +114,16 @@ def test_top_wall_tension_becomes_the_effective_tension_once():
             "both given",
         ),
         (
+            _with(internal_pressure=30e6, design_pressure="20 MPa"),
+            ("riser", "design_pressure"),
+            "is below internal_pressure",
+        ),
+        (
+            _with(design_pressure=30e6, incidental_pressure="29 MPa"),
+            ("riser", "incidental_pressure"),
+            "is below design_pressure",
+        ),
+        (
             _with({"fabrication_tolerance": "5 kg"}),
             ("riser", "sections", 0, "fabrication_tolerance"),
             "neither a length nor a fraction",

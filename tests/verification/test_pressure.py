@@ -296,3 +296,24 @@ def test_dnv_collapse_of_an_empty_pipe_by_hand():
     pressurised = _one_station(**{**env.__dict__, "contents_column": np.array([2 * p_e])})
     p_result = dnv_st_f201.check(pressurised, DnvStF201Criteria(tensile_strength=531e6))
     assert {c.name: c for c in p_result.criteria}["collapse"].max_utilisation == 0.0
+
+
+def test_the_sections_allowances_reach_the_envelope_and_dnv_t1():
+    """fabrication_tolerance 0.125 of the 20 mm wall and 3 mm corrosion: every station's
+    envelope takes off t_fab = 2.5 mm and t_corr = 3 mm, so the DNV burst utilisation is that
+    of t1 = 14.5 mm (the hand value of the burst test above, here with the contents column:
+    the envelope's own p_li - p_e at the governing station over p_b(t1) / (gamma_m gamma_SC))."""
+    section = ", corrosion_allowance: 3 mm, fabrication_tolerance: 0.125"
+    criteria = "criteria: {dnv_st_f201: {tensile_strength: 531 MPa}}"
+    case, _, assessment = _properties(
+        _case("  design_pressure: 34.5 MPa", criteria, section).replace("552 MPa", "448 MPa")
+    )
+    env = assessment.envelopes[0]
+    np.testing.assert_allclose(env.fabrication_tolerance, 0.0025, rtol=1e-12)
+    np.testing.assert_allclose(env.corrosion_allowance, 0.003, rtol=1e-12)
+    burst = {c.name: c for c in dnv_st_f201.check(env, case.criteria.dnv_st_f201).criteria}["burst"]
+    i = burst.governing_index
+    p_li = 1.1 * 34.5e6 + RHO_C * G * (0.0 - env.station_elevation(0.0)[i])
+    p_b = 2 / math.sqrt(3) * 2 * 0.0145 / (0.273 - 0.0145) * 430.08e6
+    expected = (p_li - env.external_pressure[i]) * 1.15 * 1.14 / p_b
+    assert burst.max_utilisation == pytest.approx(expected, rel=1e-9)
