@@ -10,12 +10,19 @@ resolved case (the case-format convention) and become radians in the model.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from riser_cli.case.criteria import (
     build_criteria,
     build_fatigue,
     build_outputs,
     complete_criteria_defaults,
+)
+from riser_cli.case.pressure import (
+    PRESSURE_KEYS,
+    complete_pressure_defaults,
+    fabrication_tolerance_of,
+    pressure_value,
 )
 from riser_cli.case.sea import build_motion, build_waves
 from riser_cli.case.units import to_canonical
@@ -32,7 +39,11 @@ from riser_cli.model.riser import (
 )
 from riser_cli.model.vessel import OffsetSet, Tensioner, Tlp, Vessel
 from riser_cli.physics.lumped_line import estimated_top_tension
-from riser_cli.physics.properties import free_hanging_top_tension, tube_area
+from riser_cli.physics.properties import (
+    effective_from_wall_tension,
+    free_hanging_top_tension,
+    tube_area,
+)
 
 _DEG = math.pi / 180.0
 
@@ -78,6 +89,7 @@ def complete_defaults(doc: dict) -> None:
         # properties always runs, first
         doc["analyses"] = {"properties": {}, **analyses}
     complete_criteria_defaults(doc)
+    complete_pressure_defaults(doc)
 
 
 def set_free_hanging_tension(doc: dict) -> None:
@@ -107,13 +119,19 @@ def set_line_top_tension(doc: dict) -> None:
 
 
 def build_case(doc: dict) -> Case:
-    """The typed :class:`Case` of a resolved case dict."""
+    """The typed :class:`Case` of a resolved case dict (a top wall tension converted to the
+    effective tension once, :func:`riser_cli.physics.properties.effective_from_wall_tension`)."""
+    environment = build_environment(doc["environment"])
+    riser = build_riser(doc["riser"], doc.get("vessel", {}))
+    if riser.top_tension_kind == "wall":
+        effective = effective_from_wall_tension(riser.top_tension, riser, environment)
+        riser = replace(riser, top_tension=effective)
     return Case(
         name=doc["name"],
         description=doc.get("description", ""),
-        environment=build_environment(doc["environment"]),
+        environment=environment,
         vessel=build_vessel(doc.get("vessel", {}), doc["environment"]["water_depth"]),
-        riser=build_riser(doc["riser"], doc.get("vessel", {})),
+        riser=riser,
         analyses=build_analyses(doc.get("analyses", {})),
         criteria=build_criteria(doc.get("criteria")),
         fatigue=build_fatigue(doc.get("fatigue")),
@@ -275,10 +293,19 @@ def build_riser(riser: dict, vessel: dict | None = None) -> Riser:
             ),
             thermal_expansion=s.get("thermal_expansion", 1.17e-5),
             poisson_ratio=s.get("poisson_ratio", 0.3),
+            **_wall_allowances(s),
         )
         for s in riser["sections"]
     )
+    pressures: dict = {}
+    for key, field in PRESSURE_KEYS:
+        if key in riser:
+            pressures[field], elevation = pressure_value(riser[key])
+            if elevation is not None:
+                pressures["pressure_elevation"] = elevation
     return Riser(
+        **pressures,
+        top_tension_kind=riser.get("top_tension_kind", "effective"),
         top_tension=riser["top_tension"],
         top=_end(riser["top"]),
         bottom=_end(riser["bottom"]),
@@ -294,6 +321,17 @@ def build_riser(riser: dict, vessel: dict | None = None) -> Riser:
         contents_temperature=riser.get("contents_temperature"),
         axial_restraint_stiffness=axial_restraint_stiffness(riser, vessel),
     )
+
+
+def _wall_allowances(section: dict) -> dict:
+    """The section's corrosion allowance and fabrication tolerance (a length and a fraction
+    of the wall, one of them zero) as :class:`Section` keywords."""
+    length, fraction = fabrication_tolerance_of(section.get("fabrication_tolerance"))
+    return {
+        "corrosion_allowance": section.get("corrosion_allowance", 0.0),
+        "fabrication_tolerance": length,
+        "fabrication_tolerance_fraction": fraction,
+    }
 
 
 def _attachment(a: dict, index: int) -> Attachment:

@@ -113,6 +113,16 @@ class Section:
         Linear thermal expansion coefficient of the wall alpha [1/K]; default carbon steel.
     poisson_ratio : float
         Poisson's ratio of the wall nu [-] (the end-cap / Poisson term of a restrained pipe).
+    corrosion_allowance : float
+        Corrosion allowance t_corr [m], taken off the bore side of the wall for the strength
+        checks (stresses, DNV-ST-F201 t1 and t2, API RP 2RD); weight, buoyancy and stiffness
+        stay on the nominal wall.
+    fabrication_tolerance : float
+        Fabrication (mill) tolerance of the wall as a length t_fab [m] (DNV-ST-F201 t1).
+    fabrication_tolerance_fraction : float
+        The same as a fraction of the nominal wall [-] (API 5L / DNV-ST-F101 write 0.125 for
+        seamless pipe); the tolerance is ``fabrication_tolerance + fraction * t`` (the case
+        layer sets at most one of the two).
     """
 
     name: str
@@ -136,6 +146,23 @@ class Section:
     lift_table: tuple[tuple[float, float], ...] | None = None
     thermal_expansion: float = 1.17e-5
     poisson_ratio: float = 0.3
+    corrosion_allowance: float = 0.0
+    fabrication_tolerance: float = 0.0
+    fabrication_tolerance_fraction: float = 0.0
+
+
+    @property
+    def nominal_wall(self) -> float:
+        """Nominal wall thickness ``t = (OD - ID) / 2`` [m]."""
+        return 0.5 * (self.outer_diameter - self.inner_diameter)
+
+    @property
+    def fabrication_allowance(self) -> float:
+        """Fabrication tolerance as a length ``t_fab`` [m] (either form of the case)."""
+        return self.fabrication_tolerance + self.fabrication_tolerance_fraction * self.nominal_wall
+
+
+TopTensionKind = Literal["effective", "wall"]
 
 
 @dataclass(frozen=True)
@@ -247,6 +274,19 @@ class Riser:
         ``inf`` for ends fixed to each other (``riser.axial_restraint: fixed``), the
         tensioner's ``compensator_factor * stiffness`` for a linear tensioner, 0 for a
         constant-tension tensioner or a free bottom end (no tension change from growth).
+    internal_pressure : float
+        Operating (surface) pressure of the contents [Pa] at ``pressure_elevation``; the
+        contents' hydrostatic head adds to it below and is taken off above
+        (:func:`riser_cli.physics.properties.pipe_pressures`).
+    pressure_elevation : float or None
+        Reference elevation of the given pressures [m]; None = the top of the riser.
+    design_pressure, shut_in_pressure, incidental_pressure : float or None
+        The other load cases' pressures at the same reference elevation [Pa]; None = not
+        given (incidental: 1.1 x design by default, DNV-ST-F201).
+    top_tension_kind : {"effective", "wall"}
+        How the case gave the top tension: ``top_tension`` is always the effective tension at
+        s = 0; with ``wall`` the case layer converted the given wall tension once
+        (:func:`riser_cli.physics.properties.effective_from_wall_tension`).
     """
 
     top_tension: float
@@ -260,6 +300,12 @@ class Riser:
     drag_amplification: tuple[tuple[float, float], ...] = ()
     contents_temperature: float | None = None
     axial_restraint_stiffness: float = 0.0
+    internal_pressure: float = 0.0
+    pressure_elevation: float | None = None
+    design_pressure: float | None = None
+    shut_in_pressure: float | None = None
+    incidental_pressure: float | None = None
+    top_tension_kind: TopTensionKind = "effective"
 
     @property
     def length(self) -> float:

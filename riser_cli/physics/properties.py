@@ -160,21 +160,92 @@ def displaced_for_weight(
     return (mass - weight / environment.gravity) / environment.water_density
 
 
+def contents_column(elevation: np.ndarray, riser: Riser, environment: Environment) -> np.ndarray:
+    """Hydrostatic pressure of the contents column ``rho_c g max(0, z_c - z)`` [Pa] below its
+    free surface ``z_c`` (zero above it: a gas cap weighs nothing)."""
+    z = np.asarray(elevation, dtype=float)
+    return (
+        riser.contents_density
+        * environment.gravity
+        * np.maximum(0.0, riser.contents_surface_elevation - z)
+    )
+
+
+def reference_column(riser: Riser, environment: Environment) -> float:
+    """The contents column's pressure at the reference elevation of the riser's pressures
+    [Pa]; 0 when they are given at the top (``pressure_elevation`` None)."""
+    if riser.pressure_elevation is None:
+        return 0.0
+    return float(contents_column(np.array([riser.pressure_elevation]), riser, environment)[0])
+
+
+def contents_head(elevation: np.ndarray, riser: Riser, environment: Environment) -> np.ndarray:
+    """Contents pressure at ``z`` relative to the reference elevation of the given pressures
+    [Pa]: ``p_col(z) - p_col(z_ref)`` (negative above the reference), or ``p_col(z)`` when the
+    pressures are given at the top (``pressure_elevation`` None).
+
+    Every load case's bore pressure is ``max(0, p_ref + head)`` (:func:`pipe_pressures`).
+    """
+    column = contents_column(elevation, riser, environment)
+    if riser.pressure_elevation is None:
+        return column
+    return column - reference_column(riser, environment)
+
+
+#: The bore pressure's load cases (DNV-ST-F201 sec. 3 B: local operating, design, incidental
+#: pressure; shut-in), and ``minimum``: no pressure at the reference (the column alone).
+PRESSURE_CASES = ("operating", "design", "incidental", "shut_in", "minimum")
+
+
+def reference_pressure(riser: Riser, load_case: str = "operating", incidental_factor=1.1) -> float:
+    """Contents pressure of a load case at the reference elevation [Pa].
+
+    ``design`` falls back on the operating pressure, ``incidental`` on ``incidental_factor``
+    times the design pressure (DNV-ST-F201 sec. 3 B 300: 1.1 unless given), ``shut_in`` on
+    the design pressure, ``minimum`` is zero (a depressurised riser, the contents column left).
+    """
+    design = riser.internal_pressure if riser.design_pressure is None else riser.design_pressure
+    if load_case == "operating":
+        return riser.internal_pressure
+    if load_case == "design":
+        return design
+    if load_case == "incidental":
+        if riser.incidental_pressure is not None:
+            return riser.incidental_pressure
+        return incidental_factor * design
+    if load_case == "shut_in":
+        return design if riser.shut_in_pressure is None else riser.shut_in_pressure
+    if load_case == "minimum":
+        return 0.0
+    raise ValueError(f"unknown pressure load case {load_case!r}; one of {PRESSURE_CASES}")
+
+
 def pipe_pressures(
-    elevation: np.ndarray, riser: Riser, environment: Environment
+    elevation: np.ndarray,
+    riser: Riser,
+    environment: Environment,
+    load_case: str = "operating",
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Internal and external pressure at elevations ``z`` [Pa]: the contents column
-    ``p_i = rho_c g max(0, z_c - z)`` below its free surface ``z_c``, and the sea
-    ``p_o = rho_w g max(0, -z)`` below MWL (hydrostatics; API RP 2RD).
+    """Internal and external pressure at elevations ``z`` [Pa] (hydrostatics; API RP 2RD).
+
+    Internal: the load case's pressure ``p_ref`` at the reference elevation
+    (:func:`reference_pressure`) plus the contents' head below it, less above it, never below
+    zero, ``p_i = max(0, p_ref + p_col(z) - p_col(z_ref))`` with the column
+    ``p_col = rho_c g max(0, z_c - z)`` below the free surface ``z_c``
+    (:func:`contents_head`); without a surface pressure this is the column alone. External:
+    the sea, ``p_o = rho_w g max(0, -z)`` below MWL.
 
     Parameters
     ----------
     elevation : ndarray
         z of the points, up from MWL [m].
     riser : Riser
-        Contents density [kg/m^3] and the elevation of its free surface [m].
+        Contents density [kg/m^3], its free surface [m], the pressures [Pa] and their
+        reference elevation [m].
     environment : Environment
         Water density [kg/m^3] and gravity [m/s^2].
+    load_case : str
+        One of :data:`PRESSURE_CASES` (``operating``: the pressure every analysis runs with).
 
     Returns
     -------
@@ -183,8 +254,38 @@ def pipe_pressures(
     z = np.asarray(elevation, dtype=float)
     g = environment.gravity
     p_out = environment.water_density * g * np.maximum(0.0, -z)
-    p_in = riser.contents_density * g * np.maximum(0.0, riser.contents_surface_elevation - z)
+    p_ref = reference_pressure(riser, load_case)
+    if p_ref == 0.0 and riser.pressure_elevation is None:
+        return contents_column(z, riser, environment), p_out  # the column alone, as given
+    p_in = np.maximum(0.0, p_ref + contents_head(z, riser, environment))
     return p_in, p_out
+
+
+def effective_from_wall_tension(
+    wall: float, riser: Riser, environment: Environment, section: Section | None = None
+) -> float:
+    """Effective top tension of a given top wall tension [N]:
+    ``T_eff = T_wall - p_i A_i + p_o A_o`` at the top with the operating pressures
+    (Sparks 1984), the inverse of :func:`wall_tension`.
+
+    Parameters
+    ----------
+    wall : float
+        True wall tension at s = 0 [N].
+    riser : Riser
+        The riser (its first section's areas, the pressures at the top elevation).
+    environment : Environment
+        Water density [kg/m^3] and gravity [m/s^2].
+    section : Section or None
+        The section at the top; None = the riser's first.
+    """
+    top = riser.sections[0] if section is None else section
+    p_in, p_out = pipe_pressures(np.array([riser.top.elevation]), riser, environment)
+    return float(
+        wall
+        - p_in[0] * circle_area(top.inner_diameter)
+        + p_out[0] * circle_area(top.outer_diameter)
+    )
 
 
 def wall_tension(
@@ -407,7 +508,9 @@ def operating_tension_change(
         Required with ``internal_pressure_change``.
     internal_pressure_change : ndarray, optional
         Change of the internal pressure from installation at the mesh's nodes [Pa]
-        (linear between them); None = none.
+        (linear between them); None = from the riser's own pressures, the operating load case
+        less the installed (depressurised) one, ``minimum``, along the near-vertical riser
+        (:func:`pipe_pressures`).
 
     Returns
     -------
@@ -432,7 +535,33 @@ def operating_tension_change(
             [float(free_axial_strain(section, environment, 0.0, 1.0)) for section in riser.sections]
         )
         growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
+    else:
+        growth += _pressure_growth(riser, environment)
     return -k_s * growth
+
+
+def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) -> float:
+    """Free growth of the near-vertical riser from its operating pressure [m]:
+    ``integral (1 - 2 nu) dp_i A_i / EA ds`` with ``dp_i`` the operating bore pressure less the
+    depressurised one (:func:`pipe_pressures`, load cases ``operating`` and ``minimum``).
+
+    ``dp_i`` is piecewise linear in depth (kinks at the contents' free surface and where a
+    pressure above its reference falls to zero), so a trapezoid rule on ``points`` stations per
+    section is exact but for the kinks (relative error below 1e-5 of the growth).
+    """
+    if riser.internal_pressure == 0.0:
+        return 0.0
+    growth = 0.0
+    ends = riser.section_ends
+    for index, section in enumerate(riser.sections):
+        s = np.linspace(ends[index], ends[index + 1], points)
+        z = riser.top.elevation - s
+        operating, _ = pipe_pressures(z, riser, environment, "operating")
+        installed, _ = pipe_pressures(z, riser, environment, "minimum")
+        per_unit = float(free_axial_strain(section, environment, 0.0, 1.0))
+        dp = operating - installed
+        growth += per_unit * float(np.sum(0.5 * (dp[1:] + dp[:-1]) * np.diff(s)))
+    return growth
 
 
 def series_axial_stiffness(lengths: np.ndarray, axial_stiffness: np.ndarray) -> float:
@@ -480,7 +609,18 @@ class DiscreteRiser:
     effective_tension, wall_tension : ndarray
         Per node [N].
     internal_pressure, external_pressure : ndarray
-        Per node [Pa].
+        Per node [Pa] (the operating load case).
+    corrosion_allowance, fabrication_tolerance : ndarray or None
+        Per element [m]: the wall the strength checks take off (corrosion on the bore side;
+        the fabrication tolerance given as a length); None = none.
+    fabrication_tolerance_fraction : ndarray or None
+        Per element, the fabrication tolerance given as a fraction of the local nominal wall
+        [-]; None = none.
+    contents_column : ndarray or None
+        Per node, the contents column alone [Pa] (:func:`contents_column`).
+    reference_column : float
+        The column at the pressures' reference elevation [Pa] (:func:`reference_column`): a
+        load case's bore pressure is ``max(0, p_ref - reference_column + contents_column)``.
     """
 
     mesh: Mesh
@@ -502,6 +642,31 @@ class DiscreteRiser:
     wall_tension: np.ndarray
     internal_pressure: np.ndarray
     external_pressure: np.ndarray
+    corrosion_allowance: np.ndarray | None = None
+    fabrication_tolerance: np.ndarray | None = None
+    fabrication_tolerance_fraction: np.ndarray | None = None
+    contents_column: np.ndarray | None = None
+    reference_column: float = 0.0
+
+    @property
+    def strength_inner_diameter(self) -> np.ndarray:
+        """Bore of the corroded wall ``ID + 2 t_corr`` per element [m] (the strength checks'
+        wall; the nominal ``inner_diameter`` without a corrosion allowance)."""
+        if self.corrosion_allowance is None:
+            return self.inner_diameter
+        return self.inner_diameter + 2.0 * self.corrosion_allowance
+
+    def fabrication_allowance(self, element: np.ndarray) -> np.ndarray | None:
+        """Fabrication tolerance as a length at the given elements [m]: the length given plus
+        the fraction given times the local nominal wall; None = none given."""
+        if self.fabrication_tolerance is None and self.fabrication_tolerance_fraction is None:
+            return None
+        out = np.zeros(np.asarray(element).shape)
+        if self.fabrication_tolerance is not None:
+            out = out + self.fabrication_tolerance[element]
+        if self.fabrication_tolerance_fraction is not None:
+            out = out + self.fabrication_tolerance_fraction[element] * self.wall_thickness[element]
+        return out
 
     @property
     def top_tension(self) -> float:
@@ -597,7 +762,25 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         wall_tension=wall,
         internal_pressure=p_in,
         external_pressure=p_out,
+        corrosion_allowance=_per_section_or_none(
+            [section.corrosion_allowance for section in sections], sec
+        ),
+        fabrication_tolerance=_per_section_or_none(
+            [section.fabrication_tolerance for section in sections], sec
+        ),
+        fabrication_tolerance_fraction=_per_section_or_none(
+            [section.fabrication_tolerance_fraction for section in sections], sec
+        ),
+        contents_column=contents_column(z_nodes, riser, environment),
+        reference_column=reference_column(riser, environment),
     )
+
+
+def _per_section_or_none(values: list[float], element_section: np.ndarray) -> np.ndarray | None:
+    """Per-element array of a per-section value, or None when it is zero everywhere."""
+    if not any(values):
+        return None
+    return np.asarray(values, dtype=float)[element_section]
 
 
 def effective_tension_at(riser: Riser, environment: Environment, s: float) -> float:

@@ -291,3 +291,23 @@ def test_the_pressure_part_is_the_poisson_end_cap_force_of_a_fixed_pipe():
     assert linear == pytest.approx(uniform, rel=1e-9)
     with pytest.raises(ValueError, match="mesh"):
         operating_tension_change(case.riser, case.environment, None, np.full(11, dp))
+
+
+def test_a_fixed_pipe_with_an_operating_pressure_gets_the_end_cap_force_in_every_station():
+    """The case's own `internal_pressure` (30 MPa at the top, over the contents column) enters
+    the restrained pipe's tension: the change from installation is the surface pressure alone
+    (the column was there when the ends were made up), so a fixed uniform pipe gets
+    ``-(1 - 2 nu) p A_i`` at every station (hand calculation, relative 1e-6: the trapezoid
+    integral of the pressure is exact for a uniform change, the tolerance is for round-off);
+    with the pressure and 86 K of heating the two parts add (superposition, linear pipe)."""
+    a_i = math.pi / 4 * (OD - 2 * T) ** 2
+    p = 30.0e6
+    cold = _tension(_case(axial_restraint="fixed"))
+    pressurised = _tension(_case(axial_restraint="fixed", internal_pressure="30 MPa"))
+    np.testing.assert_allclose(pressurised - cold, -(1 - 2 * 0.3) * p * a_i, rtol=1e-6)
+    both = _tension(_case("90 degC", axial_restraint="fixed", internal_pressure="30 MPa"))
+    expected = -(1 - 2 * 0.3) * p * a_i - E * A_S * ALPHA * 86.0
+    np.testing.assert_allclose(both - cold, expected, rtol=1e-6)
+    # a tensioner that holds a constant tension lets the pipe grow: no change
+    free = _tension(_case(internal_pressure="30 MPa"))
+    np.testing.assert_allclose(free, cold, rtol=0, atol=1e-6)
