@@ -28,6 +28,8 @@ from riser_cli.model.riser import (
     Riser,
     Section,
     Strakes,
+    Support,
+    Taper,
 )
 from riser_cli.model.vessel import Tensioner, Vessel
 from riser_cli.physics.lumped_line import estimated_top_tension
@@ -69,9 +71,24 @@ def complete_defaults(doc: dict) -> None:
         if "inner_diameter" not in section:
             continue  # neither: refused by structural_problems
         steel_area = tube_area(od, max(section["inner_diameter"], 0.0))
+        taper = section.get("taper")
+        if taper is not None:
+            # lower-end values: a diameter the section gives stays constant, a default one
+            # follows the outer diameter down the taper
+            if "inner_diameter" not in taper and "wall_thickness" in taper:
+                taper["inner_diameter"] = taper["outer_diameter"] - 2.0 * taper["wall_thickness"]
+            taper.setdefault("inner_diameter", section["inner_diameter"])
+            buoyancy = section.get("buoyancy_diameter", taper["outer_diameter"])
+            taper.setdefault("buoyancy_diameter", buoyancy)
+            taper.setdefault("drag_diameter", section.get("drag_diameter", taper["buoyancy_diameter"]))
         section.setdefault("mass_per_length", section["density"] * steel_area)
         section.setdefault("buoyancy_diameter", od)
         section.setdefault("drag_diameter", od)
+    for index, support in enumerate(riser.get("supports") or []):
+        support.setdefault("name", f"support {index + 1}")
+        if "arc_length" not in support and "elevation" in support:
+            # a near-vertical riser: s = top elevation - z (docs/case-format.md, axes)
+            support["arc_length"] = top["elevation"] - support["elevation"]
     analyses = doc.setdefault("analyses", {})
     if "properties" not in analyses:
         # properties always runs, first
@@ -209,6 +226,7 @@ def build_riser(riser: dict) -> Riser:
                 if s.get("lift_table")
                 else None
             ),
+            taper=_taper(s.get("taper")),
         )
         for s in riser["sections"]
     )
@@ -225,6 +243,27 @@ def build_riser(riser: dict) -> Riser:
             added_mass_coefficient=riser["bottom_mass_added_mass_coefficient"],
         ),
         attachments=tuple(_attachment(a, i) for i, a in enumerate(riser.get("attachments", []))),
+        supports=tuple(
+            Support(
+                name=x["name"],
+                arc_length=x["arc_length"],
+                lateral_stiffness=x["lateral_stiffness"],
+                rotational_stiffness=x.get("rotational_stiffness", 0.0),
+                gap=x.get("gap", 0.0),
+            )
+            for x in riser.get("supports") or []
+        ),
+    )
+
+
+def _taper(taper: dict | None) -> Taper | None:
+    if taper is None:
+        return None
+    return Taper(
+        outer_diameter=taper["outer_diameter"],
+        inner_diameter=taper["inner_diameter"],
+        buoyancy_diameter=taper["buoyancy_diameter"],
+        drag_diameter=taper["drag_diameter"],
     )
 
 

@@ -66,6 +66,9 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 ("riser", "sections", index, "inner_diameter"),
                 "the bore must be smaller than the pipe: check the two diameters and their units",
             )
+        taper = section.get("taper")
+        if taper is not None:
+            _taper_problems(taper, section, where + ("taper",), add)
     top, bottom = riser["top"], riser["bottom"]
     if top["connection"] == "free":
         add(
@@ -172,11 +175,77 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                     f"arc length {s:.6g} m is beyond the end of the line ({length:.6g} m)",
                     ("analyses", name, "history_arc_lengths", index),
                 )
+    for index, support in enumerate(riser.get("supports") or []):
+        _support_problems(support, top["elevation"], length, ("riser", "supports", index), add)
     out += _natural_frequency_problems(doc, marks, filename)
     out += _viv_problems(doc, marks, filename)
     out += attachment_problems(doc, marks, filename)
     out += step_problems(doc, marks, filename)
     return out
+
+
+def _taper_problems(taper: dict, section: dict, where: tuple, add) -> None:
+    """Problems of a section's ``taper`` (lower-end values); reported through ``add``."""
+    od, id_ = taper["outer_diameter"], taper["inner_diameter"]
+    thickness = taper.get("wall_thickness")
+    if thickness is not None and abs(od - 2.0 * thickness - id_) > 1e-6 * max(od, 1.0):
+        add(
+            f"the taper's inner diameter {id_:.6g} m and wall thickness {thickness:.6g} m "
+            f"disagree (outer diameter less twice the wall: {od - 2 * thickness:.6g} m)",
+            where + ("wall_thickness",),
+            "give one of the two, or make them agree",
+        )
+    elif id_ < 0.0 or id_ >= od:
+        key = "wall_thickness" if thickness is not None else "inner_diameter"
+        add(
+            f"the taper's inner diameter {id_:.6g} m is not between 0 and its outer "
+            f"diameter {od:.6g} m",
+            where + (key,),
+            "the lower-end bore must be smaller than the lower-end pipe: check the values and "
+            "their units",
+        )
+    for key in ("axial_stiffness", "bending_stiffness"):
+        if key in section:
+            add(
+                f"a tapered section cannot give {key}: it follows the local tube",
+                where,
+                f"remove {key} or the taper (split the taper into uniform sections instead)",
+            )
+
+
+def _support_problems(support: dict, top_elevation: float, length: float, where, add) -> None:
+    """Problems of one ``riser.supports`` entry; reported through ``add``."""
+    if "arc_length" not in support:
+        add(
+            "the support has neither elevation nor arc_length",
+            where,
+            "give where the support acts: elevation (z, negative below MWL) or arc_length",
+        )
+        return
+    s = support["arc_length"]
+    if "elevation" in support and abs(top_elevation - support["elevation"] - s) > 1e-6:
+        add(
+            f"the support's elevation {support['elevation']:.6g} m and arc length {s:.6g} m "
+            f"disagree (arc length = top elevation - elevation = "
+            f"{top_elevation - support['elevation']:.6g} m)",
+            where + ("arc_length",),
+            "give one of the two",
+        )
+        return
+    if not 0.0 <= s <= length * (1.0 + 1e-9):
+        key = "elevation" if "elevation" in support else "arc_length"
+        add(
+            f"the support at arc length {s:.6g} m is off the riser (0 to {length:.6g} m)",
+            where + (key,),
+            "supports act between the top and the bottom end",
+        )
+    if support.get("gap", 0.0) > 0.0 and support.get("rotational_stiffness", 0.0) > 0.0:
+        add(
+            "a support with a contact gap cannot have a rotational stiffness",
+            where + ("rotational_stiffness",),
+            "a gapped support (a guide with clearance) restrains no rotation; give the "
+            "rotational stiffness only for a support without gap",
+        )
 
 
 def attachment_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:

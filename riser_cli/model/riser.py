@@ -65,8 +65,61 @@ class Strakes:
 
 
 @dataclass(frozen=True)
+class Taper:
+    """The lower-end values of a tapered section (stress joint, taper joint).
+
+    Each diameter varies linearly along the section, from the section's own value at its top
+    to the value here at its lower end. The mass in air per length scales with the steel area
+    (``mass_per_length`` is the value at the top); EI and EA follow the local tube unless the
+    section overrides them (then they stay constant).
+
+    Attributes
+    ----------
+    outer_diameter, inner_diameter : float
+        Wall diameters at the lower end [m].
+    buoyancy_diameter, drag_diameter : float
+        Displaced and drag diameters at the lower end [m] (the outer diameter there unless the
+        section gives its own, which then stays constant).
+    """
+
+    outer_diameter: float
+    inner_diameter: float
+    buoyancy_diameter: float
+    drag_diameter: float
+
+
+@dataclass(frozen=True)
+class Support:
+    """A lateral support of the riser (keel joint, guide frame, centraliser).
+
+    A linear spring on the lateral displacement at one node, in both horizontal planes, acting
+    once the displacement magnitude exceeds the contact gap; optionally a rotational spring
+    (only without a gap).
+
+    Attributes
+    ----------
+    name : str
+        Label in tables and warnings.
+    arc_length : float
+        Arc length of the support along the riser [m] (a node of every beam mesh).
+    lateral_stiffness : float
+        Force per lateral displacement beyond the gap [N/m].
+    rotational_stiffness : float
+        Moment per rotation [N*m/rad].
+    gap : float
+        Radial clearance before contact [m]; 0 = a linear spring.
+    """
+
+    name: str
+    arc_length: float
+    lateral_stiffness: float
+    rotational_stiffness: float = 0.0
+    gap: float = 0.0
+
+
+@dataclass(frozen=True)
 class Section:
-    """A length of uniform pipe (or line) along the riser.
+    """A length of pipe (or line) along the riser: uniform, or tapered (``taper``).
 
     All defaults that depend on other fields (drag diameter = outer diameter, mass per length =
     density * steel area, ...) are already resolved by the case loader.
@@ -109,6 +162,8 @@ class Section:
     lift_table : tuple of (A/D [-], C_L [-]) or None
         Cross-flow VIV lift coefficient against amplitude ratio for this section; None = the
         VIV analysis' table.
+    taper : Taper or None
+        Lower-end values of a tapered section; None = uniform.
     """
 
     name: str
@@ -130,6 +185,7 @@ class Section:
     axial_damping: float = 0.0
     strakes: Strakes | None = None
     lift_table: tuple[tuple[float, float], ...] | None = None
+    taper: Taper | None = None
 
 
 @dataclass(frozen=True)
@@ -232,6 +288,8 @@ class Riser:
     drag_amplification : tuple of (arc length [m], factor [-])
         VIV drag amplification Cd/Cd0 along the riser (linear between the points), set by the
         VIV analysis when ``analyses.viv.drag_amplification`` is on; empty = none.
+    supports : tuple of Support
+        Lateral supports along the riser, by arc length.
     """
 
     top_tension: float
@@ -243,6 +301,7 @@ class Riser:
     bottom_mass: BottomMass = BottomMass()
     attachments: tuple[Attachment, ...] = ()
     drag_amplification: tuple[tuple[float, float], ...] = ()
+    supports: tuple[Support, ...] = ()
 
     @property
     def length(self) -> float:

@@ -9,6 +9,16 @@ Formulas (``docs/case-format.md``, "Derived quantities"; Kirk et al. 1979 eqs 2-
   item (bottom mass, clump, buoy) ``W = g (m - rho_w V)`` (:func:`submerged_weight`);
 - effective tension ``T(s) = T_top - integral_0^s w ds``.
 
+Tapered sections (``Section.taper``: stress and taper joints): OD, ID and the buoyancy and drag
+diameters vary linearly along the section, the mass in air per length with the steel area
+(``m_s(x) = m_s(0) A_s(x) / A_s(0)``: the density times the local steel area when the mass
+defaults to that, and a given mass per length read as the value at the section's top).
+A_s, A_i, the masses and the weights are then quadratic in x and I (so EI) quartic: every
+per-element value on a mesh is the exact mean over the element (three-point Gauss-Legendre,
+exact to degree 5, :func:`mean_section_properties`), so the effective tension, the weights
+and the consistent masses integrate exactly, and EI is the element's mean bending stiffness.
+The diameters per element are their midpoint (mean) values.
+
 The section geometry (:func:`circle_area`, :func:`tube_area`, :func:`tube_second_moment`), the
 pressures (:func:`pipe_pressures`) and the wall tension (:func:`wall_tension`) are functions of
 their own, for the stations of any analysis; the solvers and the design checks call them.
@@ -24,7 +34,7 @@ hydrostatic pressure ``p_o = rho_w g (-z)`` below MWL.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import numpy as np
@@ -261,6 +271,82 @@ def section_properties(
     )
 
 
+#: Three-point Gauss-Legendre nodes on [0, 1] and weights (exact for degree 5 polynomials).
+_GAUSS_X = np.array([0.5 - 0.5 * math.sqrt(0.6), 0.5, 0.5 + 0.5 * math.sqrt(0.6)])
+_GAUSS_W = np.array([5.0, 8.0, 5.0]) / 18.0
+
+
+def section_at(section: Section, x: float) -> Section:
+    """The uniform section with ``section``'s values at distance ``x`` [m] below its top.
+
+    A uniform section is returned as it is; a tapered one (class docstring of
+    :class:`~riser_cli.model.riser.Taper`) gets OD, ID, the buoyancy and drag diameters
+    interpolated linearly and the mass per length scaled with the steel area.
+    """
+    taper = section.taper
+    if taper is None:
+        return section
+    f = min(max(x / section.length, 0.0), 1.0)
+
+    def lerp(top: float, bottom: float) -> float:
+        return top + f * (bottom - top)
+
+    od = lerp(section.outer_diameter, taper.outer_diameter)
+    id_ = lerp(section.inner_diameter, taper.inner_diameter)
+    area_top = float(tube_area(section.outer_diameter, section.inner_diameter))
+    return replace(
+        section,
+        outer_diameter=od,
+        inner_diameter=id_,
+        buoyancy_diameter=lerp(section.buoyancy_diameter, taper.buoyancy_diameter),
+        drag_diameter=lerp(section.drag_diameter, taper.drag_diameter),
+        mass_per_length=section.mass_per_length * float(tube_area(od, id_)) / area_top,
+        taper=None,
+    )
+
+
+def mean_section_properties(
+    section: Section,
+    contents_density: float,
+    environment: Environment,
+    start: float = 0.0,
+    end: float | None = None,
+) -> SectionProperties:
+    """Mean derived properties of ``section`` over ``[start, end]`` [m] below its top.
+
+    The exact mean of a tapered section's properties (module docstring: polynomials of
+    degree 4 at most, integrated by three-point Gauss-Legendre); for a uniform section its
+    :func:`section_properties`. ``end`` defaults to the section's length.
+    """
+    if section.taper is None:
+        return section_properties(section, contents_density, environment)
+    b = section.length if end is None else end
+    points = [
+        section_properties(section_at(section, start + g * (b - start)), contents_density, environment)
+        for g in _GAUSS_X
+    ]
+    values = {
+        name: float(sum(w * getattr(p, name) for w, p in zip(_GAUSS_W, points, strict=True)))
+        for name in SectionProperties.__dataclass_fields__
+    }
+    return SectionProperties(**values)
+
+
+def section_piece_weight(
+    section: Section,
+    contents_density: float,
+    environment: Environment,
+    start: float,
+    end: float,
+    submerged: bool,
+) -> float:
+    """Effective weight of ``section`` between ``start`` and ``end`` [m] below its top [N]
+    (exact for a taper: the mean weight per length times the length)."""
+    props = mean_section_properties(section, contents_density, environment, start, end)
+    w = props.effective_weight_submerged if submerged else props.effective_weight_in_air
+    return w * (end - start)
+
+
 def bottom_mass_weight(riser: Riser, environment: Environment) -> float:
     """Effective (submerged) weight of the bottom lumped mass [N]."""
     bm = riser.bottom_mass
@@ -281,10 +367,13 @@ def total_effective_weight(riser: Riser, environment: Environment) -> float:
     total = 0.0
     ends = riser.section_ends
     for index, section in enumerate(riser.sections):
-        props = section_properties(section, riser.contents_density, environment)
+        # the part in air is the section's upper part (a vertical riser)
         dry = length_in_air(riser.top.elevation, ends[index], ends[index + 1])
-        wet = section.length - dry
-        total += props.effective_weight_in_air * dry + props.effective_weight_submerged * wet
+        rho_c = riser.contents_density
+        if dry > 0.0:
+            total += section_piece_weight(section, rho_c, environment, 0.0, dry, False)
+        if dry < section.length:
+            total += section_piece_weight(section, rho_c, environment, dry, section.length, True)
     return total
 
 
@@ -295,7 +384,7 @@ def submerged_line_weight(riser: Riser, environment: Environment) -> float:
     catenary, a lazy wave), which lies below MWL but for a short top length."""
     density = riser.contents_density
     per_length = [
-        section_properties(section, density, environment).effective_weight_submerged
+        mean_section_properties(section, density, environment).effective_weight_submerged
         for section in riser.sections
     ]
     lengths = [section.length for section in riser.sections]
@@ -412,8 +501,9 @@ def drag_amplification_at(riser: Riser, s: np.ndarray) -> np.ndarray:
 def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRiser:
     """Evaluate section properties, effective tension and pressures on ``mesh``.
 
-    The effective tension is integrated exactly (the effective weight is constant in each
-    element because the mesh has nodes at section ends and at MWL).
+    The effective tension is integrated exactly: the effective weight is constant in each
+    element of a uniform section (the mesh has nodes at section ends and at MWL), and in a
+    taper each element carries its exact mean (module docstring).
     """
     props = [section_properties(s, riser.contents_density, environment) for s in riser.sections]
     sec = mesh.element_section
@@ -421,43 +511,65 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
     z_nodes = riser.top.elevation - mesh.nodes
     z_mid = riser.top.elevation - s_mid
     submerged = z_mid < 0.0
+    sections = riser.sections
 
     def per_element(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[sec]
 
+    fields = {
+        name: per_element([getattr(p, name) for p in props])
+        for name in SectionProperties.__dataclass_fields__
+    }
+    geometry = {
+        name: per_element([getattr(x, name) for x in sections])
+        for name in ("outer_diameter", "inner_diameter", "drag_diameter")
+    }
+    # node areas: the element below the node, the last node takes the last element
+    node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
+    a_in_nodes = fields["inner_area"][node_elem]
+    a_out_nodes = fields["outer_area"][node_elem]
+    ends = riser.section_ends
+    for index, section in enumerate(sections):
+        if section.taper is None:
+            continue
+        top = ends[index]
+        rho_c = riser.contents_density
+        for e in np.flatnonzero(sec == index):
+            x0, x1 = mesh.nodes[e] - top, mesh.nodes[e + 1] - top
+            mean = mean_section_properties(section, rho_c, environment, x0, x1)
+            for name in fields:
+                fields[name][e] = getattr(mean, name)
+            middle = section_at(section, 0.5 * (x0 + x1))
+            for name in geometry:
+                geometry[name][e] = getattr(middle, name)
+        # the local areas at the taper's nodes (the wall tension of each node)
+        for n in np.flatnonzero(sec[node_elem] == index):
+            local = section_at(section, mesh.nodes[n] - top)
+            a_in_nodes[n] = circle_area(local.inner_diameter)
+            a_out_nodes[n] = circle_area(local.outer_diameter)
+
     w = np.where(
-        submerged,
-        per_element([p.effective_weight_submerged for p in props]),
-        per_element([p.effective_weight_in_air for p in props]),
+        submerged, fields["effective_weight_submerged"], fields["effective_weight_in_air"]
     )
-    m_dyn = np.where(
-        submerged,
-        per_element([p.dynamic_mass_submerged for p in props]),
-        per_element([p.dynamic_mass_in_air for p in props]),
-    )
+    m_dyn = np.where(submerged, fields["dynamic_mass_submerged"], fields["dynamic_mass_in_air"])
     tension = riser.top_tension - np.concatenate(([0.0], np.cumsum(w * mesh.element_lengths)))
 
     p_in, p_out = pipe_pressures(z_nodes, riser, environment)
-    # node areas: the element below the node, the last node takes the last element
-    node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
-    a_in_nodes = per_element([p.inner_area for p in props])[node_elem]
-    a_out_nodes = per_element([p.outer_area for p in props])[node_elem]
     wall = wall_tension(tension, p_in, p_out, a_in_nodes, a_out_nodes)
 
-    sections = riser.sections
     return DiscreteRiser(
         mesh=mesh,
         elevation=z_nodes,
         submerged=submerged,
-        outer_diameter=per_element([s.outer_diameter for s in sections]),
-        inner_diameter=per_element([s.inner_diameter for s in sections]),
-        steel_area=per_element([p.steel_area for p in props]),
-        second_moment=per_element([p.second_moment for p in props]),
-        bending_stiffness=per_element([p.bending_stiffness for p in props]),
-        axial_stiffness=per_element([p.axial_stiffness for p in props]),
+        outer_diameter=geometry["outer_diameter"],
+        inner_diameter=geometry["inner_diameter"],
+        steel_area=fields["steel_area"],
+        second_moment=fields["second_moment"],
+        bending_stiffness=fields["bending_stiffness"],
+        axial_stiffness=fields["axial_stiffness"],
         dynamic_mass=m_dyn,
         effective_weight=w,
-        drag_diameter=per_element([s.drag_diameter for s in sections]),
+        drag_diameter=geometry["drag_diameter"],
         drag_coefficient=per_element([section_drag_coefficient(s) for s in sections])
         * drag_amplification_at(riser, s_mid),
         added_mass_coefficient=per_element([s.added_mass_coefficient for s in sections]),
@@ -473,15 +585,22 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
 
 def effective_tension_at(riser: Riser, environment: Environment, s: float) -> float:
     """Static effective tension at arc length ``s`` [N] (exact: w is constant between the
-    section ends and MWL)."""
+    section ends and MWL, or a polynomial integrated exactly in a taper)."""
     tension = riser.top_tension
+    ends = riser.section_ends
     for a, b, index in breakpoints(riser):
         if s <= a:
             break
-        props = section_properties(riser.sections[index], riser.contents_density, environment)
         submerged = riser.top.elevation - 0.5 * (a + b) < 0.0
-        w = props.effective_weight_submerged if submerged else props.effective_weight_in_air
-        tension -= w * (min(s, b) - a)
+        start = ends[index]
+        tension -= section_piece_weight(
+            riser.sections[index],
+            riser.contents_density,
+            environment,
+            a - start,
+            min(s, b) - start,
+            submerged,
+        )
     return tension
 
 
@@ -493,14 +612,29 @@ def compression_point(riser: Riser, environment: Environment) -> float | None:
     """
     margin = 1e-9 * abs(riser.top_tension)
     tension = riser.top_tension
+    ends = riser.section_ends
     for a, b, index in breakpoints(riser):
-        props = section_properties(riser.sections[index], riser.contents_density, environment)
+        section = riser.sections[index]
         submerged = riser.top.elevation - 0.5 * (a + b) < 0.0
+        start = ends[index]
+        props = mean_section_properties(
+            section, riser.contents_density, environment, a - start, b - start
+        )
         w = props.effective_weight_submerged if submerged else props.effective_weight_in_air
         end_tension = tension - w * (b - a)
         if tension < -margin:
             return a
         if end_tension < -margin:
-            return a + tension / w
+            if section.taper is None:
+                return a + tension / w
+            # a taper's tension is a polynomial in s, monotone where w > 0: bisect
+            lo, hi = a, b
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if effective_tension_at(riser, environment, mid) < -margin:
+                    hi = mid
+                else:
+                    lo = mid
+            return 0.5 * (lo + hi)
         tension = end_tension
     return None
