@@ -80,7 +80,9 @@ def complete_defaults(doc: dict) -> None:
             taper.setdefault("inner_diameter", section["inner_diameter"])
             buoyancy = section.get("buoyancy_diameter", taper["outer_diameter"])
             taper.setdefault("buoyancy_diameter", buoyancy)
-            taper.setdefault("drag_diameter", section.get("drag_diameter", taper["buoyancy_diameter"]))
+            taper.setdefault(
+                "drag_diameter", section.get("drag_diameter", taper["buoyancy_diameter"])
+            )
         section.setdefault("mass_per_length", section["density"] * steel_area)
         section.setdefault("buoyancy_diameter", od)
         section.setdefault("drag_diameter", od)

@@ -146,6 +146,13 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("radial_stress", "MPa", "Radial stress at the outer fibre (Lame)"),
         _q("von_mises_stress", "MPa", "Von Mises equivalent stress"),
         _q("current_speed", "m_s", "Current speed"),
+        _q("support", "", "Name of a lateral support (riser.supports)"),
+        _q("support_reaction", "kN", "Lateral reaction of a support on the riser (magnitude)"),
+        _q("reaction", "kN", "Lateral reaction of a support (summary keys support_N_reaction)"),
+        _q("support_reaction_x", "kN", "Lateral reaction of a support on the riser along x"),
+        _q("support_reaction_y", "kN", "Lateral reaction of a support on the riser along y"),
+        _q("support_moment", "kNm", "Reaction moment of a support's rotational spring"),
+        _q("in_contact", "", "The support's contact gap is closed (1) or open (0)"),
         _q("load_per_length", "N_m", "Distributed load per length"),
         # modes and frequencies
         _q("method", "", "Solution method"),

@@ -14,6 +14,13 @@ End connections (Kirk et al. 1979 use ball joints at both ends):
 - ``flex_joint``: v prescribed, rotational spring k_r on theta (moment = k_r theta);
 - ``free`` (bottom only): nothing prescribed; the bottom lumped mass (with its added mass) sits
   on the end node.
+
+Lateral supports (``riser.supports``: keel joint, guide frames, centralisers) are linear springs
+at their node (the mesh puts one there, :func:`riser_cli.physics.mesh.breakpoints`): the
+lateral stiffness on v, the rotational stiffness on theta, the same in both planes. A contact
+gap is taken closed here (a linear spring: natural frequencies, frequency domain, the time
+domain's linear model); the static fe leaves gapped supports out of this matrix and solves
+their contact itself (:mod:`riser_cli.solvers.static.fe`).
 """
 
 from __future__ import annotations
@@ -40,7 +47,7 @@ class BeamSystem:
     line : DiscreteRiser
         The discretised riser the matrices come from.
     stiffness : scipy.sparse.csc_matrix
-        K = K_bending + K_geometric + flex-joint springs [N/m, N, N*m/rad].
+        K = K_bending + K_geometric + flex-joint and support springs [N/m, N, N*m/rad].
     bending_stiffness, geometric_stiffness : scipy.sparse.csc_matrix
         The two parts of K without springs.
     mass : scipy.sparse.csc_matrix
@@ -85,6 +92,14 @@ def _end_constraints(end: EndConnection, v_dof: int, theta_dof: int) -> list[int
     return [v_dof]
 
 
+def support_nodes(riser: Riser, line: DiscreteRiser) -> np.ndarray:
+    """Node index of each of ``riser.supports`` on the mesh of ``line`` (the nearest node;
+    the mesh has one at each support)."""
+    nodes = line.mesh.nodes
+    at = np.array([x.arc_length for x in riser.supports], dtype=float)
+    return np.abs(nodes[None, :] - at[:, None]).argmin(axis=1) if at.size else at.astype(int)
+
+
 def build_beam_system(
     riser: Riser,
     environment: Environment,
@@ -120,6 +135,9 @@ def build_beam_system(
     for end, t_dof in ((riser.top, top_t), (riser.bottom, bottom_t)):
         if end.connection == "flex_joint":
             springs[t_dof, t_dof] = end.rotational_stiffness
+    for support, node in zip(riser.supports, support_nodes(riser, line), strict=True):
+        springs[2 * node, 2 * node] += support.lateral_stiffness
+        springs[2 * node + 1, 2 * node + 1] += support.rotational_stiffness
     m[bottom_v, bottom_v] += bottom_mass_dynamic(riser, environment)
     constrained = np.array(
         sorted(

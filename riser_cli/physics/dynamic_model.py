@@ -48,7 +48,7 @@ from riser_cli.numerics.time_integration import highest_angular_frequency, rk4_s
 from riser_cli.numerics.waves import airy_kinematics
 from riser_cli.physics.beam_model import BeamSystem, build_beam_system
 from riser_cli.physics.current import current_velocity
-from riser_cli.physics.properties import DiscreteRiser, bottom_mass_dynamic, section_properties
+from riser_cli.physics.properties import DiscreteRiser, bottom_mass_dynamic, element_properties
 from riser_cli.physics.sea_state import WaveComponents
 from riser_cli.physics.vessel_motion import TopMotion as ComplexTopMotion
 
@@ -263,20 +263,14 @@ def mass_below(riser: Riser, environment: Environment, line: DiscreteRiser) -> n
     its added mass, as for transverse motion.
     """
     mesh = line.mesh
-    per_length = np.empty(mesh.n_elements)
-    for index, section in enumerate(riser.sections):
-        props = section_properties(section, riser.contents_density, environment)
-        tangential = (
-            section.tangential_added_mass_coefficient
-            * environment.water_density
-            * props.displaced_area
-        )
-        mask = mesh.element_section == index
-        per_length[mask] = (
-            props.structural_mass
-            + props.contents_mass
-            + np.where(line.submerged[mask], tangential, 0.0)
-        )
+    props = element_properties(riser, environment, mesh)
+    ca_t = np.array([x.tangential_added_mass_coefficient for x in riser.sections])
+    tangential = ca_t[mesh.element_section] * environment.water_density * props["displaced_area"]
+    per_length = (
+        props["structural_mass"]
+        + props["contents_mass"]
+        + np.where(line.submerged, tangential, 0.0)
+    )
     element_mass = per_length * mesh.element_lengths
     below = np.concatenate([np.cumsum(element_mass[::-1])[::-1], [0.0]])
     return below + bottom_mass_dynamic(riser, environment)
@@ -676,12 +670,7 @@ class MorisonLoads:
         ends = np.repeat(np.arange(n_el), 2)
         self.drag_coefficient = (line.drag_coefficient * wet)[ends]
         self.drag_diameter = line.drag_diameter[ends]
-        displaced = np.array(
-            [
-                section_properties(s, riser.contents_density, environment).displaced_area
-                for s in riser.sections
-            ]
-        )[mesh.element_section]
+        displaced = element_properties(riser, environment, mesh)["displaced_area"]
         self.buoyancy_diameter = np.sqrt(4.0 * displaced / math.pi)[ends]
         self.added_mass_coefficient = line.added_mass_coefficient[ends]
         self.wet = wet[ends]

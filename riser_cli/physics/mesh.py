@@ -1,6 +1,7 @@
 """Stations along the riser: a 1-D mesh in arc length shared by every solver.
 
-Nodes always fall on section boundaries and on the mean water level, so that every element has
+Nodes always fall on section boundaries, on the mean water level and at the lateral supports
+(a spring acts at a node), so that every element has
 one set of section properties and is either wholly submerged or wholly in air; the effective
 tension is then exactly piecewise linear between nodes.
 
@@ -69,21 +70,21 @@ _MIN_SPLIT = 1e-6
 
 
 def breakpoints(riser: Riser) -> list[tuple[float, float, int]]:
-    """Intervals ``(s_start, s_end, section_index)`` split at section ends and at MWL."""
+    """Intervals ``(s_start, s_end, section_index)`` split at section ends, at MWL and at the
+    lateral supports (``riser.supports``: each gets a node, where its spring acts)."""
     ends = riser.section_ends
-    s_mwl = riser.top.elevation  # a vertical riser crosses z = 0 at s = top elevation
+    # a vertical riser crosses z = 0 at s = top elevation
+    splits = sorted({riser.top.elevation, *(x.arc_length for x in riser.supports)})
     intervals: list[tuple[float, float, int]] = []
     for index in range(len(riser.sections)):
         a, b = ends[index], ends[index + 1]
-        # no split within a micrometre of a section end: a sliver element is singular
-        near = math.isclose(s_mwl, a, abs_tol=_MIN_SPLIT) or math.isclose(
-            s_mwl, b, abs_tol=_MIN_SPLIT
-        )
-        if a < s_mwl < b and not near:
-            intervals.append((a, s_mwl, index))
-            intervals.append((s_mwl, b, index))
-        else:
-            intervals.append((a, b, index))
+        cuts = [a]
+        for s in splits:
+            # no split within a micrometre of a node already there: a sliver element is singular
+            if a < s < b and s - cuts[-1] > _MIN_SPLIT and b - s > _MIN_SPLIT:
+                cuts.append(s)
+        cuts.append(b)
+        intervals += [(x, y, index) for x, y in zip(cuts[:-1], cuts[1:], strict=True)]
     return intervals
 
 

@@ -322,7 +322,9 @@ def mean_section_properties(
         return section_properties(section, contents_density, environment)
     b = section.length if end is None else end
     points = [
-        section_properties(section_at(section, start + g * (b - start)), contents_density, environment)
+        section_properties(
+            section_at(section, start + g * (b - start)), contents_density, environment
+        )
         for g in _GAUSS_X
     ]
     values = {
@@ -498,6 +500,45 @@ def drag_amplification_at(riser: Riser, s: np.ndarray) -> np.ndarray:
     return np.interp(s, at, factor)
 
 
+#: Diameters :func:`element_properties` gives per element besides the SectionProperties.
+_DIAMETERS = ("outer_diameter", "inner_diameter", "drag_diameter", "buoyancy_diameter")
+
+
+def element_properties(riser: Riser, environment: Environment, mesh: Mesh) -> dict[str, np.ndarray]:
+    """Per-element section properties on ``mesh``: every :class:`SectionProperties` field and
+    the diameters (``outer_diameter``, ``inner_diameter``, ``drag_diameter``,
+    ``buoyancy_diameter``), each an array (n_elements,).
+
+    A uniform section's elements take its :func:`section_properties`; a taper's elements the
+    exact mean over the element (:func:`mean_section_properties`) and the diameters at the
+    element's midpoint (their mean).
+    """
+    sections = riser.sections
+    rho_c = riser.contents_density
+    props = [section_properties(s, rho_c, environment) for s in sections]
+    sec = mesh.element_section
+    fields = {
+        name: np.asarray([getattr(p, name) for p in props], dtype=float)[sec]
+        for name in SectionProperties.__dataclass_fields__
+    }
+    for name in _DIAMETERS:
+        fields[name] = np.asarray([getattr(x, name) for x in sections], dtype=float)[sec]
+    ends = riser.section_ends
+    for index, section in enumerate(sections):
+        if section.taper is None:
+            continue
+        top = ends[index]
+        for e in np.flatnonzero(sec == index):
+            x0, x1 = mesh.nodes[e] - top, mesh.nodes[e + 1] - top
+            mean = mean_section_properties(section, rho_c, environment, x0, x1)
+            for name in SectionProperties.__dataclass_fields__:
+                fields[name][e] = getattr(mean, name)
+            middle = section_at(section, 0.5 * (x0 + x1))
+            for name in _DIAMETERS:
+                fields[name][e] = getattr(middle, name)
+    return fields
+
+
 def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRiser:
     """Evaluate section properties, effective tension and pressures on ``mesh``.
 
@@ -505,7 +546,6 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
     element of a uniform section (the mesh has nodes at section ends and at MWL), and in a
     taper each element carries its exact mean (module docstring).
     """
-    props = [section_properties(s, riser.contents_density, environment) for s in riser.sections]
     sec = mesh.element_section
     s_mid = mesh.midpoints
     z_nodes = riser.top.elevation - mesh.nodes
@@ -516,14 +556,7 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
     def per_element(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[sec]
 
-    fields = {
-        name: per_element([getattr(p, name) for p in props])
-        for name in SectionProperties.__dataclass_fields__
-    }
-    geometry = {
-        name: per_element([getattr(x, name) for x in sections])
-        for name in ("outer_diameter", "inner_diameter", "drag_diameter")
-    }
+    fields = element_properties(riser, environment, mesh)
     # node areas: the element below the node, the last node takes the last element
     node_elem = np.minimum(np.arange(mesh.nodes.size), mesh.n_elements - 1)
     a_in_nodes = fields["inner_area"][node_elem]
@@ -532,25 +565,13 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
     for index, section in enumerate(sections):
         if section.taper is None:
             continue
-        top = ends[index]
-        rho_c = riser.contents_density
-        for e in np.flatnonzero(sec == index):
-            x0, x1 = mesh.nodes[e] - top, mesh.nodes[e + 1] - top
-            mean = mean_section_properties(section, rho_c, environment, x0, x1)
-            for name in fields:
-                fields[name][e] = getattr(mean, name)
-            middle = section_at(section, 0.5 * (x0 + x1))
-            for name in geometry:
-                geometry[name][e] = getattr(middle, name)
         # the local areas at the taper's nodes (the wall tension of each node)
         for n in np.flatnonzero(sec[node_elem] == index):
-            local = section_at(section, mesh.nodes[n] - top)
+            local = section_at(section, mesh.nodes[n] - ends[index])
             a_in_nodes[n] = circle_area(local.inner_diameter)
             a_out_nodes[n] = circle_area(local.outer_diameter)
 
-    w = np.where(
-        submerged, fields["effective_weight_submerged"], fields["effective_weight_in_air"]
-    )
+    w = np.where(submerged, fields["effective_weight_submerged"], fields["effective_weight_in_air"])
     m_dyn = np.where(submerged, fields["dynamic_mass_submerged"], fields["dynamic_mass_in_air"])
     tension = riser.top_tension - np.concatenate(([0.0], np.cumsum(w * mesh.element_lengths)))
 
@@ -561,15 +582,15 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         mesh=mesh,
         elevation=z_nodes,
         submerged=submerged,
-        outer_diameter=geometry["outer_diameter"],
-        inner_diameter=geometry["inner_diameter"],
+        outer_diameter=fields["outer_diameter"],
+        inner_diameter=fields["inner_diameter"],
         steel_area=fields["steel_area"],
         second_moment=fields["second_moment"],
         bending_stiffness=fields["bending_stiffness"],
         axial_stiffness=fields["axial_stiffness"],
         dynamic_mass=m_dyn,
         effective_weight=w,
-        drag_diameter=geometry["drag_diameter"],
+        drag_diameter=fields["drag_diameter"],
         drag_coefficient=per_element([section_drag_coefficient(s) for s in sections])
         * drag_amplification_at(riser, s_mid),
         added_mass_coefficient=per_element([s.added_mass_coefficient for s in sections]),

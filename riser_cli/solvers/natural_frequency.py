@@ -295,6 +295,8 @@ def _context(case: Case, settings: NaturalFrequencySettings) -> tuple[_Context, 
         if len(kinds) > 1:
             reasons.append(f"{len(riser.sections)} sections with different properties")
         dry = float(np.sum(mesh.element_lengths[~line.submerged]))
+        if any(x.taper is not None for x in riser.sections):
+            reasons.append("a tapered section")
         if dry > 0.0:
             reasons.append(f"its top {dry:.4g} m are above MWL, with no buoyancy or added mass")
         if not reasons:
@@ -448,6 +450,11 @@ def _sine_reason(ctx: _Context) -> str:
         return "a fixed end: the sine modes have a free end rotation and cannot hold it at zero"
     if ctx.bottom == "free":
         return "a free bottom end: the sine modes pin both ends"
+    if ctx.riser.supports:
+        return (
+            "lateral supports (riser.supports): the sine series here has no point springs, "
+            "only the fe method includes them"
+        )
     return ""
 
 
@@ -505,6 +512,8 @@ def _power_series_reason(ctx: _Context, top_tension: float) -> str:
         if kind != "pinned":
             what = {"spring": "a flex joint (rotational spring)"}.get(kind, f"a {kind} end")
             reasons.append(f"the {name} has {what}")
+    if ctx.riser.supports:
+        reasons.append("it has lateral supports (riser.supports)")
     tension = _node_tension(ctx, top_tension)
     if np.min(tension) < -1e-9 * np.max(np.abs(tension)):  # round-off at T_r = 1 is no compression
         reasons.append("the effective tension is negative (compression) near the bottom")

@@ -71,7 +71,35 @@ def method_summary(result: StaticResult) -> dict:
     }
     if result.nonlinear_joints:
         out["flex_joint_iterations"] = int(result.iterations)
+    if result.supports:
+        reactions = [to_output(x.force_magnitude, "support_reaction") for x in result.supports]
+        out[summary_key("max_support", "reaction")] = float(max(reactions))
+        for number, value in enumerate(reactions, start=1):
+            out[summary_key(f"support_{number}", "reaction")] = float(value)
     return out
+
+
+def support_table(case: Case, result: StaticResult, name: str) -> Table:
+    """One row per lateral support: where, its displacement and its reaction."""
+    rows = result.supports
+    top = case.riser.top.elevation
+    return Table(
+        name=name,
+        title=f"Support reactions ({result.label})",
+        description="One row per support of riser.supports: the force (and moment) the support "
+        "puts on the riser, against its displacement; in_contact is 0 where a gap stays open.",
+        columns=(
+            Column("support", tuple(x.name for x in rows)),
+            Column("arc_length", np.array([x.arc_length for x in rows])),
+            Column("elevation", np.array([top - x.arc_length for x in rows])),
+            Column("displacement", np.array([x.displacement for x in rows])),
+            Column("support_reaction_x", np.array([x.force[0] for x in rows])),
+            Column("support_reaction_y", np.array([x.force[1] for x in rows])),
+            Column("support_reaction", np.array([x.force_magnitude for x in rows])),
+            Column("support_moment", np.array([x.moment_magnitude for x in rows])),
+            Column("in_contact", np.array([int(x.in_contact) for x in rows])),
+        ),
+    )
 
 
 def station_table(case: Case, result: StaticResult, name: str) -> Table:
@@ -286,6 +314,10 @@ def present(
         ),
     ]
     blocks += _skipped_paragraphs(analysis)
+    if first.supports:
+        supports = support_table(case, first, f"{NAME}_supports")
+        tables.append(supports)
+        blocks.append(TableBlock(supports))
     if first.nonlinear_joints:
         joints = " and ".join(first.nonlinear_joints)
         blocks.append(

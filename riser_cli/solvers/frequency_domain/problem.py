@@ -28,7 +28,7 @@ from riser_cli.physics.properties import (
     DiscreteRiser,
     bottom_mass_dynamic,
     discretise,
-    section_properties,
+    element_properties,
 )
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import TopMotion, top_motion
@@ -265,13 +265,13 @@ def build_problem(
     rho = env.water_density
     sections = riser.sections
     sec = mesh.element_section
-    props = [section_properties(s, riser.contents_density, env) for s in sections]
-    displaced = np.array([p.displaced_area for p in props])[sec]  # pi/4 D_b^2
+    props = element_properties(riser, env, mesh)
+    displaced = props["displaced_area"]  # pi/4 D_b^2
     c0 = 0.5 * rho * line.drag_coefficient * line.drag_diameter
     c0 = np.where(wet & settings.drag, c0, 0.0)
     ci = np.where(wet, rho * (1.0 + line.added_mass_coefficient) * displaced, 0.0)
     # axial mass (pipe, contents, tangential added mass; bottom mass with its added mass)
-    axial = np.array([p.dynamic_mass_in_air for p in props])[sec] + np.where(
+    axial = props["dynamic_mass_in_air"] + np.where(
         wet,
         np.array([s.tangential_added_mass_coefficient for s in sections])[sec] * rho * displaced,
         0.0,

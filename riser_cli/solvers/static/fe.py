@@ -30,6 +30,16 @@ convex energy ``1/2 (theta - theta_0)^T S (theta - theta_0) + sum_j Phi(r_j)``, 
 of m; Newton's method on it with a backtracking line search converges from any start (a
 linear table converges in one step). The iteration count is reported.
 
+Lateral supports (``riser.supports``). A support without gap is a linear spring in K (lateral
+and rotational, :mod:`riser_cli.physics.beam_model`). A support with a contact gap g is a
+unilateral, axisymmetric spring: force ``f(r) e`` with r the lateral displacement magnitude at
+its node, ``f = k max(0, r - g)``. That is a piecewise-linear law of the same kind as the
+nonlinear flex joint's (through (0, 0), zero up to g, slope k beyond), on the displacement DOF
+instead of the rotation: the gapped supports join the nonlinear joints in the condensed
+problem above (unit forces instead of unit moments), whose convex energy
+``1/2 k max(0, r - g)^2`` Newton's method minimises. The reactions ``-f e`` (and ``-k_r theta``)
+are reported per support (:class:`~riser_cli.solvers.static.result.SupportReaction`).
+
 Nodal moments and shears come from element end forces ``r_e = (K_b + K_g)_e q_e - f_e`` (the
 equilibrium of each element, continuous and more accurate at the nodes than differentiated
 shape functions): ``M = EI v'' = -r_e[1]`` at an element's first node and ``r_e[3]`` at its
@@ -48,10 +58,15 @@ from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.riser import EndConnection
 from riser_cli.numerics import beam
-from riser_cli.physics.beam_model import build_beam_system, end_force_resultants, solve_static
+from riser_cli.physics.beam_model import (
+    build_beam_system,
+    end_force_resultants,
+    solve_static,
+    support_nodes,
+)
 from riser_cli.physics.properties import DiscreteRiser
 from riser_cli.solvers.static.loads import current_element_loads, top_offset
-from riser_cli.solvers.static.result import StaticResult, station_result
+from riser_cli.solvers.static.result import StaticResult, SupportReaction, station_result
 
 
 @dataclass(frozen=True)
@@ -203,7 +218,10 @@ def solve_fe(
     """
     riser = case.riser
     base = replace(
-        riser, top=_without_table_springs(riser.top), bottom=_without_table_springs(riser.bottom)
+        riser,
+        top=_without_table_springs(riser.top),
+        bottom=_without_table_springs(riser.bottom),
+        supports=tuple(x for x in riser.supports if x.gap <= 0.0),
     )
     if system is None or base != riser or system.line is not line:
         system = build_beam_system(base, case.environment, line)
@@ -231,7 +249,15 @@ def solve_fe(
                     )
                 )
 
-    # one factorisation: the two planes, then a unit moment at each nonlinear joint
+    n_flex = len(joints)
+    nodes = support_nodes(riser, line)
+    for support, node in zip(riser.supports, nodes, strict=True):
+        if support.gap > 0.0:
+            g, k = support.gap, support.lateral_stiffness
+            contact = MomentAngleLaw(np.array([0.0, g, 2.0 * g]), np.array([0.0, 0.0, k * g]))
+            joints.append((support.name, 2 * int(node), contact))
+
+    # one factorisation: the two planes, then a unit moment (force) at each nonlinear joint
     n_j = len(joints)
     rhs = np.zeros((system.n_dofs, 2 + n_j))
     rhs[:, :2] = load
@@ -252,7 +278,7 @@ def solve_fe(
         )
         spring = np.array([_vector_moment(law, theta[j])[0] for j, law in enumerate(laws)])
         u = u - influence @ spring  # the joints push back with -m(r) e
-        for j, (name, _, law) in enumerate(joints):
+        for j, (name, _, law) in enumerate(joints[:n_flex]):
             r = float(np.hypot(*theta[j]))
             if r > law.last_angle:
                 warnings.append(
@@ -269,8 +295,8 @@ def solve_fe(
             warnings.append(
                 Diagnostic(
                     "flex-joint-not-converged",
-                    f"the nonlinear flex-joint iteration did not converge in {iterations} "
-                    "iterations",
+                    f"the nonlinear flex-joint (or support contact) iteration did not converge "
+                    f"in {iterations} iterations",
                     "This warning appears because the Newton iteration on the moment_angle law "
                     "stopped at max_iterations; raise analyses.static.max_iterations or check "
                     "the table for very steep segments.",
@@ -279,6 +305,22 @@ def solve_fe(
             )
 
     moment, shear = _nodal_forces(system, line, u, element_loads)
+    reactions = []
+    for support, node in zip(riser.supports, nodes, strict=True):
+        v, slope = u[2 * node], u[2 * node + 1]
+        r = float(np.hypot(v[0], v[1]))
+        stretch = max(0.0, r - support.gap)
+        force = -support.lateral_stiffness * stretch * v / r if r > 0.0 else np.zeros(2)
+        reactions.append(
+            SupportReaction(
+                name=support.name,
+                arc_length=support.arc_length,
+                force=force,
+                moment=-support.rotational_stiffness * slope,
+                displacement=r,
+                in_contact=bool(stretch > 0.0) or support.gap <= 0.0,
+            )
+        )
     label = "finite elements, " + f"{line.mesh.n_elements} elements"
     return station_result(
         "fe",
@@ -289,8 +331,9 @@ def solve_fe(
         bending_moment=moment,
         shear_force=shear,
         iterations=iterations,
-        nonlinear_joints=tuple(name for name, _, _ in joints),
+        nonlinear_joints=tuple(name for name, _, _ in joints[:n_flex]),
         warnings=tuple(warnings),
+        supports=tuple(reactions),
     )
 
 

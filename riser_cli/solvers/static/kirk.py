@@ -57,6 +57,11 @@ def applicability_problem(case: Case) -> str | None:
             f"the kirk method needs pinned ends (the sine terms carry no end moment), but the "
             f"top is {top} and the bottom is {bottom}"
         )
+    if case.riser.supports:
+        return (
+            "the kirk method has no lateral supports (its sine series carries no point "
+            "spring); the fe method includes riser.supports"
+        )
     return None
 
 

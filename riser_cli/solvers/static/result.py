@@ -37,6 +37,45 @@ SMALL_ANGLE_LIMIT = math.radians(10.0)
 
 
 @dataclass(frozen=True)
+class SupportReaction:
+    """The force and moment a lateral support (``riser.supports``) puts on the riser.
+
+    Attributes
+    ----------
+    name : str
+        The support's name.
+    arc_length : float
+        Where it acts [m].
+    force : ndarray (2,)
+        Reaction on the riser in x and y [N] (against the displacement: ``-k (|v| - gap) e``).
+    moment : ndarray (2,)
+        Reaction moment about the x- and y-plane rotations [N*m] (``-k_r theta``).
+    displacement : float
+        Lateral displacement magnitude at the support [m].
+    in_contact : bool
+        The displacement exceeds the gap (always True for a support without gap and any
+        displacement).
+    """
+
+    name: str
+    arc_length: float
+    force: np.ndarray
+    moment: np.ndarray
+    displacement: float
+    in_contact: bool
+
+    @property
+    def force_magnitude(self) -> float:
+        """Resultant lateral reaction [N]."""
+        return float(np.hypot(self.force[0], self.force[1]))
+
+    @property
+    def moment_magnitude(self) -> float:
+        """Resultant reaction moment [N*m]."""
+        return float(np.hypot(self.moment[0], self.moment[1]))
+
+
+@dataclass(frozen=True)
 class StaticResult:
     """Static state of the riser at its stations (mesh nodes), in both horizontal planes.
 
@@ -68,6 +107,8 @@ class StaticResult:
         solvers start from.
     iterations : int
         Newton iterations of the nonlinear flex-joint solution (0 when every joint is linear).
+    supports : tuple of SupportReaction
+        The reactions of ``riser.supports`` (``fe``; empty for a riser without supports).
     nonlinear_joints : tuple of str
         Ends (``top``, ``bottom``) with a ``moment_angle`` law.
     warnings : tuple of Diagnostic
@@ -86,6 +127,7 @@ class StaticResult:
     iterations: int = 0
     nonlinear_joints: tuple[str, ...] = ()
     warnings: tuple[Diagnostic, ...] = ()
+    supports: tuple[SupportReaction, ...] = ()
 
     @property
     def arc_length(self) -> np.ndarray:
@@ -181,6 +223,7 @@ def station_result(
     iterations: int = 0,
     nonlinear_joints: tuple[str, ...] = (),
     warnings: tuple[Diagnostic, ...] = (),
+    supports: tuple[SupportReaction, ...] = (),
 ) -> StaticResult:
     """Stresses and resultants of a static solution given per node and plane (module docstring).
 
@@ -220,6 +263,7 @@ def station_result(
         iterations=iterations,
         nonlinear_joints=tuple(nonlinear_joints),
         warnings=tuple(warnings),
+        supports=tuple(supports),
     )
     return _with_angle_warning(result)
 
