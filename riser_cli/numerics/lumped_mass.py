@@ -27,7 +27,10 @@ direction t (OTC 5531 eq 2: ``a_n (I - t t^T) + a_t t t^T``). F_j collects (OTC 
 - sea-floor contact: a vertical linear spring with damping per node (section 2, "Sea floor
   forces"), plus regularised Coulomb friction along and across the line (dynamics only);
 - tethers: linear springs from a node to a fixed point that go slack when shorter than their
-  length ("Buoys and Tether").
+  length ("Buoys and Tether");
+- lateral supports: horizontal springs at a node toward a fixed vertical axis, acting beyond a
+  radial gap g: ``F = -k max(0, r - g) e`` with r the horizontal distance from the axis and e
+  its direction (a guide or keel joint with clearance; no vertical force).
 
 Jacobians ``dF/dx`` and ``dF/dv`` are returned as node-pair 3x3 blocks for offsets -reach..reach
 (reach 2 with bending, 1 without), ready for banded factorisation: the paper solves its
@@ -81,6 +84,9 @@ class LineArrays:
         Per node lumped attachments: mass [kg], displaced volume [m^3], Ca [-], Cd A [m^2].
     tether_node, tether_anchor, tether_stiffness, tether_length : ndarray
         Tethers: node index (k,), fixed point (k, 3) [m], stiffness (k,) [N/m], length (k,) [m].
+    support_node, support_axis, support_stiffness, support_gap : ndarray
+        Lateral supports: node index (k,), horizontal position of the axis (k, 2) [m],
+        stiffness (k,) [N/m], radial gap (k,) [m].
     water_density, gravity : float
         [kg/m^3], [m/s^2].
     surface_level, contents_level : float
@@ -127,6 +133,10 @@ class LineArrays:
     tether_anchor: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     tether_stiffness: np.ndarray = field(default_factory=lambda: np.zeros(0))
     tether_length: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    support_node: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    support_axis: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    support_stiffness: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    support_gap: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self) -> None:
         # constants of the evaluation, computed once
@@ -559,6 +569,27 @@ def evaluate(
             ] * (_EYE - ee)
             np.add.at(x_diag, jt, -kt)
 
+    # --- lateral supports (horizontal, beyond the gap)
+    if line.support_node.size:
+        js = line.support_node
+        dh = x[js, :2] - line.support_axis
+        r = np.hypot(dh[:, 0], dh[:, 1])
+        safe = np.where(r > 0.0, r, 1.0)
+        eh = dh / safe[:, None]
+        stretch = np.maximum(r - line.support_gap, 0.0)
+        push = line.support_stiffness * stretch
+        np.add.at(force[:, :2], js, -push[:, None] * eh)
+        if x_diag is not None:
+            ee = eh[:, :, None] * eh[:, None, :]
+            touching = (stretch > 0.0)[:, None, None]
+            ks = touching * (
+                line.support_stiffness[:, None, None] * ee
+                + (push / safe)[:, None, None] * (np.eye(2) - ee)
+            )
+            block = np.zeros((js.size, 3, 3))
+            block[:, :2, :2] = ks
+            np.add.at(x_diag, js, -block)
+
     ev = Evaluation(
         force=force,
         mass=mass,
@@ -794,6 +825,10 @@ def potential_energy(line: LineArrays, x: np.ndarray) -> float:
         lt = np.linalg.norm(x[line.tether_node] - line.tether_anchor, axis=1)
         stretch = np.maximum(lt - line.tether_length, 0.0)
         energy += float(np.sum(0.5 * line.tether_stiffness * stretch**2))
+    if line.support_node.size:
+        dh = x[line.support_node, :2] - line.support_axis
+        stretch = np.maximum(np.hypot(dh[:, 0], dh[:, 1]) - line.support_gap, 0.0)
+        energy += float(np.sum(0.5 * line.support_stiffness * stretch**2))
     return energy
 
 

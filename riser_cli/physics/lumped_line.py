@@ -43,15 +43,20 @@ from riser_cli.model.vessel import HarmonicMotion, RaoMotion, Vessel
 from riser_cli.numerics.catenary import solve_catenary
 from riser_cli.numerics.waves import AiryField
 from riser_cli.physics.current import current_velocity
-from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError, SizeField
+from riser_cli.physics.mesh import MAX_ELEMENTS, Mesh, MeshTooLargeError, SizeField
 from riser_cli.physics.properties import (
     Fluid,
+    circle_area,
     drag_amplification_at,
+    element_properties,
+    section_at,
     section_drag_coefficient,
     section_properties,
     series_axial_stiffness,
     submerged_line_weight,
     submerged_weight,
+    tube_area,
+    tube_second_moment,
 )
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.vessel_motion import complex_raos, top_motion
@@ -550,6 +555,7 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
         for value in (a.arc_length, a.start, a.end):
             if value is not None:
                 breaks.append(value)
+    breaks += [x.arc_length for x in riser.supports]  # a node at each lateral support
     top, bottom = end_positions(case)
     if riser.top.position is None and riser.bottom.position is None:
         # a near-vertical riser crosses MWL at s = top elevation: put a node there
@@ -561,18 +567,19 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
     mid = 0.5 * (s[:-1] + s[1:])
     ends = np.asarray(riser.section_ends)
     seg_sec = np.clip(np.searchsorted(ends, mid, side="right") - 1, 0, len(riser.sections) - 1)
-    props = [section_properties(sec, riser.contents_density, env) for sec in riser.sections]
+    # per segment: a taper's exact segment means (physics.properties.element_properties)
+    props = element_properties(riser, env, Mesh(nodes=s, element_section=seg_sec))
 
     def per_seg(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[seg_sec]
 
     secs = riser.sections
-    ei = per_seg([p.bending_stiffness for p in props])
-    ea = per_seg([p.axial_stiffness for p in props])
-    area = per_seg([p.displaced_area for p in props])
-    mass = per_seg([p.structural_mass for p in props])
-    contents = per_seg([p.contents_mass for p in props])
-    drag_d = per_seg([sec.drag_diameter for sec in secs])
+    ei = props["bending_stiffness"]
+    ea = props["axial_stiffness"]
+    area = props["displaced_area"]
+    mass = props["structural_mass"].copy()
+    contents = props["contents_mass"]
+    drag_d = props["drag_diameter"]
     cdn = (
         per_seg([section_drag_coefficient(sec) for sec in secs])
         * drag_amplification_at(riser, mid)
@@ -681,11 +688,25 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
         tether_anchor=np.asarray(t_anchor, dtype=float).reshape(-1, 3),
         tether_stiffness=np.asarray(t_k, dtype=float),
         tether_length=np.asarray(t_len, dtype=float),
+        support_node=np.array(
+            [int(np.argmin(np.abs(s - x.arc_length))) for x in riser.supports], dtype=int
+        ),
+        # the support's axis: the vertical x = y = 0 of the undisplaced riser, fixed to the
+        # earth as in the beam model (the beam's v is measured from it)
+        support_axis=np.zeros((len(riser.supports), 2)),
+        support_stiffness=np.array([x.lateral_stiffness for x in riser.supports], dtype=float),
+        support_gap=np.array([x.gap for x in riser.supports], dtype=float),
     )
     node_sec = np.concatenate([seg_sec, seg_sec[-1:]])
+    section_top = np.asarray(riser.section_ends)[node_sec]
+    local = [section_at(secs[k], float(x)) for k, x in zip(node_sec, s - section_top, strict=True)]
 
     def per_node(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[node_sec]
+
+    def node_tube(name: str) -> np.ndarray:
+        # the local tube at each node (a taper's varies along it)
+        return np.array([getattr(x, name) for x in local], dtype=float)
 
     shape = initial_shape(arrays, s, top, bottom, env)
     top_mode: Literal["position", "tensioner"] = (
@@ -705,12 +726,14 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
         top_connection=riser.top.connection,
         bottom_connection=riser.bottom.connection,
         initial_shape=shape,
-        outer_diameter=per_node([sec.outer_diameter for sec in secs]),
-        inner_diameter=per_node([sec.inner_diameter for sec in secs]),
-        steel_area=per_node([p.steel_area for p in props]),
-        second_moment=per_node([p.second_moment for p in props]),
-        inner_area=per_node([p.inner_area for p in props]),
-        outer_area=per_node([p.outer_area for p in props]),
+        outer_diameter=node_tube("outer_diameter"),
+        inner_diameter=node_tube("inner_diameter"),
+        steel_area=np.asarray(tube_area(node_tube("outer_diameter"), node_tube("inner_diameter"))),
+        second_moment=np.asarray(
+            tube_second_moment(node_tube("outer_diameter"), node_tube("inner_diameter"))
+        ),
+        inner_area=np.asarray(circle_area(node_tube("inner_diameter"))),
+        outer_area=np.asarray(circle_area(node_tube("outer_diameter"))),
         yield_strength=per_node(
             [sec.yield_strength if sec.yield_strength is not None else np.nan for sec in secs]
         ),
