@@ -32,6 +32,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics import beam
@@ -98,6 +99,43 @@ def support_nodes(riser: Riser, line: DiscreteRiser) -> np.ndarray:
     nodes = line.mesh.nodes
     at = np.array([x.arc_length for x in riser.supports], dtype=float)
     return np.abs(nodes[None, :] - at[:, None]).argmin(axis=1) if at.size else at.astype(int)
+
+
+def support_warnings(
+    riser: Riser, source: str, spatial: str = "finite_element"
+) -> list[Diagnostic]:
+    """Diagnostics of the supports a linear analysis cannot take as given: a contact gap
+    taken closed (a linear spring), and a rotational stiffness the finite-difference chain
+    (no rotation DOFs) leaves out."""
+    out = []
+    gapped = [x.name for x in riser.supports if x.gap > 0.0]
+    if gapped:
+        out.append(
+            Diagnostic(
+                "support-gap-closed",
+                f"the {source} analysis takes the contact gap of {', '.join(gapped)} closed "
+                "(a linear spring from zero displacement)",
+                "This warning appears because the analysis is linear about its mean state; "
+                "the static fe solves the contact (a gap that stays open there means the "
+                "support carries nothing in the mean state, but this analysis still feels "
+                "its stiffness).",
+                source,
+            )
+        )
+    rotational = [x.name for x in riser.supports if x.rotational_stiffness > 0.0]
+    if rotational and spatial == "finite_difference":
+        out.append(
+            Diagnostic(
+                "method-outside-assumptions",
+                f"the finite_difference spatial model leaves out the rotational stiffness of "
+                f"{', '.join(rotational)} (it has no rotation DOFs); their lateral stiffness "
+                "is in",
+                "This warning appears because the finite-difference chain carries only "
+                "displacements; use spatial: finite_element for rotational supports.",
+                source,
+            )
+        )
+    return out
 
 
 def build_beam_system(

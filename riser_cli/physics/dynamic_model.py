@@ -46,7 +46,7 @@ from riser_cli.numerics.harmonic_series import HarmonicSeries
 from riser_cli.numerics.morison import drag_force, inertia_force
 from riser_cli.numerics.time_integration import highest_angular_frequency, rk4_stable_step
 from riser_cli.numerics.waves import airy_kinematics
-from riser_cli.physics.beam_model import BeamSystem, build_beam_system
+from riser_cli.physics.beam_model import BeamSystem, build_beam_system, support_nodes
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.properties import DiscreteRiser, bottom_mass_dynamic, element_properties
 from riser_cli.physics.sea_state import WaveComponents
@@ -187,8 +187,13 @@ def build_spatial_model(
     )
     lumped = chain.mass.copy()
     lumped[-1] += bottom_mass_dynamic(riser, environment)
+    springs = np.zeros(n_nodes)
+    for support, node in zip(riser.supports, support_nodes(riser, line), strict=True):
+        springs[node] += support.lateral_stiffness  # rotational: no DOF here (warned)
     stiffness = (
-        chain.bending_stiffness + fd.geometric_stiffness(mesh.nodes, line.effective_tension)
+        chain.bending_stiffness
+        + fd.geometric_stiffness(mesh.nodes, line.effective_tension)
+        + sp.diags(springs)
     ).tocsc()
     constrained = [
         i for i, end in ((0, riser.top), (n_nodes - 1, riser.bottom)) if end.connection != "free"

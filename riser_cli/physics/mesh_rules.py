@@ -13,6 +13,10 @@ decay as exp(-s / l_b); Bernitsas, Kokarakis & Imron 1985; Sparks 2007, ch. 4):
   moment, 5 % at that ratio, so softer joints act as pins (no moment peak at the end);
 - at a change of bending stiffness (a stress joint, a tension ring, a thicker joint), where
   the curvature jumps;
+- along a tapered section (a stress or taper joint), where EI and the stresses change along
+  the section: elements at most a tenth of the taper and with at most a 10 % change of EI
+  each (``TAPER_FRACTION``, ``TAPER_EI_STEP``), so the element means resolve the local
+  section;
 - just below the mean water level, where the linear wave (and current) loads jump from zero
   to their largest value, and over the wave zone, where the wave kinematics decay as
   exp(k z) with the decay length 1 / k of the wave number k (linear Airy waves).
@@ -49,7 +53,12 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics.waves import wave_number
 from riser_cli.physics.mesh import Mesh
-from riser_cli.physics.properties import effective_tension_at, section_properties
+from riser_cli.physics.properties import (
+    effective_tension_at,
+    mean_section_properties,
+    section_at,
+    section_properties,
+)
 
 #: Automatic element length at a stiff end, a stiffness change and MWL, over l_b [-].
 END_FRACTION = 0.25
@@ -65,6 +74,12 @@ DECAY_WARN_FRACTION = 0.25
 STIFF_JOINT_RATIO = 0.05
 #: Neighbouring sections whose EI differ by this ratio or more get a refined stretch [-].
 STIFFNESS_CHANGE_RATIO = 1.25
+#: Automatic element length in a taper, over the taper's length [-].
+TAPER_FRACTION = 0.1
+#: Largest relative change of EI over one automatic element in a taper [-].
+TAPER_EI_STEP = 0.1
+#: A taper's elements may be this many times the automatic length before a warning [-].
+TAPER_WARN_FACTOR = 2.0
 #: Growth ratio of the automatic mesh [-].
 GROWTH = 1.3
 #: Elements per half-wavelength of the riser's response at the excitation frequency [-].
@@ -125,6 +140,7 @@ def _end_layer(riser: Riser, case: Case, at_top: bool) -> Layer | None:
         return None
     s = 0.0 if at_top else riser.length
     section = riser.sections[0] if at_top else riser.sections[-1]
+    section = section_at(section, 0.0 if at_top else section.length)  # a taper's end
     ei = section_properties(section, riser.contents_density, case.environment).bending_stiffness
     l_b = bending_length(ei, effective_tension_at(riser, case.environment, s))
     if l_b is None:
@@ -153,9 +169,11 @@ def _stiffness_change_layers(riser: Riser, case: Case) -> list[Layer]:
     layers = []
     ends = riser.section_ends
     for i in range(len(riser.sections) - 1):
+        upper, lower = riser.sections[i], riser.sections[i + 1]
+        # either side of the joint (a taper's end values)
         ei = [
-            section_properties(s, riser.contents_density, case.environment).bending_stiffness
-            for s in riser.sections[i : i + 2]
+            section_properties(x, riser.contents_density, case.environment).bending_stiffness
+            for x in (section_at(upper, upper.length), section_at(lower, 0.0))
         ]
         if max(ei) < STIFFNESS_CHANGE_RATIO * min(ei):
             continue
@@ -178,6 +196,46 @@ def _stiffness_change_layers(riser: Riser, case: Case) -> list[Layer]:
     return layers
 
 
+def _taper_layers(riser: Riser, case: Case) -> list[Layer]:
+    """A stretch over each tapered section: elements at most ``TAPER_FRACTION`` of its length
+    and short enough that EI changes by at most ``TAPER_EI_STEP`` over one (its largest
+    relative gradient ``|d ln EI / ds|``, sampled along it); warned beyond
+    ``TAPER_WARN_FACTOR`` times that."""
+    layers = []
+    ends = riser.section_ends
+    env = case.environment
+    for index, section in enumerate(riser.sections):
+        if section.taper is None:
+            continue
+        x = np.linspace(0.0, section.length, 41)
+        ei = np.array(
+            [
+                section_properties(
+                    section_at(section, float(v)), riser.contents_density, env
+                ).bending_stiffness
+                for v in x
+            ]
+        )
+        gradient = float(np.max(np.abs(np.diff(np.log(ei)) / np.diff(x))))
+        by_length = TAPER_FRACTION * section.length
+        length = by_length
+        scale = f"a tenth of the taper's length {section.length:.4g} m"
+        if gradient > 0.0 and TAPER_EI_STEP / gradient < by_length:
+            length = TAPER_EI_STEP / gradient
+            scale = f"a change of EI of {TAPER_EI_STEP:.0%} per element"
+        layers.append(
+            Layer(
+                f"in the taper of {section.name}",
+                float(ends[index]),
+                float(ends[index + 1]),
+                length,
+                TAPER_WARN_FACTOR * length,
+                f"{TAPER_WARN_FACTOR:g} x {scale}",
+            )
+        )
+    return layers
+
+
 def _wave_number(case: Case) -> float | None:
     waves = case.environment.waves
     if waves is None or waves.type not in _PERIODIC_WAVES or not waves.period:
@@ -195,7 +253,8 @@ def _wave_zone_layer(riser: Riser, case: Case) -> Layer | None:
         return None
     s_top = max(s_mwl, 0.0)
     index = int(np.searchsorted(riser.section_ends, s_top, side="right") - 1)
-    section = riser.sections[min(index, len(riser.sections) - 1)]
+    index = min(index, len(riser.sections) - 1)
+    section = section_at(riser.sections[index], s_top - riser.section_ends[index])
     ei = section_properties(section, riser.contents_density, case.environment).bending_stiffness
     l_b = bending_length(ei, effective_tension_at(riser, case.environment, s_top))
     decay = 1.0 / k
@@ -233,6 +292,7 @@ def resolution_layers(case: Case, waves: bool = True) -> list[Layer]:
     riser = case.riser
     layers = [x for x in (_end_layer(riser, case, True), _end_layer(riser, case, False)) if x]
     layers += _stiffness_change_layers(riser, case)
+    layers += _taper_layers(riser, case)
     if waves:
         zone = _wave_zone_layer(riser, case)
         if zone is not None:
@@ -262,7 +322,7 @@ def _response_length(case: Case) -> float:
     shortest = math.inf
     ends = riser.section_ends
     for i, section in enumerate(riser.sections):
-        props = section_properties(section, riser.contents_density, env)
+        props = mean_section_properties(section, riser.contents_density, env)
         tension = max(0.0, min(effective_tension_at(riser, env, float(s)) for s in ends[i : i + 2]))
         ei, m = props.bending_stiffness, props.dynamic_mass_submerged
         k2 = (-tension + math.sqrt(tension**2 + 4.0 * ei * m * omega**2)) / (2.0 * ei)

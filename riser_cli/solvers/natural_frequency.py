@@ -38,7 +38,12 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics import beam, modal, power_series, sine_series
-from riser_cli.physics.beam_model import BeamSystem, build_beam_system, stress_resultants
+from riser_cli.physics.beam_model import (
+    BeamSystem,
+    build_beam_system,
+    stress_resultants,
+    support_warnings,
+)
 from riser_cli.physics.mesh import build_mesh
 from riser_cli.physics.mesh_rules import mesh_warnings, resolve_mesh_settings
 from riser_cli.physics.properties import DiscreteRiser, discretise, total_effective_weight
@@ -261,6 +266,7 @@ def _context(case: Case, settings: NaturalFrequencySettings) -> tuple[_Context, 
     """Mesh and properties, whether the riser is uniform (and why not), the end kinds."""
     warnings: list[Diagnostic] = []
     riser = case.riser
+    warnings += support_warnings(riser, SOURCE)
     top, note_top = _linear_end(riser.top)
     bottom, note_bottom = _linear_end(riser.bottom)
     for note in (note_top, note_bottom):

@@ -66,6 +66,7 @@ from riser_cli.numerics.time_integration import (
     runge_kutta4,
     runge_kutta45,
 )
+from riser_cli.physics.beam_model import support_warnings
 from riser_cli.physics.dynamic_model import (
     FluidKinematics,
     LiftModel,
@@ -533,6 +534,7 @@ def solve_time_domain(
     warnings: list[Diagnostic] = []
     line = _mesh_line(case, settings.mesh)
     warnings += mesh_warnings(case, line.mesh, "time_domain")
+    warnings += support_warnings(riser, "time_domain", settings.spatial)
     model = build_spatial_model(riser, env, line, settings.spatial)
     components = wave_components(env.waves, env) if env.waves is not None else None
     top = inputs.top_motion or _case_top_motion(case, components, None)

@@ -20,7 +20,7 @@ from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion
 from riser_cli.numerics.waves import airy_kinematics
-from riser_cli.physics.beam_model import BeamSystem, build_beam_system
+from riser_cli.physics.beam_model import BeamSystem, build_beam_system, support_warnings
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import Mesh, build_mesh
 from riser_cli.physics.mesh_rules import mesh_warnings, resolve_mesh_settings
@@ -239,6 +239,7 @@ def build_problem(
     warnings: list[Diagnostic] = []
     mesh, line, system = discretised_riser(case, settings, node_tension)
     warnings += mesh_warnings(case, mesh, "frequency_domain")
+    warnings += support_warnings(riser, "frequency_domain")
     omega, components = _frequencies(case)
     motion = top_motion(case.vessel, components, omega)
     z = line.elevation
