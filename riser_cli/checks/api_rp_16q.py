@@ -30,7 +30,12 @@ from riser_cli.model.criteria import ApiRp16qCriteria
 from riser_cli.model.environment import Environment
 from riser_cli.model.quantities import to_output
 from riser_cli.model.riser import Riser
-from riser_cli.physics.properties import circle_area, effective_tension_at, length_in_air
+from riser_cli.physics.properties import (
+    circle_area,
+    effective_tension_at,
+    length_in_air,
+    mean_section_properties,
+)
 
 CODE = "api_rp_16q"
 TITLE = "API RP 16Q drilling riser"
@@ -148,9 +153,12 @@ def tension_data(riser: Riser, environment: Environment, criteria: ApiRp16qCrite
             continue
         dry = length_in_air(riser.top.elevation, start, end)
         wet = (end - start) - dry
-        a_i = float(circle_area(section.inner_diameter))
-        a_o = float(circle_area(section.outer_diameter))
-        a_b = float(circle_area(section.buoyancy_diameter))
+        # a taper: the exact means over the piece (the weight is linear in them)
+        mean = mean_section_properties(
+            section, riser.contents_density, environment, start - ends[index], end - ends[index]
+        )
+        a_i, a_o, a_b = mean.inner_area, mean.outer_area, mean.displaced_area
+        mass = mean.structural_mass
         if criteria.buoyancy_sections is not None:
             buoyant = section.name in criteria.buoyancy_sections
         else:
@@ -161,8 +169,8 @@ def tension_data(riser: Riser, environment: Environment, criteria: ApiRp16qCrite
             else a_o
         )
         displaced = bare if buoyant else a_b
-        flooded_submerged = g * (section.mass_per_length + rho_w * a_i - rho_w * displaced) * wet
-        weight = flooded_submerged + g * section.mass_per_length * dry
+        flooded_submerged = g * (mass + rho_w * a_i - rho_w * displaced) * wet
+        weight = flooded_submerged + g * mass * dry
         if buoyant:
             a_f = max(0.0, a_b - bare)
             # the buoyancy material's own mass leaves W_s when its density is known

@@ -21,6 +21,7 @@ import math
 
 from riser_cli.checks.api_rp_2rd import allowable_stress, moment_limit, tension_limit
 from riser_cli.model.quantities import to_output
+from riser_cli.physics.properties import section_at
 
 #: Summary-key endings and the limit each takes: (ending, quantity of the key's unit).
 _KINDS = (
@@ -50,11 +51,16 @@ def api_rp_2rd_limit(loaded, key: str) -> float | None:
         if sigma_y is None or not math.isfinite(sigma_y):
             continue
         s_allow = float(allowable_stress(sigma_y, criteria.cf, criteria.allowable_factor))
-        if kind == "effective_tension":
-            value = tension_limit(section.outer_diameter, section.inner_diameter, s_allow)
-        elif kind == "bending_moment":
-            value = moment_limit(section.outer_diameter, section.inner_diameter, s_allow)
-        else:
-            value = s_allow
-        limits.append(float(to_output(float(value), kind)))
+        # a taper: both of its ends (the tube limits are monotone along it)
+        tapered = section.taper is not None
+        for tube in (section_at(section, 0.0), section_at(section, section.length))[
+            : 2 if tapered else 1
+        ]:
+            if kind == "effective_tension":
+                value = tension_limit(tube.outer_diameter, tube.inner_diameter, s_allow)
+            elif kind == "bending_moment":
+                value = moment_limit(tube.outer_diameter, tube.inner_diameter, s_allow)
+            else:
+                value = s_allow
+            limits.append(float(to_output(float(value), kind)))
     return min(limits) if limits else None
