@@ -31,8 +31,10 @@ def governing_elements(line: DiscreteRiser) -> np.ndarray:
     n_el = line.mesh.n_elements
     below = np.minimum(np.arange(n_nodes), n_el - 1)
     above = np.maximum(np.arange(n_nodes) - 1, 0)
-    factor = line.outer_diameter / (2.0 * line.second_moment)
-    return np.where(factor[above] > factor[below], above, below)
+    d_below, _, _, i_below = line.node_tube(below)
+    d_above, _, _, i_above = line.node_tube(above)
+    # the local tubes at the node (a taper's, not its element mean)
+    return np.where(d_above / (2.0 * i_above) > d_below / (2.0 * i_below), above, below)
 
 
 def von_mises_from_extremes(
@@ -55,7 +57,7 @@ def von_mises_from_extremes(
         np.minimum(np.arange(n_nodes), n_el - 1),
         np.maximum(np.arange(n_nodes) - 1, 0),
     ):
-        d_o, d_i = line.outer_diameter[element], line.inner_diameter[element]
+        d_o, d_i, area, inertia = line.node_tube(element)
         a_i, a_o = circle_area(d_i), circle_area(d_o)
         for tension in (effective_tension_min, effective_tension_max):
             vm = pipe_stresses(
@@ -65,8 +67,8 @@ def von_mises_from_extremes(
                 p_o,
                 d_o,
                 d_i,
-                line.steel_area[element],
-                line.second_moment[element],
+                area,
+                inertia,
             ).von_mises
             worst = np.maximum(worst, vm)
     return worst
@@ -92,7 +94,7 @@ def properties_envelope(line: DiscreteRiser, riser: Riser, analysis: str = "prop
     zero = np.zeros(line.mesh.nodes.size)
     el = governing_elements(line)
     e_by_section = np.array([s.youngs_modulus for s in riser.sections])
-    d_o, d_i = line.outer_diameter[el], line.inner_diameter[el]
+    d_o, d_i, _, _ = line.node_tube(el)
     wall = wall_tension(
         line.effective_tension,
         line.internal_pressure,

@@ -444,6 +444,9 @@ class DiscreteRiser:
         Per node [N].
     internal_pressure, external_pressure : ndarray
         Per node [Pa].
+    end_outer_diameter, end_inner_diameter : ndarray (n_elements, 2) or None
+        OD and ID at the two ends of each element [m] when the riser has a taper (None
+        otherwise: every element uniform); :meth:`node_tube` reads them.
     """
 
     mesh: Mesh
@@ -465,6 +468,37 @@ class DiscreteRiser:
     wall_tension: np.ndarray
     internal_pressure: np.ndarray
     external_pressure: np.ndarray
+    end_outer_diameter: np.ndarray | None = None
+    end_inner_diameter: np.ndarray | None = None
+
+    def node_tube(
+        self, element: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The local tube at each node, on the side of ``element`` (one element index per
+        node, the element below or above it): OD [m], ID [m], A_s [m^2] and I [m^4].
+
+        A uniform element gives its own values; a taper's element its tube at that node
+        (:attr:`end_outer_diameter`), so stresses at a stress joint's ends use the local
+        section, not the element's mean.
+        """
+        element = np.asarray(element, dtype=int)
+        if self.end_outer_diameter is None or self.end_inner_diameter is None:
+            return (
+                self.outer_diameter[element],
+                self.inner_diameter[element],
+                self.steel_area[element],
+                self.second_moment[element],
+            )
+        nodes = np.arange(element.size)
+        end = (element < nodes).astype(int)  # the element above the node: its lower end
+        od = self.end_outer_diameter[element, end]
+        id_ = self.end_inner_diameter[element, end]
+        return (
+            od,
+            id_,
+            np.asarray(tube_area(od, id_), dtype=float),
+            np.asarray(tube_second_moment(od, id_), dtype=float),
+        )
 
     @property
     def top_tension(self) -> float:
@@ -577,6 +611,18 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
 
     p_in, p_out = pipe_pressures(z_nodes, riser, environment)
     wall = wall_tension(tension, p_in, p_out, a_in_nodes, a_out_nodes)
+    end_od = end_id = None
+    if any(x.taper is not None for x in sections):
+        end_od = np.repeat(fields["outer_diameter"][:, None], 2, axis=1)
+        end_id = np.repeat(fields["inner_diameter"][:, None], 2, axis=1)
+        for index, section in enumerate(sections):
+            if section.taper is None:
+                continue
+            for e in np.flatnonzero(sec == index):
+                for side in (0, 1):
+                    local = section_at(section, mesh.nodes[e + side] - ends[index])
+                    end_od[e, side] = local.outer_diameter
+                    end_id[e, side] = local.inner_diameter
 
     return DiscreteRiser(
         mesh=mesh,
@@ -601,6 +647,8 @@ def discretise(riser: Riser, environment: Environment, mesh: Mesh) -> DiscreteRi
         wall_tension=wall,
         internal_pressure=p_in,
         external_pressure=p_out,
+        end_outer_diameter=end_od,
+        end_inner_diameter=end_id,
     )
 
 

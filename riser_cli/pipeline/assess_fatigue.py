@@ -136,12 +136,8 @@ def headline_method(settings: FatigueSettings, available: tuple[str, ...]) -> tu
 def _section_arrays(line):
     """A_s, I, D_o and wall thickness per node, of the element that governs the stress."""
     el = governing_elements(line)
-    return (
-        line.steel_area[el],
-        line.second_moment[el],
-        line.outer_diameter[el],
-        line.wall_thickness[el],
-    )
+    d_o, d_i, area, inertia = line.node_tube(el)  # the local tube (a taper's)
+    return (area, inertia, d_o, 0.5 * (d_o - d_i))
 
 
 def assessment_from_lives(

@@ -1033,14 +1033,11 @@ class _Recorder:
         self.joint_magnitude = RunningStatistics(())
         self.mapped = np.zeros((3 * n_nodes, 2))
         node_elem = np.minimum(np.arange(n_nodes), mesh.n_elements - 1)
-        self.stress_factor = line.outer_diameter[node_elem] / (2.0 * line.second_moment[node_elem])
-        self.steel_area = line.steel_area[node_elem]
-        hoop, radial = lame_stresses(
-            line.internal_pressure,
-            line.external_pressure,
-            line.outer_diameter[node_elem],
-            line.inner_diameter[node_elem],
-        )
+        # the local tube at each node (a taper's, not its element mean)
+        d_o, d_i, area, inertia = line.node_tube(node_elem)
+        self.stress_factor = d_o / (2.0 * inertia)
+        self.steel_area = area
+        hoop, radial = lame_stresses(line.internal_pressure, line.external_pressure, d_o, d_i)
         self.hoop, self.radial = hoop, radial
         self.profile = tension.profile
         self.static_tension = line.effective_tension

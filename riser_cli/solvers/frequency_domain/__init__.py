@@ -135,8 +135,19 @@ class FrequencyDomainResult:
 
 def _stress_factor(problem: DynamicProblem) -> np.ndarray:
     line = problem.line
-    f = line.outer_diameter / (2.0 * line.second_moment)
-    return np.maximum(np.concatenate(([f[0]], f)), np.concatenate((f, [f[-1]])))
+    if line.end_outer_diameter is None:
+        f = line.outer_diameter / (2.0 * line.second_moment)
+        return np.maximum(np.concatenate(([f[0]], f)), np.concatenate((f, [f[-1]])))
+    # a taper: the local tubes at the node on both sides
+    n_nodes, n_el = line.mesh.nodes.size, line.mesh.n_elements
+    sides = []
+    for element in (
+        np.minimum(np.arange(n_nodes), n_el - 1),
+        np.maximum(np.arange(n_nodes) - 1, 0),
+    ):
+        d_o, _, _, inertia = line.node_tube(element)
+        sides.append(d_o / (2.0 * inertia))
+    return np.maximum(*sides)
 
 
 def _spectrum_stations(problem: DynamicProblem, settings, sigma_stress: np.ndarray) -> np.ndarray:

@@ -203,12 +203,11 @@ class StaticResult:
 
 def _side_stresses(line: DiscreteRiser, moment: np.ndarray, element: np.ndarray):
     """Wall tension and stresses at the nodes with the properties of ``element`` (per node)."""
-    d_o, d_i = line.outer_diameter[element], line.inner_diameter[element]
+    # the local tube at the node (a taper's, not its element's mean)
+    d_o, d_i, area, inertia = line.node_tube(element)
     p_i, p_o = line.internal_pressure, line.external_pressure
     wall = wall_tension(line.effective_tension, p_i, p_o, circle_area(d_i), circle_area(d_o))
-    stresses = pipe_stresses(
-        wall, moment, p_i, p_o, d_o, d_i, line.steel_area[element], line.second_moment[element]
-    )
+    stresses = pipe_stresses(wall, moment, p_i, p_o, d_o, d_i, area, inertia)
     return wall, stresses
 
 
