@@ -35,6 +35,7 @@ from riser_cli.physics.properties import (
     effective_tension_at,
     length_in_air,
     mean_section_properties,
+    section_at,
 )
 
 CODE = "api_rp_16q"
@@ -181,7 +182,7 @@ def tension_data(riser: Riser, environment: Environment, criteria: ApiRp16qCrite
     internal_area = (
         criteria.internal_area
         if criteria.internal_area is not None
-        else float(circle_area(bottom.inner_diameter))
+        else float(circle_area(section_at(bottom, bottom.length).inner_diameter))
     )
     z = riser.bottom.elevation
     mud_height = max(0.0, riser.contents_surface_elevation - z)

@@ -52,6 +52,7 @@ def viv_structure(case: Case, settings: VivSettings) -> tuple[VivStructure, list
             c = section.strakes.coverage
             factor[at] = 1.0 - c + c * section.strakes.lift_factor
     wet = line.elevation < 0.0
+    d_o, d_i, _, _ = line.node_tube(node_element)  # the local tube (a taper's, not its mean)
     structure = VivStructure(
         line=line,
         arc_length=mesh.nodes.copy(),
@@ -59,8 +60,8 @@ def viv_structure(case: Case, settings: VivSettings) -> tuple[VivStructure, list
         weights=trapezoid_weights(mesh.nodes),
         wet=wet,
         diameter=line.drag_diameter[node_element],
-        strength_diameter=line.outer_diameter[node_element],
-        wall_thickness=line.wall_thickness[node_element],
+        strength_diameter=d_o,
+        wall_thickness=0.5 * (d_o - d_i),
         youngs_modulus=np.array([s.youngs_modulus for s in sections])[section_of],
         mass=line.dynamic_mass[node_element],
         lift_factor=factor,
