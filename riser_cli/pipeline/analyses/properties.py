@@ -110,8 +110,9 @@ def present(
             Column("arc_length", mesh.nodes),
             *elevation,
             Column("section", tuple(names[i] for i in mesh.element_section[node_elem])),
-            Column("outer_diameter", line.outer_diameter[node_elem]),
-            Column("inner_diameter", line.inner_diameter[node_elem]),
+            # the local tube at the node (a taper's, not its element mean)
+            Column("outer_diameter", line.node_tube(node_elem)[0]),
+            Column("inner_diameter", line.node_tube(node_elem)[1]),
             Column("bending_stiffness", line.bending_stiffness[node_elem]),
             Column("dynamic_mass", line.dynamic_mass[node_elem]),
             Column("effective_weight", line.effective_weight[node_elem]),
