@@ -177,6 +177,14 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 )
     for index, support in enumerate(riser.get("supports") or []):
         _support_problems(support, top["elevation"], length, ("riser", "supports", index), add)
+    if riser.get("supports") and has_positions:
+        add(
+            "lateral supports need a near-vertical riser, but this line is laid out between "
+            "two end positions",
+            ("riser", "supports"),
+            "a support acts toward the vertical axis of the undisplaced riser; remove the "
+            "supports or the end positions",
+        )
     out += _natural_frequency_problems(doc, marks, filename)
     out += _viv_problems(doc, marks, filename)
     out += attachment_problems(doc, marks, filename)

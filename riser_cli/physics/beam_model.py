@@ -126,7 +126,7 @@ def support_warnings(
     if rotational and spatial == "finite_difference":
         out.append(
             Diagnostic(
-                "method-outside-assumptions",
+                "support-rotation-left-out",
                 f"the finite_difference spatial model leaves out the rotational stiffness of "
                 f"{', '.join(rotational)} (it has no rotation DOFs); their lateral stiffness "
                 "is in",

@@ -650,6 +650,18 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
                     "rotational_stiffness for the stiffness you mean.",
                 )
             )
+    rotational = [x.name for x in riser.supports if x.rotational_stiffness > 0.0]
+    if rotational:
+        notes.append(
+            (
+                "support-rotation-left-out",
+                f"the lumped-mass line leaves out the rotational stiffness of "
+                f"{', '.join(rotational)}; their lateral springs are in",
+                "This warning appears because the lumped-mass supports act on the nodes' "
+                "positions only; the beam analyses (static fe, dynamics) take the rotational "
+                "spring.",
+            )
+        )
     vertical = riser.top.position is None and riser.bottom.position is None
     down = np.array([0.0, 0.0, -1.0])
     directions = (down if vertical else None, down if vertical else None)

@@ -141,3 +141,13 @@ def test_a_misspelt_support_key_is_caught_by_the_schema():
         riser.load_case(_supports({"arc_length": 40, "lateral_stifness": 1e6}))
     paths = [p.path for p in info.value.problems]
     assert ("riser", "supports", 0, "lateral_stifness") in paths
+
+
+def test_supports_on_a_line_laid_out_between_two_positions_are_refused():
+    doc = _supports({"arc_length": 40, "lateral_stiffness": 1e6})
+    doc["riser"]["top"] = {"position": [0.0, 0.0, 0.0]}
+    doc["riser"]["bottom"] = {"position": [30.0, 0.0, -95.0]}
+    with pytest.raises(riser.CaseError) as info:
+        riser.load_case(doc)
+    paths = [p.path for p in info.value.problems]
+    assert ("riser", "supports") in paths
