@@ -252,7 +252,8 @@ def solve_fe(
     n_flex = len(joints)
     nodes = support_nodes(riser, line)
     for support, node in zip(riser.supports, nodes, strict=True):
-        if support.gap > 0.0:
+        # (a support at an end whose displacement is prescribed has nothing to solve)
+        if support.gap > 0.0 and 2 * int(node) not in system.constrained:
             g, k = support.gap, support.lateral_stiffness
             contact = MomentAngleLaw(np.array([0.0, g, 2.0 * g]), np.array([0.0, 0.0, k * g]))
             joints.append((support.name, 2 * int(node), contact))
