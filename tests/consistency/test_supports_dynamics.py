@@ -63,3 +63,11 @@ def test_a_rigid_support_holds_its_node_in_the_dynamic_analyses(spatial):
     del free["riser"]["supports"]
     free_fd, free_td = _mid_amplitudes(free)
     assert free_fd > 0.3 and free_td > 0.3
+
+
+def test_the_kirk_modal_method_leaves_itself_out_with_supports():
+    doc = copy.deepcopy(CASE)
+    doc["analyses"] = {"frequency_domain": {"elements": 100, "methods": ["fe", "kirk"]}}
+    run = riser.run(riser.load_case(doc))
+    assert "kirk" in run.results["frequency_domain"].skipped
+    assert "skipped" in run.summary["analyses"]["frequency_domain"]["kirk"]

@@ -199,6 +199,11 @@ def solve_frequency_domain(
             drag_method = "equivalent"
         elif name == "kirk":
             reason = applicability_problem(case.riser.top.connection, case.riser.bottom.connection)
+            if not reason and case.riser.supports:
+                reason = (
+                    "method kirk has no lateral supports (its sine modes carry no point "
+                    "spring); method fe includes riser.supports"
+                )
             if reason:
                 skipped[name] = reason
                 others = [m for m in settings.methods if m != name]
