@@ -65,8 +65,61 @@ class Strakes:
 
 
 @dataclass(frozen=True)
+class Taper:
+    """The lower-end values of a tapered section (stress joint, taper joint).
+
+    Each diameter varies linearly along the section, from the section's own value at its top
+    to the value here at its lower end. The mass in air per length scales with the steel area
+    (``mass_per_length`` is the value at the top); EI and EA follow the local tube unless the
+    section overrides them (then they stay constant).
+
+    Attributes
+    ----------
+    outer_diameter, inner_diameter : float
+        Wall diameters at the lower end [m].
+    buoyancy_diameter, drag_diameter : float
+        Displaced and drag diameters at the lower end [m] (the outer diameter there unless the
+        section gives its own, which then stays constant).
+    """
+
+    outer_diameter: float
+    inner_diameter: float
+    buoyancy_diameter: float
+    drag_diameter: float
+
+
+@dataclass(frozen=True)
+class Support:
+    """A lateral support of the riser (keel joint, guide frame, centraliser).
+
+    A linear spring on the lateral displacement at one node, in both horizontal planes, acting
+    once the displacement magnitude exceeds the contact gap; optionally a rotational spring
+    (only without a gap).
+
+    Attributes
+    ----------
+    name : str
+        Label in tables and warnings.
+    arc_length : float
+        Arc length of the support along the riser [m] (a node of every beam mesh).
+    lateral_stiffness : float
+        Force per lateral displacement beyond the gap [N/m].
+    rotational_stiffness : float
+        Moment per rotation [N*m/rad].
+    gap : float
+        Radial clearance before contact [m]; 0 = a linear spring.
+    """
+
+    name: str
+    arc_length: float
+    lateral_stiffness: float
+    rotational_stiffness: float = 0.0
+    gap: float = 0.0
+
+
+@dataclass(frozen=True)
 class Section:
-    """A length of uniform pipe (or line) along the riser.
+    """A length of pipe (or line) along the riser: uniform, or tapered (``taper``).
 
     All defaults that depend on other fields (drag diameter = outer diameter, mass per length =
     density * steel area, ...) are already resolved by the case loader.
@@ -123,6 +176,8 @@ class Section:
         The same as a fraction of the nominal wall [-] (API 5L / DNV-ST-F101 write 0.125 for
         seamless pipe); the tolerance is ``fabrication_tolerance + fraction * t`` (the case
         layer sets at most one of the two).
+    taper : Taper or None
+        Lower-end values of a tapered section; None = uniform.
     """
 
     name: str
@@ -149,7 +204,7 @@ class Section:
     corrosion_allowance: float = 0.0
     fabrication_tolerance: float = 0.0
     fabrication_tolerance_fraction: float = 0.0
-
+    taper: Taper | None = None
 
     @property
     def nominal_wall(self) -> float:
@@ -287,6 +342,8 @@ class Riser:
         How the case gave the top tension: ``top_tension`` is always the effective tension at
         s = 0; with ``wall`` the case layer converted the given wall tension once
         (:func:`riser_cli.physics.properties.effective_from_wall_tension`).
+    supports : tuple of Support
+        Lateral supports along the riser, by arc length.
     """
 
     top_tension: float
@@ -306,6 +363,7 @@ class Riser:
     shut_in_pressure: float | None = None
     incidental_pressure: float | None = None
     top_tension_kind: TopTensionKind = "effective"
+    supports: tuple[Support, ...] = ()
 
     @property
     def length(self) -> float:

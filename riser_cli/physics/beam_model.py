@@ -14,6 +14,13 @@ End connections (Kirk et al. 1979 use ball joints at both ends):
 - ``flex_joint``: v prescribed, rotational spring k_r on theta (moment = k_r theta);
 - ``free`` (bottom only): nothing prescribed; the bottom lumped mass (with its added mass) sits
   on the end node.
+
+Lateral supports (``riser.supports``: keel joint, guide frames, centralisers) are linear springs
+at their node (the mesh puts one there, :func:`riser_cli.physics.mesh.breakpoints`): the
+lateral stiffness on v, the rotational stiffness on theta, the same in both planes. A contact
+gap is taken closed here (a linear spring: natural frequencies, frequency domain, the time
+domain's linear model); the static fe leaves gapped supports out of this matrix and solves
+their contact itself (:mod:`riser_cli.solvers.static.fe`).
 """
 
 from __future__ import annotations
@@ -25,6 +32,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics import beam
@@ -40,7 +48,7 @@ class BeamSystem:
     line : DiscreteRiser
         The discretised riser the matrices come from.
     stiffness : scipy.sparse.csc_matrix
-        K = K_bending + K_geometric + flex-joint springs [N/m, N, N*m/rad].
+        K = K_bending + K_geometric + flex-joint and support springs [N/m, N, N*m/rad].
     bending_stiffness, geometric_stiffness : scipy.sparse.csc_matrix
         The two parts of K without springs.
     mass : scipy.sparse.csc_matrix
@@ -85,6 +93,51 @@ def _end_constraints(end: EndConnection, v_dof: int, theta_dof: int) -> list[int
     return [v_dof]
 
 
+def support_nodes(riser: Riser, line: DiscreteRiser) -> np.ndarray:
+    """Node index of each of ``riser.supports`` on the mesh of ``line`` (the nearest node;
+    the mesh has one at each support)."""
+    nodes = line.mesh.nodes
+    at = np.array([x.arc_length for x in riser.supports], dtype=float)
+    return np.abs(nodes[None, :] - at[:, None]).argmin(axis=1) if at.size else at.astype(int)
+
+
+def support_warnings(
+    riser: Riser, source: str, spatial: str = "finite_element"
+) -> list[Diagnostic]:
+    """Diagnostics of the supports a linear analysis cannot take as given: a contact gap
+    taken closed (a linear spring), and a rotational stiffness the finite-difference chain
+    (no rotation DOFs) leaves out."""
+    out = []
+    gapped = [x.name for x in riser.supports if x.gap > 0.0]
+    if gapped:
+        out.append(
+            Diagnostic(
+                "support-gap-closed",
+                f"the {source} analysis takes the contact gap of {', '.join(gapped)} closed "
+                "(a linear spring from zero displacement)",
+                "This warning appears because the analysis is linear about its mean state; "
+                "the static fe solves the contact (a gap that stays open there means the "
+                "support carries nothing in the mean state, but this analysis still feels "
+                "its stiffness).",
+                source,
+            )
+        )
+    rotational = [x.name for x in riser.supports if x.rotational_stiffness > 0.0]
+    if rotational and spatial == "finite_difference":
+        out.append(
+            Diagnostic(
+                "support-rotation-left-out",
+                f"the finite_difference spatial model leaves out the rotational stiffness of "
+                f"{', '.join(rotational)} (it has no rotation DOFs); their lateral stiffness "
+                "is in",
+                "This warning appears because the finite-difference chain carries only "
+                "displacements; use spatial: finite_element for rotational supports.",
+                source,
+            )
+        )
+    return out
+
+
 def build_beam_system(
     riser: Riser,
     environment: Environment,
@@ -120,6 +173,9 @@ def build_beam_system(
     for end, t_dof in ((riser.top, top_t), (riser.bottom, bottom_t)):
         if end.connection == "flex_joint":
             springs[t_dof, t_dof] = end.rotational_stiffness
+    for support, node in zip(riser.supports, support_nodes(riser, line), strict=True):
+        springs[2 * node, 2 * node] += support.lateral_stiffness
+        springs[2 * node + 1, 2 * node + 1] += support.rotational_stiffness
     m[bottom_v, bottom_v] += bottom_mass_dynamic(riser, environment)
     constrained = np.array(
         sorted(

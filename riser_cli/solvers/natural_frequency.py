@@ -38,7 +38,12 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.numerics import beam, modal, power_series, sine_series
-from riser_cli.physics.beam_model import BeamSystem, build_beam_system, stress_resultants
+from riser_cli.physics.beam_model import (
+    BeamSystem,
+    build_beam_system,
+    stress_resultants,
+    support_warnings,
+)
 from riser_cli.physics.mesh import build_mesh
 from riser_cli.physics.mesh_rules import mesh_warnings, resolve_mesh_settings
 from riser_cli.physics.properties import DiscreteRiser, discretise, total_effective_weight
@@ -261,6 +266,7 @@ def _context(case: Case, settings: NaturalFrequencySettings) -> tuple[_Context, 
     """Mesh and properties, whether the riser is uniform (and why not), the end kinds."""
     warnings: list[Diagnostic] = []
     riser = case.riser
+    warnings += support_warnings(riser, SOURCE)
     top, note_top = _linear_end(riser.top)
     bottom, note_bottom = _linear_end(riser.bottom)
     for note in (note_top, note_bottom):
@@ -295,6 +301,8 @@ def _context(case: Case, settings: NaturalFrequencySettings) -> tuple[_Context, 
         if len(kinds) > 1:
             reasons.append(f"{len(riser.sections)} sections with different properties")
         dry = float(np.sum(mesh.element_lengths[~line.submerged]))
+        if any(x.taper is not None for x in riser.sections):
+            reasons.append("a tapered section")
         if dry > 0.0:
             reasons.append(f"its top {dry:.4g} m are above MWL, with no buoyancy or added mass")
         if not reasons:
@@ -448,6 +456,11 @@ def _sine_reason(ctx: _Context) -> str:
         return "a fixed end: the sine modes have a free end rotation and cannot hold it at zero"
     if ctx.bottom == "free":
         return "a free bottom end: the sine modes pin both ends"
+    if ctx.riser.supports:
+        return (
+            "lateral supports (riser.supports): the sine series here has no point springs, "
+            "only the fe method includes them"
+        )
     return ""
 
 
@@ -505,6 +518,8 @@ def _power_series_reason(ctx: _Context, top_tension: float) -> str:
         if kind != "pinned":
             what = {"spring": "a flex joint (rotational spring)"}.get(kind, f"a {kind} end")
             reasons.append(f"the {name} has {what}")
+    if ctx.riser.supports:
+        reasons.append("it has lateral supports (riser.supports)")
     tension = _node_tension(ctx, top_tension)
     if np.min(tension) < -1e-9 * np.max(np.abs(tension)):  # round-off at T_r = 1 is no compression
         reasons.append("the effective tension is negative (compression) near the bottom")

@@ -66,6 +66,7 @@ from riser_cli.numerics.time_integration import (
     runge_kutta4,
     runge_kutta45,
 )
+from riser_cli.physics.beam_model import support_warnings
 from riser_cli.physics.dynamic_model import (
     FluidKinematics,
     LiftModel,
@@ -538,6 +539,7 @@ def solve_time_domain(
     warnings: list[Diagnostic] = []
     line = _mesh_line(case, settings.mesh)
     warnings += mesh_warnings(case, line.mesh, "time_domain")
+    warnings += support_warnings(riser, "time_domain", settings.spatial)
     model = build_spatial_model(riser, env, line, settings.spatial)
     components = wave_components(env.waves, env) if env.waves is not None else None
     top = inputs.top_motion or _case_top_motion(case, components, None)
@@ -1043,14 +1045,11 @@ class _Recorder:
         self.joint_magnitude = RunningStatistics(())
         self.mapped = np.zeros((3 * n_nodes, 2))
         node_elem = np.minimum(np.arange(n_nodes), mesh.n_elements - 1)
-        self.stress_factor = line.outer_diameter[node_elem] / (2.0 * line.second_moment[node_elem])
-        self.steel_area = line.steel_area[node_elem]
-        hoop, radial = lame_stresses(
-            line.internal_pressure,
-            line.external_pressure,
-            line.outer_diameter[node_elem],
-            line.inner_diameter[node_elem],
-        )
+        # the local tube at each node (a taper's, not its element mean)
+        d_o, d_i, area, inertia = line.node_tube(node_elem)
+        self.stress_factor = d_o / (2.0 * inertia)
+        self.steel_area = area
+        hoop, radial = lame_stresses(line.internal_pressure, line.external_pressure, d_o, d_i)
         self.hoop, self.radial = hoop, radial
         # the inner fibre (less bending, more hoop stress under an internal overpressure):
         # its largest von Mises stress follows from the moment's and the axial stress's
