@@ -30,7 +30,7 @@ from riser_cli.model.riser import (
     Strakes,
 )
 from riser_cli.model.vessel import Tensioner, Vessel
-from riser_cli.physics.lumped_line import estimated_top_tension
+from riser_cli.physics.lumped_line import estimated_top_tension, hang_off_catenary
 from riser_cli.physics.properties import free_hanging_top_tension, tube_area
 
 _DEG = math.pi / 180.0
@@ -103,6 +103,85 @@ def set_line_top_tension(doc: dict) -> None:
     provisional = build_riser({**riser, "top_tension": 1.0})
     vessel = build_vessel(doc.get("vessel", {}))
     riser["top_tension"] = estimated_top_tension(provisional, env, vessel)
+
+
+#: Relative agreement of a restated anchor position or top tension with the hang-off solution
+#: (a resolved case restates both; anything further off contradicts the angle).
+HANG_OFF_AGREEMENT = 1.0e-6
+
+
+def set_hang_off(doc: dict) -> list[tuple[str, tuple, str]]:
+    """For ``riser.top.angle``: the anchor position and the top tension of the catenary.
+
+    The elastic catenary with sea-bed contact of the line hanging at the angle
+    (:func:`riser_cli.physics.lumped_line.hang_off_catenary`) gives the layback; the anchor
+    goes that far from the hang-off along ``azimuth`` on the sea bed, the top gets its
+    position (``[0, 0, elevation]`` unless given) and ``top_tension`` the catenary's. A
+    ``top_tension`` or ``riser.bottom.position`` already in the case must agree with them (a
+    resolved case restates them); otherwise they contradict the angle.
+
+    Returns
+    -------
+    list of (message, YAML path, hint)
+        Problems; the doc is completed only when there are none.
+    """
+    riser = doc["riser"]
+    top = riser["top"]
+    if top.get("angle") is None:
+        return []
+    env = build_environment(doc["environment"])
+    provisional = build_riser({**riser, "top_tension": 1.0})
+    angle = top["angle"] * _DEG
+    where = ("riser", "top", "angle")
+    try:
+        solution = hang_off_catenary(provisional, env, angle)
+    except ValueError as exc:
+        return [
+            (
+                f"no catenary hangs at {top['angle']:.6g} deg from the top: {exc}",
+                where,
+                "a smaller angle (or a longer line) reaches the sea bed; every section must be "
+                "heavier than water",
+            )
+        ]
+    azimuth = top.get("azimuth", 0.0) * _DEG
+    x0, y0 = (top["position"][0], top["position"][1]) if "position" in top else (0.0, 0.0)
+    anchor = [
+        x0 + solution.layback * math.cos(azimuth),
+        y0 + solution.layback * math.sin(azimuth),
+        -env.water_depth,
+    ]
+    problems = []
+    given = riser["bottom"].get("position")
+    scale = max(solution.layback, env.water_depth)
+    if given is not None and math.dist(given, anchor) > HANG_OFF_AGREEMENT * scale:
+        problems.append(
+            (
+                f"riser.bottom.position {list(given)} contradicts the hang-off angle, which puts "
+                f"the anchor at [{anchor[0]:.6g}, {anchor[1]:.6g}, {anchor[2]:.6g}] "
+                f"(layback {solution.layback:.6g} m)",
+                ("riser", "bottom", "position"),
+                "give the angle or the bottom position, not both",
+            )
+        )
+    tension = riser.get("top_tension")
+    if tension is not None and abs(tension - solution.top_tension) > (
+        HANG_OFF_AGREEMENT * solution.top_tension
+    ):
+        problems.append(
+            (
+                f"top_tension {tension:.6g} N contradicts the hang-off angle, for which the "
+                f"catenary's top tension is {solution.top_tension:.6g} N",
+                ("riser", "top_tension"),
+                "give the angle or the top tension, not both",
+            )
+        )
+    if problems:
+        return problems
+    top.setdefault("position", [0.0, 0.0, top["elevation"]])
+    riser["bottom"]["position"] = anchor
+    riser["top_tension"] = solution.top_tension
+    return []
 
 
 def build_case(doc: dict) -> Case:
@@ -179,6 +258,8 @@ def _end(end: dict) -> EndConnection:
         rotational_stiffness=end.get("rotational_stiffness", 0.0),
         moment_angle=tuple((a * _DEG, m) for a, m in table) if table else None,
         position=tuple(position) if position else None,
+        angle=end["angle"] * _DEG if end.get("angle") is not None else None,
+        azimuth=end.get("azimuth", 0.0) * _DEG,
     )
 
 
@@ -209,6 +290,7 @@ def build_riser(riser: dict) -> Riser:
                 if s.get("lift_table")
                 else None
             ),
+            sn_curve=s.get("sn_curve"),
         )
         for s in riser["sections"]
     )

@@ -102,8 +102,44 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
                 ("riser", name, "elevation"),
                 "give the position alone (its z is the elevation)",
             )
+    hang_off = top.get("angle") is not None
+    for key in ("angle", "azimuth"):
+        if key in bottom:
+            add(
+                f"{key} is a key of riser.top (the hang-off), not of the bottom",
+                ("riser", "bottom", key),
+                "give riser.top.angle (and azimuth) for a catenary's hang-off angle",
+            )
+    if "azimuth" in top and not hang_off:
+        add(
+            "riser.top.azimuth goes with riser.top.angle",
+            ("riser", "top", "azimuth"),
+            "give the hang-off angle, or give both end positions instead",
+        )
+    if hang_off:
+        if bottom["connection"] == "free":
+            add(
+                "a hang-off angle needs the bottom on the sea bed, not free",
+                ("riser", "top", "angle"),
+                "the anchor of a catenary is pinned (or fixed) on the sea bed",
+            )
+        elif abs(bottom["elevation"] + depth) > SPAN_TOLERANCE:
+            add(
+                f"a hang-off angle needs the bottom on the sea bed (z = {-depth:.6g} m), not at "
+                f"z = {bottom['elevation']:.6g} m",
+                ("riser", "bottom", "elevation"),
+                "leave riser.bottom.elevation out (it defaults to -water_depth)",
+            )
+        if riser.get("attachments"):
+            add(
+                "the hang-off angle is solved for a plain catenary: no attachments",
+                ("riser", "top", "angle"),
+                "for a lazy wave or a line with clumps give both end positions instead",
+            )
     has_positions = "position" in top and "position" in bottom
-    if has_positions:
+    if hang_off:
+        pass  # the anchor follows from the angle (build.set_hang_off)
+    elif has_positions:
         chord = math.dist(top["position"], bottom["position"])
         # a taut line may be shorter than the distance between its ends (it is stretched
         # into place), but not by more than any line stretches (20 %)
@@ -140,7 +176,12 @@ def structural_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]
             "vessel.offset is the mean horizontal offset of the top [m], usually a few per "
             "cent of the water depth; check its value and unit",
         )
-    if "top_tension" not in riser and bottom["connection"] != "free" and not has_positions:
+    if (
+        "top_tension" not in riser
+        and bottom["connection"] != "free"
+        and not has_positions
+        and not hang_off
+    ):
         add(
             "missing required key 'top_tension'",
             ("riser",),

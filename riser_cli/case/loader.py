@@ -17,6 +17,7 @@ from riser_cli.case.build import (
     build_case,
     complete_defaults,
     set_free_hanging_tension,
+    set_hang_off,
     set_line_top_tension,
 )
 from riser_cli.case.checks import (
@@ -194,6 +195,12 @@ def resolve(
     if problems:
         raise CaseError(problems)
     set_free_hanging_tension(doc)
+    problems = [
+        Problem(message, path=path, line=marks.line(path), hint=hint, file=filename)
+        for message, path, hint in set_hang_off(doc)
+    ]
+    if problems:
+        raise CaseError(problems)
     set_line_top_tension(doc)
     case = build_case(doc)
     problems = mesh_problems(case, doc, marks, filename)

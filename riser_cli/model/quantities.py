@@ -220,6 +220,7 @@ QUANTITIES: dict[str, QuantitySpec] = {
         # lumped-mass lines
         _q("horizontal_tension", "kN", "Horizontal part of the line's pull on its top support"),
         _q("touchdown_arc_length", "m", "Arc length from the top of the first sea-bed contact"),
+        _q("layback", "m", "Horizontal distance from the hang-off to the anchor"),
         _q(
             "dynamic_tension_amplification",
             "",

@@ -31,6 +31,12 @@ class EndConnection:
         Nonlinear flex-joint law, angles increasing from 0.
     position : tuple of float or None
         [x, y, z] of the end [m], for lines that are not near-vertical.
+    angle : float or None
+        Top only: hang-off angle from the vertical [rad] of a catenary, for which the case
+        layer solved the anchor position and the top tension (``riser.top.angle``).
+    azimuth : float
+        Top only, with ``angle``: direction from the hang-off to the anchor, from x toward y
+        [rad].
     """
 
     connection: ConnectionType
@@ -38,6 +44,8 @@ class EndConnection:
     rotational_stiffness: float = 0.0
     moment_angle: tuple[tuple[float, float], ...] | None = None
     position: tuple[float, float, float] | None = None
+    angle: float | None = None
+    azimuth: float = 0.0
 
     @property
     def restrains_translation(self) -> bool:
@@ -109,6 +117,8 @@ class Section:
     lift_table : tuple of (A/D [-], C_L [-]) or None
         Cross-flow VIV lift coefficient against amplitude ratio for this section; None = the
         VIV analysis' table.
+    sn_curve : str or None
+        DNV-RP-C203 S-N curve class of the section's fatigue; None = the fatigue settings'.
     """
 
     name: str
@@ -130,6 +140,7 @@ class Section:
     axial_damping: float = 0.0
     strakes: Strakes | None = None
     lift_table: tuple[tuple[float, float], ...] | None = None
+    sn_curve: str | None = None
 
 
 @dataclass(frozen=True)

@@ -225,3 +225,156 @@ def solve_catenary(
         # the suspended solution would pull the anchor down through a sea bed
         raise ValueError("the catenary would need a downward anchor force on the sea bed")
     return CatenarySolution(h, v, 0.0, length, weight, axial_stiffness)
+
+
+@dataclass(frozen=True)
+class HangOff:
+    """An elastic catenary hanging from its top at a given angle and resting on the sea bed.
+
+    Attributes
+    ----------
+    angle : float
+        Top angle from the vertical [rad].
+    horizontal_tension : float
+        H [N] (constant along the line, also along the frictionless grounded length).
+    top_vertical : float
+        V at the top [N], ``H / tan(angle)``: the weight of the suspended length.
+    layback : float
+        Horizontal distance from the top to the anchor at the far end of the line [m].
+    touchdown_arc_length : float
+        Unstretched arc length from the top to the touch-down point [m].
+    touchdown_distance : float
+        Horizontal distance from the top to the touch-down point [m].
+    """
+
+    angle: float
+    horizontal_tension: float
+    top_vertical: float
+    layback: float
+    touchdown_arc_length: float
+    touchdown_distance: float
+
+    @property
+    def top_tension(self) -> float:
+        """Effective tension at the top sqrt(H^2 + V^2) [N]."""
+        return math.hypot(self.horizontal_tension, self.top_vertical)
+
+
+def _hang_from_top(h, v_top, lengths, weights, stiffnesses):
+    """Drop, horizontal run and touch-down of a piecewise uniform elastic catenary, from the top.
+
+    Each segment of uniform w and EA adds (Irvine 1981 eqs 2.7-2.8, integrated from the top with
+    V falling by w per unstretched length) ``dx = H/w [asinh(V1/H) - asinh(V2/H)] + H l / EA``
+    and ``dz = H/w [sqrt(1 + (V1/H)^2) - sqrt(1 + (V2/H)^2)] + (V1 + V2) l / (2 EA)``; where V
+    reaches 0 the line touches the bed, and the rest lies on it stretched by H:
+    ``dx = l (1 + H / EA)``. Returns (drop, run to the touch-down point, total run, touch-down
+    arc length); the drop is NaN when V stays positive to the end (no touch-down).
+    """
+    x = z = s = 0.0
+    v1 = v_top
+    touchdown = math.nan
+    x_td = math.nan
+    for length, w, ea in zip(lengths, weights, stiffnesses, strict=True):
+        if not math.isnan(touchdown):
+            x += length * (1.0 + h / ea)
+            continue
+        suspended = min(length, v1 / w)
+        v2 = v1 - w * suspended
+        x += h / w * (math.asinh(v1 / h) - math.asinh(v2 / h)) + h * suspended / ea
+        z += h / w * (math.hypot(1.0, v1 / h) - math.hypot(1.0, v2 / h)) + (
+            (v1 + v2) * suspended / (2.0 * ea)
+        )
+        if suspended < length or v2 <= 0.0:
+            touchdown = s + suspended
+            x_td = x
+            x += (length - suspended) * (1.0 + h / ea)
+            v1 = 0.0
+        else:
+            v1 = v2
+        s += length
+    if math.isnan(touchdown):
+        return math.nan, math.nan, x, math.nan
+    return z, x_td, x, touchdown
+
+
+def solve_hang_off(
+    angle: float,
+    height: float,
+    lengths,
+    weights,
+    axial_stiffnesses,
+    tol: float = 1e-12,
+) -> HangOff:
+    """Elastic catenary of a given top angle, from a top ``height`` above a flat sea bed.
+
+    The line (segments top to bottom, each uniform: unstretched length l, submerged weight w
+    per length, axial stiffness EA) hangs from its top at ``angle`` from the vertical, touches
+    a frictionless sea bed tangentially (V = 0 there) and lies on it to its far end, the
+    anchor. With V = H / tan(angle) at the top, the drop of the suspended part grows with H;
+    H is the root of ``drop(H) = height`` (bisection on a bracket, then the layback and the
+    touch-down point follow from :func:`_hang_from_top`). For one uniform segment the drop is
+    ``H/w (1/sin(angle) - 1) + H^2 / (2 EA w tan(angle)^2)`` (the grounded form of the module
+    docstring with V = H / tan(angle)), a quadratic in H, solved in closed form.
+
+    Parameters
+    ----------
+    angle : float
+        Top angle from the vertical [rad], 0 < angle < pi/2.
+    height : float
+        Height of the top above the sea bed [m], > 0.
+    lengths, weights, axial_stiffnesses : sequence of float
+        Per segment, top first: [m], [N/m] (> 0), [N].
+
+    Raises
+    ------
+    ValueError
+        When the line is too short to reach the sea bed at that angle, or the input is out of
+        range.
+
+    Examples
+    --------
+    >>> sol = solve_hang_off(math.radians(12.0), 1000.0, [2500.0], [1000.0], [1e10])
+    >>> round(math.degrees(math.atan2(sol.horizontal_tension, sol.top_vertical)), 9)
+    12.0
+    """
+    lengths = [float(v) for v in lengths]
+    weights = [float(v) for v in weights]
+    stiffnesses = [float(v) for v in axial_stiffnesses]
+    if not 0.0 < angle < 0.5 * math.pi:
+        raise ValueError("the top angle must lie between 0 and 90 degrees")
+    if height <= 0.0:
+        raise ValueError("the top must lie above the sea bed")
+    if min(weights) <= 0.0 or min(lengths) <= 0.0 or min(stiffnesses) <= 0.0:
+        raise ValueError("every segment needs a positive length, submerged weight and EA")
+    cot = 1.0 / math.tan(angle)
+    if len(lengths) == 1:
+        w, ea = weights[0], stiffnesses[0]
+        a = cot**2 / (2.0 * ea * w)
+        b = (1.0 / math.sin(angle) - 1.0) / w
+        h = 2.0 * height / (b + math.sqrt(b * b + 4.0 * a * height))
+    else:
+        # a rigid line of the lightest weight drops most for a given H: start the bracket there
+        hi = height * min(weights) / (1.0 / math.sin(angle) - 1.0)
+        lo = 0.0
+        for _ in range(200):
+            drop = _hang_from_top(hi, hi * cot, lengths, weights, stiffnesses)[0]
+            if math.isnan(drop) or drop >= height:
+                break
+            lo, hi = hi, 2.0 * hi
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            drop = _hang_from_top(mid, mid * cot, lengths, weights, stiffnesses)[0]
+            if math.isnan(drop) or drop >= height:
+                hi = mid
+            else:
+                lo = mid
+            if hi - lo <= tol * hi:
+                break
+        h = hi
+    drop, x_td, layback, s_td = _hang_from_top(h, h * cot, lengths, weights, stiffnesses)
+    if math.isnan(drop) or abs(drop - height) > 1e-6 * height:
+        raise ValueError(
+            "the line is too short to reach the sea bed at this top angle: its whole weight "
+            "hangs before the drop is covered"
+        )
+    return HangOff(angle, h, h * cot, layback, s_td, x_td)

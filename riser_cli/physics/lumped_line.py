@@ -40,7 +40,7 @@ from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment
 from riser_cli.model.riser import EndConnection, Riser
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion, Vessel
-from riser_cli.numerics.catenary import solve_catenary
+from riser_cli.numerics.catenary import HangOff, solve_catenary, solve_hang_off
 from riser_cli.numerics.waves import AiryField
 from riser_cli.physics.current import current_velocity
 from riser_cli.physics.mesh import MAX_ELEMENTS, MeshTooLargeError, SizeField
@@ -382,6 +382,9 @@ class LumpedLine:
         [Pa], NaN where the section has none.
     notes : tuple of str
         Modelling choices worth a warning (text, reason).
+    top_angle : float or None
+        The hang-off angle the case gave (``riser.top.angle``) [rad], for which the case layer
+        placed the anchor.
     """
 
     arrays: LineArrays
@@ -403,6 +406,7 @@ class LumpedLine:
     outer_area: np.ndarray
     yield_strength: np.ndarray
     notes: tuple[tuple[str, str, str], ...] = field(default_factory=tuple)
+    top_angle: float | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -715,6 +719,7 @@ def build_lumped_line(case: Case, mesh: MeshSettings) -> LumpedLine:
             [sec.yield_strength if sec.yield_strength is not None else np.nan for sec in secs]
         ),
         notes=tuple(notes),
+        top_angle=riser.top.angle,
     )
 
 
@@ -740,6 +745,39 @@ def estimated_top_tension(riser: Riser, environment: Environment, vessel: Vessel
             except ValueError:
                 continue
     return max(abs(weight), 1.0)
+
+
+def hang_off_catenary(riser: Riser, environment: Environment, angle: float) -> HangOff:
+    """The catenary of the riser hanging at ``angle`` from the vertical from its top
+    (``riser.top.elevation``) onto the sea bed: horizontal tension, top tension, layback and
+    touch-down point (:func:`riser_cli.numerics.catenary.solve_hang_off`, each section a
+    uniform elastic segment of its effective weight and EA, the length above MWL, taken as
+    ``z_top / cos(angle)``, at its weight in air).
+
+    Raises
+    ------
+    ValueError
+        When no catenary fits (a section lighter than water, a line too short to reach the
+        sea bed at that angle).
+    """
+    props = [section_properties(sec, riser.contents_density, environment) for sec in riser.sections]
+    in_air = max(riser.top.elevation, 0.0) / math.cos(angle)
+    lengths, weights, stiffnesses = [], [], []
+    start = 0.0
+    for sec, p in zip(riser.sections, props, strict=True):
+        end = start + sec.length
+        dry = min(max(in_air - start, 0.0), sec.length)
+        for piece, w in (
+            (dry, p.effective_weight_in_air),
+            (sec.length - dry, p.effective_weight_submerged),
+        ):
+            if piece > 0.0:
+                lengths.append(piece)
+                weights.append(w)
+                stiffnesses.append(p.axial_stiffness)
+        start = end
+    height = riser.top.elevation + environment.water_depth
+    return solve_hang_off(angle, height, lengths, weights, stiffnesses)
 
 
 def mass_in_air(line: LineArrays) -> np.ndarray:

@@ -107,6 +107,18 @@ def summary(result: LumpedMassResult) -> dict:
         summary_key("static_top", "angle"): _out(st.angle[0], "angle"),
         summary_key("static_bottom", "angle"): _out(st.angle[-1], "angle"),
     }
+    if result.line.top_angle is not None:
+        # the hang-off angle the case asked for, as the statics give it: the direction of the
+        # line's pull on the top (its segment's tension plus the top node's share of weight
+        # lies along the tangent at the top), and the anchor's distance the case layer solved
+        top_f = st.top_force
+        out[summary_key("top", "angle")] = _out(
+            math.atan2(float(np.hypot(top_f[0], top_f[1])), abs(float(top_f[2]))), "angle"
+        )
+        out[column_name("layback")] = _out(
+            float(np.hypot(*(result.line.bottom_position[:2] - result.line.top_position[:2]))),
+            "layback",
+        )
     if not math.isnan(st.touchdown_arc_length):
         out[column_name("touchdown_arc_length")] = _out(
             st.touchdown_arc_length, "touchdown_arc_length"
