@@ -105,6 +105,28 @@ def circumferential_stress(
     return t / a + (mx * np.sin(theta) - my * np.cos(theta)) * r / i
 
 
+def curve_groups(settings, sn_curves, n_s: int) -> list[tuple[SNCurve, np.ndarray]]:
+    """The S-N curves of ``n_s`` stations, each with the indices of its stations.
+
+    Parameters
+    ----------
+    settings : FatigueSettings
+        Its ``sn_curve`` stands for every station without one, its ``environment`` for all.
+    sn_curves : sequence of (str or None) or None
+        DNV-RP-C203 curve class per station (a section's ``sn_curve``); None = the settings'.
+    n_s : int
+    """
+    names = [settings.sn_curve] * n_s if sn_curves is None else list(sn_curves)
+    if len(names) != n_s:
+        raise ValueError(f"{len(names)} S-N curves for {n_s} stations")
+    names = [settings.sn_curve if name is None else name for name in names]
+    groups = []
+    for name in dict.fromkeys(names):
+        stations = np.array([j for j, other in enumerate(names) if other == name], dtype=int)
+        groups.append((sn_curve(name, settings.environment), stations))
+    return groups
+
+
 def history_damage(
     stress: np.ndarray,
     curve: SNCurve,
@@ -362,6 +384,7 @@ def fatigue_from_histories(
     second_moment,
     outer_diameter,
     wall_thickness,
+    sn_curves=None,
 ) -> FatigueLife:
     """Fatigue life per station from time-domain sea states (the time-domain hook).
 
@@ -373,10 +396,12 @@ def fatigue_from_histories(
         One per scatter-diagram cell (probabilities as in the diagram).
     steel_area, second_moment, outer_diameter, wall_thickness : array_like
         Per station [m^2], [m^4], [m], [m]; ``settings.thickness`` overrides the wall.
+    sn_curves : sequence of (str or None), optional
+        S-N curve class per station (its section's); None = ``settings.sn_curve`` everywhere.
     """
 
-    curve = sn_curve(settings.sn_curve, settings.environment)
     n_s = np.asarray(sea_states[0].wall_tension).shape[-1] if sea_states else 0
+    groups = curve_groups(settings, sn_curves, n_s)
     area, inertia, diameter, thickness = (
         np.broadcast_to(np.asarray(v, dtype=float), (n_s,))
         for v in (
@@ -403,8 +428,15 @@ def fatigue_from_histories(
                 diameter[j],
                 settings.circumferential_points,
             )
-            damage = station_damage(stress, state.duration, curve, settings.scf, thickness[j])
-            rate[j] = damage.damage_points / damage.duration
+            for curve, stations in groups:
+                inside = stations[(stations >= j.start) & (stations < j.stop)]
+                if inside.size == 0:
+                    continue
+                local = inside - j.start
+                damage = station_damage(
+                    stress[:, local], state.duration, curve, settings.scf, thickness[inside]
+                )
+                rate[inside] = damage.damage_points / damage.duration
         cells.append(SeaStateDamage(state.hs, state.tp, state.probability, rate))
     return long_term_damage(cells, settings.design_fatigue_factor, settings.design_life)
 
@@ -561,6 +593,7 @@ def fatigue_from_spectra(
     second_moment,
     outer_diameter,
     wall_thickness,
+    sn_curves=None,
 ) -> tuple[dict[str, FatigueLife], list[SpectralRates]]:
     """Fatigue life per station by each spectral method, over the scatter diagram.
 
@@ -572,6 +605,8 @@ def fatigue_from_spectra(
         One per scatter-diagram cell.
     steel_area, second_moment, outer_diameter, wall_thickness : array_like
         Per station [m^2], [m^4], [m], [m]; ``settings.thickness`` overrides the wall.
+    sn_curves : sequence of (str or None), optional
+        S-N curve class per station (its section's); None = ``settings.sn_curve`` everywhere.
 
     Returns
     -------
@@ -581,21 +616,34 @@ def fatigue_from_spectra(
         Per sea state (stress statistics for the report).
     """
 
-    curve = sn_curve(settings.sn_curve, settings.environment)
     thickness = wall_thickness if settings.thickness is None else settings.thickness
-    per_state = [
-        spectral_damage_rates(
-            state,
-            curve,
-            steel_area,
-            second_moment,
-            outer_diameter,
-            thickness,
-            settings.scf,
-            settings.circumferential_points,
-        )
-        for state in sea_states
-    ]
+    n_s = np.asarray(steel_area).size
+    groups = curve_groups(settings, sn_curves, n_s)
+
+    def rates_of(state):
+        # every curve's rates at every station, each station keeping its own curve's
+        out = None
+        for curve, stations in groups:
+            r = spectral_damage_rates(
+                state,
+                curve,
+                steel_area,
+                second_moment,
+                outer_diameter,
+                thickness,
+                settings.scf,
+                settings.circumferential_points,
+            )
+            if out is None:
+                out = r
+            else:
+                for method in SPECTRAL_METHODS:
+                    out.rates[method][stations] = r.rates[method][stations]
+        if out is None:
+            raise ValueError("no stations")
+        return out
+
+    per_state = [rates_of(state) for state in sea_states]
     lives = {}
     for method in SPECTRAL_METHODS:
         cells = [

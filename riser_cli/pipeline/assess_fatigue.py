@@ -37,7 +37,11 @@ from riser_cli.checks.fatigue import (
     fatigue_from_histories,
     fatigue_from_spectra,
 )
-from riser_cli.model.analyses import FrequencyDomainSettings, TimeDomainSettings
+from riser_cli.model.analyses import (
+    FrequencyDomainSettings,
+    LumpedMassSettings,
+    TimeDomainSettings,
+)
 from riser_cli.model.case import Case
 from riser_cli.model.checks import (
     NOT_EVALUATED,
@@ -55,6 +59,7 @@ from riser_cli.solvers.frequency_domain import (
     FrequencyDomainResult,
     solve_frequency_domain,
 )
+from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
 from riser_cli.solvers.time_domain import TimeDomainResult, solve_time_domain
 
 NAME = "fatigue"
@@ -142,6 +147,14 @@ def _section_arrays(line):
         line.outer_diameter[el],
         line.wall_thickness[el],
     )
+
+
+def section_curves(case: Case, line) -> list[str | None]:
+    """Per node of a beam line, the S-N curve of the section whose element governs its stress
+    (``sections[i].sn_curve``; None = the fatigue settings')."""
+    sections = case.riser.sections
+    element_section = line.mesh.element_section[governing_elements(line)]
+    return [sections[int(i)].sn_curve for i in element_section]
 
 
 def assessment_from_lives(
@@ -292,7 +305,9 @@ def frequency_domain_fatigue(
         )
         stats.append(float(cell_case_waves.heading))
     area, inertia, d_o, wall = _section_arrays(problem.line)
-    lives, rates = fatigue_from_spectra(fatigue, spectra, area, inertia, d_o, wall)
+    lives, rates = fatigue_from_spectra(
+        fatigue, spectra, area, inertia, d_o, wall, section_curves(case, problem.line)
+    )
     sea_states = []
     for cell, heading, r in zip(cells, stats, rates, strict=True):
         worst = np.argmax(r.stress_std, axis=1)
@@ -486,7 +501,9 @@ def time_domain_fatigue(
     line = result.line
     area, inertia, d_o = histories.steel_area, histories.second_moment, histories.outer_diameter
     wall = histories.wall_thickness
-    life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall)
+    node_curves = section_curves(case, solved.line)
+    curves = [node_curves[int(j)] for j in solved.history_nodes]
+    life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall, curves)
     statistics = _history_statistics(states, area, inertia, d_o, fatigue.circumferential_points)
     sea_states = tuple(
         FatigueSeaState(
@@ -523,6 +540,154 @@ def time_domain_fatigue(
         "time_domain",
         line.mesh.nodes,
         line.elevation,
+        {"rainflow": life},
+        fatigue,
+        sea_states,
+        tuple(notes),
+    )
+    return assessment, tuple(warnings)
+
+
+def _lumped_fatigue_settings(settings: LumpedMassSettings, period: float) -> LumpedMassSettings:
+    """The lumped-mass settings of a fatigue simulation: the histories sampled every
+    ``output_interval`` or Tp / 40 (at most 0.1 s; every step when the step is longer)."""
+    interval = settings.output_interval
+    if interval is None and math.isfinite(period) and period > 0.0:
+        interval = min(0.1, period / FATIGUE_SAMPLES_PER_PERIOD)
+    return replace(settings, output_interval=interval, history_arc_lengths=())
+
+
+def _lumped_sections(line) -> tuple[np.ndarray, ...]:
+    """A_s, I, D_o, wall thickness and section index per node of a lumped line: at a change of
+    section those of the segment with the larger outer-fibre factor ``D_o / (2 I)`` (the
+    thinner wall carries the larger bending stress, as :func:`governing_elements`)."""
+    n = line.arc_length.size
+    # node k carries the section of segment k (the bottom node that of the last segment)
+    seg = np.minimum(np.arange(n - 1), n - 2)
+    below = np.minimum(np.arange(n), n - 2)
+    above = np.maximum(np.arange(n) - 1, 0)
+    factor = line.outer_diameter[seg] / (2.0 * line.second_moment[seg])
+    use = np.where(factor[above] > factor[below], above, below)
+    wall = 0.5 * (line.outer_diameter - line.inner_diameter)
+    return (
+        line.steel_area[use],
+        line.second_moment[use],
+        line.outer_diameter[use],
+        wall[use],
+        line.segment_section[use],
+    )
+
+
+def lumped_mass_fatigue(
+    case: Case,
+    settings: LumpedMassSettings,
+    result: LumpedMassResult,
+) -> tuple[FatigueAssessment | None, tuple[Diagnostic, ...]]:
+    """Rainflow fatigue of the lumped-mass line (the touch-down zone of a catenary) over the
+    case's sea states.
+
+    As :func:`time_domain_fatigue`: one lumped-mass simulation per sea state of
+    :func:`fatigue_sea_states` (the analysis's settings, the histories sampled as
+    :func:`_lumped_fatigue_settings`; the case's own run stands for a cell equal to its sea
+    state), the wall tension and the two bending moments at every node
+    (:class:`riser_cli.solvers.lumped_mass.StressHistory`) turned into the axial stress at
+    ``fatigue.circumferential_points`` around the wall, rainflow-counted (ASTM E1049), Miner's
+    sum on each node's section's S-N curve (DNV-RP-C203), weighted by the cells' probabilities
+    (:func:`riser_cli.checks.fatigue.fatigue_from_histories`). None when the analysis has no
+    dynamics (``duration: 0``).
+    """
+    fatigue = case.fatigue
+    if fatigue is None:
+        raise ValueError("the fatigue assessment needs case.fatigue")
+    if settings.duration <= 0.0:
+        return None, ()
+    waves = case.environment.waves
+    seen = {(w.code, w.message) for w in result.warnings}
+    warnings: list[Diagnostic] = []
+    if fatigue.scatter_diagram:
+        cells = fatigue.scatter_diagram
+        cell_cases = [
+            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
+            for c in cells
+        ]
+        periods = [c.tp for c in cells]
+    else:
+        hs = waves.height if waves is not None else 0.0
+        period = _case_period(case)
+        cells = (SeaState(hs, period, 1.0, waves.heading if waves is not None else None),)
+        cell_cases = [case]
+        periods = [period]
+    states, headings = [], []
+    for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
+        own = cell_case.environment.waves == waves
+        if own and result.stress is not None:
+            solved = result
+        else:
+            solved = solve_lumped_mass(
+                cell_case, _lumped_fatigue_settings(settings, period), stress_histories=True
+            )
+            for w in solved.warnings:
+                if (w.code, w.message) not in seen:
+                    seen.add((w.code, w.message))
+                    label = (
+                        f"fatigue sea state {index + 1}"
+                        if fatigue.scatter_diagram
+                        else "fatigue run"
+                    )
+                    warnings.append(replace(w, message=f"{label}: {w.message}"))
+        history = solved.stress
+        if history is None:
+            raise AssertionError("solve_lumped_mass(stress_histories=True) records the stresses")
+        states.append(
+            SeaStateHistories(
+                cell.hs,
+                cell.tp,
+                cell.probability,
+                history.wall_tension,
+                history.moment_x,
+                history.moment_y,
+                history.duration,
+            )
+        )
+        cell_waves_ = cell_case.environment.waves
+        headings.append(float(cell_waves_.heading) if cell_waves_ is not None else 0.0)
+    line = result.line
+    area, inertia, d_o, wall, section = _lumped_sections(line)
+    curves = [case.riser.sections[int(i)].sn_curve for i in section]
+    life = fatigue_from_histories(fatigue, states, area, inertia, d_o, wall, curves)
+    statistics = _history_statistics(states, area, inertia, d_o, fatigue.circumferential_points)
+    sea_states = tuple(
+        FatigueSeaState(
+            hs=cell.hs,
+            tp=cell.tp,
+            probability=cell.probability,
+            heading=heading,
+            stress_std=std,
+            zero_crossing_period=tz,
+        )
+        for cell, heading, (std, tz) in zip(cells, headings, statistics, strict=True)
+    )
+    notes = [
+        "One lumped-mass simulation per sea state (the analysis's scheme, time step, segments, "
+        f"duration and ramp), the stress histories of the statistics window at every node: "
+        f"{states[0].duration:.0f} s per sea state.",
+        "Stress at each point around the wall: wall tension / A_s plus the bending stress of the "
+        "hinge moment's two components on axes normal to the static line, with the segment that "
+        "carries the larger bending stress at a change of section; rainflow counting (ASTM "
+        "E1049) of each point's history, Miner's sum on the node's section's S-N curve.",
+    ]
+    if fatigue.scatter_diagram:
+        notes.append(
+            "Scatter-diagram sea states: each cell's Hs, Tp (and heading) with the case's "
+            "spectrum type, components, seed and discretisation; current, offset and vessel "
+            "motion as in the case."
+        )
+    else:
+        notes.append("No scatter diagram: the case's own loading with probability 1.")
+    assessment = assessment_from_lives(
+        "lumped_mass",
+        line.arc_length,
+        result.static.position[:, 2],
         {"rainflow": life},
         fatigue,
         sea_states,
@@ -676,15 +841,15 @@ def assess_fatigue(
     assessments = tuple(assessments)
     if not assessments:
         # nothing was computed: not a pass (pass null, status "not evaluated")
-        if set(ran) & {"frequency_domain", "time_domain"}:
+        if set(ran) & {"frequency_domain", "time_domain", "lumped_mass"}:
             reason = (
-                "the frequency_domain or time_domain analysis of this case gives no stress "
-                "ranges for fatigue (see its warnings)"
+                "the frequency_domain, time_domain or lumped_mass analysis of this case gives "
+                "no stress ranges for fatigue (see its warnings; lumped_mass needs a duration)"
             )
         else:
             reason = (
                 "no analysis of this case gives stress ranges for fatigue: add "
-                "frequency_domain or time_domain"
+                "frequency_domain, time_domain or lumped_mass"
             )
         summary: dict[str, Any] = {
             "max_utilisation": None,
@@ -697,8 +862,8 @@ def assess_fatigue(
             f"the case has a fatigue: block but fatigue is not evaluated: {reason}",
             "This warning appears because fatigue needs the stress spectra of "
             "analyses.frequency_domain in a random sea (or with a scatter diagram) or the "
-            "stress histories of analyses.time_domain; lumped_mass, static and the other "
-            "analyses give none.",
+            "stress histories of analyses.time_domain or analyses.lumped_mass (with a "
+            "duration); static and the other analyses give none.",
             source=NAME,
         )
         return FatigueCheck(assessments, None, summary, (warning,))

@@ -189,6 +189,84 @@ class History:
 
 
 @dataclass(frozen=True)
+class StressHistory:
+    """Stress resultants at every node over the statistics window, for fatigue.
+
+    The bending moment vector of each hinge, ``k phi`` about ``t_{j-1} x t_j`` (OTC 5531 eq
+    18; at a held end, against the end's direction), is split on two axes normal to the
+    static line at the node, ``e1`` and ``e2`` with ``e1 x e2 = t`` (t the static tangent,
+    top to bottom; e2 horizontal where the line is not vertical). With these the stress at
+    the angle theta from e1 toward e2 is ``T_wall / A + (M_1 sin(theta) - M_2 cos(theta)) r /
+    I``, the convention of :func:`riser_cli.checks.fatigue.circumferential_stress`.
+
+    Attributes
+    ----------
+    time : ndarray (k,)
+        [s].
+    wall_tension : ndarray (k, n)
+        [N].
+    moment_x, moment_y : ndarray (k, n)
+        Moments about e1 and e2 [N*m].
+    interval : float
+        Sampling interval [s].
+    """
+
+    time: np.ndarray
+    wall_tension: np.ndarray
+    moment_x: np.ndarray
+    moment_y: np.ndarray
+    interval: float
+
+    @property
+    def duration(self) -> float:
+        """Time the samples cover [s] (samples times the interval)."""
+        return float(self.time.size * self.interval)
+
+
+def node_frames(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tangent t and two normals e1, e2 (``e1 x e2 = t``) at every node of the shape ``x``.
+
+    t is the mean of the adjacent segments' directions (top to bottom); e2 = z x t normalised
+    (horizontal, normal to the vertical plane of the tangent), y where the line is vertical.
+    """
+    seg = np.diff(x, axis=0)
+    seg /= np.linalg.norm(seg, axis=1)[:, None]
+    t = np.empty_like(x)
+    t[1:-1] = seg[:-1] + seg[1:]
+    t[0], t[-1] = seg[0], seg[-1]
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    e2 = np.cross(np.array([0.0, 0.0, 1.0]), t)
+    norm = np.linalg.norm(e2, axis=1)
+    vertical = norm < 1e-9
+    e2[vertical] = np.array([0.0, 1.0, 0.0])
+    e2 -= np.sum(e2 * t, axis=1)[:, None] * t
+    e2 /= np.linalg.norm(e2, axis=1)[:, None]
+    e1 = np.cross(e2, t)
+    return t, e1, e2
+
+
+def moment_vectors(ev: Evaluation, end_direction) -> np.ndarray:
+    """Bending moment vector at every node [N*m], shape (n, 3): ``ev.moment`` about the hinge
+    axis ``t_{j-1} x t_j`` (at an end held in a direction d: ``d x t_0`` at the top,
+    ``t_{n-2} x d`` at the bottom); zero where the hinge is straight."""
+    tan = ev.tangent
+    n = tan.shape[0] + 1
+    before = np.empty((n, 3))
+    after = np.empty((n, 3))
+    before[1:-1], after[1:-1] = tan[:-1], tan[1:]
+    top_dir, bottom_dir = end_direction
+    before[0] = top_dir if top_dir is not None else tan[0]
+    after[0] = tan[0]
+    before[-1] = tan[-1]
+    after[-1] = bottom_dir if bottom_dir is not None else tan[-1]
+    axis = np.cross(before, after)
+    norm = np.linalg.norm(axis, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = np.where(norm[:, None] > 1e-14, axis / norm[:, None], 0.0)
+    return ev.moment[:, None] * unit
+
+
+@dataclass(frozen=True)
 class DynamicSummary:
     """Extremes over the statistics window [window_start, window_end].
 
@@ -253,6 +331,9 @@ class LumpedMassResult:
         Wave components of the dynamics (0 without waves or for statics alone).
     wave_cutoff_depth : float or None
         z below which the nodes skip the wave kinematics [m] (None without waves).
+    stress : StressHistory or None
+        Stress resultants at every node over the statistics window, when asked for
+        (``stress_histories=True``: the fatigue runs).
     """
 
     line: LumpedLine
@@ -266,6 +347,7 @@ class LumpedMassResult:
     warnings: tuple[Diagnostic, ...] = ()
     wave_components: int = 0
     wave_cutoff_depth: float | None = None
+    stress: StressHistory | None = None
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -588,6 +670,7 @@ def solve_lumped_mass(
     kinematics: FluidKinematics | None = None,
     top_motion: TopMotion | None = None,
     progress: Progress | None = None,
+    stress_histories: bool = False,
 ) -> LumpedMassResult:
     """Statics and dynamics of the case's line by the lumped-mass method (module docstring).
 
@@ -605,6 +688,9 @@ def solve_lumped_mass(
         harmonic or RAO vessel motion.
     progress : callable, optional
         ``progress(fraction, message)`` while stepping.
+    stress_histories : bool
+        Record the wall tension and the two bending moments at every node over the
+        statistics window, every ``output_interval`` (:class:`StressHistory`, for fatigue).
     """
     start = time.perf_counter()
     warnings: list[Diagnostic] = []
@@ -715,7 +801,7 @@ def solve_lumped_mass(
     warnings.extend(_record_warnings(case, settings))
     waves = kin if isinstance(kin, WaveFieldKinematics) else None
     field = None if waves is None else waves.field
-    env, hist, dyn = _integrate(
+    env, hist, dyn, stress_history = _integrate(
         case,
         line,
         x_static,
@@ -727,6 +813,7 @@ def solve_lumped_mass(
         tensioner,
         stress,
         progress,
+        stress_histories,
     )
     # quasi-static tension at the extreme top excursions (OTC 5531, DTA)
     qs_max = _quasi_static_max(
@@ -751,6 +838,7 @@ def solve_lumped_mass(
         warnings=tuple(warnings),
         wave_components=0 if field is None else field.n_components,
         wave_cutoff_depth=None if waves is None or field is None else float(waves.cutoff),
+        stress=stress_history,
     )
 
 
@@ -846,6 +934,7 @@ def _integrate(
     tensioner,
     stress: _StressData,
     progress,
+    stress_histories: bool = False,
 ):
     arrays = line.arrays
     n = line.n_nodes
@@ -903,6 +992,13 @@ def _integrate(
         rec_p.append(state.position[hist_nodes].copy())
         rec_te.append(state.effective_tension[hist_nodes].copy())
         rec_bm.append(state.bending_moment[hist_nodes].copy())
+
+    # stress histories for fatigue: the moments on fixed axes normal to the static line
+    _, frame_1, frame_2 = node_frames(q0)
+    fat_t: list[float] = []
+    fat_wall: list[np.ndarray] = []
+    fat_m1: list[np.ndarray] = []
+    fat_m2: list[np.ndarray] = []
 
     top_f, bot_f = evaluate(arrays, q0, zeros).force[[0, -1]]
     record(0.0, stress.state(q0, evaluate(arrays, q0, zeros), top_f, bot_f))
@@ -1038,6 +1134,12 @@ def _integrate(
             ang[0], ang[1] = max(ang[0], float(incl[0])), max(ang[1], float(incl[1]))
         if step % every == 0:
             record(t, state)
+            if stress_histories and t >= ramp - 1e-9:
+                moments = moment_vectors(ev, work.end_direction)
+                fat_t.append(t)
+                fat_wall.append(state.wall_tension.copy())
+                fat_m1.append(np.sum(moments * frame_1, axis=1))
+                fat_m2.append(np.sum(moments * frame_2, axis=1))
         if progress is not None:
             frac = step / n_steps
             if frac - last_report >= 0.01 or step == n_steps:
@@ -1081,7 +1183,16 @@ def _integrate(
         steps=n_steps,
         newton_iterations=total_iterations,
     )
-    return envelope, history, dyn
+    stress_history = None
+    if stress_histories:
+        stress_history = StressHistory(
+            time=np.asarray(fat_t),
+            wall_tension=np.asarray(fat_wall).reshape(-1, n),
+            moment_x=np.asarray(fat_m1).reshape(-1, n),
+            moment_y=np.asarray(fat_m2).reshape(-1, n),
+            interval=every * h,
+        )
+    return envelope, history, dyn, stress_history
 
 
 def _history_nodes(line: LumpedLine, arc_lengths) -> np.ndarray:

@@ -16,7 +16,9 @@ import numpy as np
 from riser_cli.checks.envelope import response_envelope
 from riser_cli.model.analyses import LumpedMassSettings
 from riser_cli.model.case import Case
-from riser_cli.model.checks import StationEnvelope
+from riser_cli.checks.fatigue import SECONDS_PER_YEAR
+from riser_cli.model.checks import FatigueAssessment, StationEnvelope
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import column_name, summary_key, to_output
 from riser_cli.model.results import (
     Assessment,
@@ -33,6 +35,7 @@ from riser_cli.model.results import (
 )
 from riser_cli.physics.mesh import Mesh
 from riser_cli.physics.properties import discretise, pipe_pressures
+from riser_cli.pipeline.assess_fatigue import lumped_mass_fatigue
 from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
@@ -44,8 +47,9 @@ TITLE = "Lumped-mass line statics and dynamics"
 def solve(
     case: Case, settings: LumpedMassSettings, progress: StepProgress | None = None
 ) -> LumpedMassResult:
-    """Statics, then dynamics over ``duration`` (none for 0), of the case's line."""
-    return solve_lumped_mass(case, settings)
+    """Statics, then dynamics over ``duration`` (none for 0), of the case's line; with
+    ``fatigue:`` the stress histories at every node too (the case's own sea state)."""
+    return solve_lumped_mass(case, settings, stress_histories=case.fatigue is not None)
 
 
 def assess(
@@ -54,11 +58,28 @@ def assess(
     result: LumpedMassResult,
     progress: StepProgress | None = None,
 ) -> Assessment:
-    """Summary, the per-node envelope of the design checks and the solver's warnings."""
+    """Summary, the per-node envelope of the design checks, the solver's warnings and, with
+    ``fatigue:`` and a duration, the rainflow fatigue at every node over the sea states
+    (:func:`riser_cli.pipeline.assess_fatigue.lumped_mass_fatigue`)."""
+    out = summary(result)
+    fatigue: FatigueAssessment | None = None
+    fatigue_warnings: tuple[Diagnostic, ...] = ()
+    if case.fatigue is not None:
+        fatigue, fatigue_warnings = lumped_mass_fatigue(case, settings, result)
+    if fatigue is not None:
+        head = fatigue.governing
+        life = float(head.life[head.governing_index])
+        out["min_fatigue_life_years"] = (
+            float(life / SECONDS_PER_YEAR) if math.isfinite(life) else None
+        )
+        out[summary_key("min_fatigue_life", "arc_length")] = float(
+            fatigue.arc_length[head.governing_index]
+        )
     return Assessment(
-        summary=summary(result),
+        summary=out,
         envelopes=(check_envelope(case, result),),
-        warnings=result.warnings,
+        fatigue=() if fatigue is None else (fatigue,),
+        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
     )
 
 
