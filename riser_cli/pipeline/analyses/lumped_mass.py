@@ -14,9 +14,9 @@ from dataclasses import replace
 import numpy as np
 
 from riser_cli.checks.envelope import response_envelope
+from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.model.analyses import LumpedMassSettings
 from riser_cli.model.case import Case
-from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.model.checks import FatigueAssessment, StationEnvelope
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import column_name, summary_key, to_output
