@@ -125,8 +125,25 @@ def fatigue_settings(case: Case) -> FatigueSettings:
 def _damage_rate(
     case: Case, result: VivResult, response: VivResponse
 ) -> tuple[np.ndarray, np.ndarray]:
+    """VIV damage rate [1/s] and worst angle per station, each station on its section's S-N
+    curve (``sections[i].sn_curve``, default the fatigue settings')."""
     fatigue = fatigue_settings(case)
-    curve = sn_curve(fatigue.sn_curve, fatigue.environment)
+    mesh = result.structure.line.mesh
+    n = mesh.nodes.size
+    section_of = mesh.element_section[np.minimum(np.arange(n), mesh.n_elements - 1)]
+    names = [case.riser.sections[int(j)].sn_curve or fatigue.sn_curve for j in section_of]
+    rate, angle = np.zeros(n), np.zeros(n)
+    for name in dict.fromkeys(names):
+        at = np.array([other == name for other in names])
+        r, a = _curve_damage_rate(case, result, response, sn_curve(name, fatigue.environment))
+        rate[at], angle[at] = r[at], a[at]
+    return rate, angle
+
+
+def _curve_damage_rate(
+    case: Case, result: VivResult, response: VivResponse, curve
+) -> tuple[np.ndarray, np.ndarray]:
+    fatigue = fatigue_settings(case)
     structure = result.structure
     thickness = fatigue.thickness if fatigue.thickness is not None else structure.wall_thickness
     n_points = fatigue.circumferential_points
