@@ -32,6 +32,14 @@ __all__ = ["NAME", "TITLE", "present_fatigue"]
 #: Line styles of the methods of one analysis in turn.
 
 
+def _curves_text(case: Case, default: str) -> str:
+    """The S-N curve, or each section's where sections give their own (``sn_curve``)."""
+    sections = case.riser.sections
+    if all(s.sn_curve in (None, default) for s in sections):
+        return default
+    return ", ".join(f"{s.sn_curve or default} ({s.name})" for s in sections)
+
+
 def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
     """Tables, figures and report blocks of the fatigue verdict."""
     settings = case.fatigue
@@ -46,7 +54,8 @@ def present_fatigue(case: Case, check: FatigueCheck) -> Presentation:
     tables: list[Table] = []
     blocks: list[Block] = [
         Paragraph(
-            f"DNV-RP-C203 (2016) S-N curve {settings.sn_curve} ({ENVIRONMENT_LABELS[settings.environment]}), "
+            f"DNV-RP-C203 (2016) S-N curve {_curves_text(case, settings.sn_curve)} "
+            f"({ENVIRONMENT_LABELS[settings.environment]}), "
             f"SCF {settings.scf:g}, thickness effect (t / 25 mm)^k on "
             + (
                 "each section's nominal wall"
