@@ -151,7 +151,7 @@ def set_hang_off(doc: dict) -> list[tuple[str, tuple, str]]:
         y0 + solution.layback * math.sin(azimuth),
         -env.water_depth,
     ]
-    problems = []
+    problems: list[tuple[str, tuple, str]] = []
     given = riser["bottom"].get("position")
     scale = max(solution.layback, env.water_depth)
     if given is not None and math.dist(given, anchor) > HANG_OFF_AGREEMENT * scale:
