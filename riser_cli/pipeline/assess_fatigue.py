@@ -841,15 +841,15 @@ def assess_fatigue(
     assessments = tuple(assessments)
     if not assessments:
         # nothing was computed: not a pass (pass null, status "not evaluated")
-        if set(ran) & {"frequency_domain", "time_domain", "lumped_mass"}:
+        if set(ran) & {"frequency_domain", "time_domain"}:
             reason = (
-                "the frequency_domain, time_domain or lumped_mass analysis of this case gives "
-                "no stress ranges for fatigue (see its warnings; lumped_mass needs a duration)"
+                "the frequency_domain or time_domain analysis of this case gives no stress "
+                "ranges for fatigue (see its warnings)"
             )
         else:
             reason = (
                 "no analysis of this case gives stress ranges for fatigue: add "
-                "frequency_domain, time_domain or lumped_mass"
+                "frequency_domain or time_domain (or give lumped_mass a duration)"
             )
         summary: dict[str, Any] = {
             "max_utilisation": None,

@@ -30,13 +30,13 @@ from tests.batch_cases import BASE, matrix_case
 
 runner = CliRunner()
 
-#: The 100 m chain-like line of tests/conftest.py hanging from a pinned top: lumped mass only
-#: (it gives no stress ranges for fatigue), 10 segments, 1 s.
+#: The 100 m chain-like line of tests/conftest.py hanging from a pinned top: lumped-mass
+#: statics only (no dynamics, so no stress ranges for fatigue), 10 segments.
 HANGING = {
     **copy.deepcopy(conftest.HANGING),
     "analyses": {
         "properties": {"elements": 10},
-        "lumped_mass": {"segments": 10, "duration": 1.0, "time_step": 0.1, "ramp_duration": 0.5},
+        "lumped_mass": {"segments": 10, "duration": 0.0},
     },
     "fatigue": {"sn_curve": "F1"},
 }
@@ -53,7 +53,7 @@ def _run(path, out, *flags):
 
 
 def test_fatigue_without_stress_ranges_is_not_evaluated_and_fails_the_check_flag(tmp_path):
-    """Lumped mass alone computes no stress ranges: fatigue is NOT EVALUATED (pass null, the
+    """Lumped-mass statics alone compute no stress ranges: fatigue is NOT EVALUATED (pass null, the
     reason names the analyses that would give them); --fail-on-check exits 1, and exits 0
     when the case says criteria: {not_evaluated: ignore}; without the flag the run exits 0."""
     path = _write(tmp_path, HANGING)
