@@ -99,6 +99,23 @@ def _horizontal_distance(result: LumpedMassResult) -> np.ndarray:
     return rel @ (direction / norm)
 
 
+def hang_off_figures(result: LumpedMassResult) -> tuple[float, float] | None:
+    """Static top angle [rad] and layback [m] of a line set up by ``riser.top.angle``.
+
+    The angle is the direction of the line's pull on the top support (the top segment's
+    tension plus the top node's share of the weight lies along the tangent at the top); the
+    layback the horizontal distance from the hang-off to the anchor the case layer placed.
+    None for other lines.
+    """
+    line = result.line
+    if line.top_angle is None:
+        return None
+    top_f = result.static.top_force
+    angle = math.atan2(float(np.hypot(top_f[0], top_f[1])), abs(float(top_f[2])))
+    layback = float(np.hypot(*(line.bottom_position[:2] - line.top_position[:2])))
+    return angle, layback
+
+
 def summary(result: LumpedMassResult) -> dict:
     """Summary keys of ``analyses.lumped_mass`` (output units)."""
     st = result.static
@@ -128,18 +145,10 @@ def summary(result: LumpedMassResult) -> dict:
         summary_key("static_top", "angle"): _out(st.angle[0], "angle"),
         summary_key("static_bottom", "angle"): _out(st.angle[-1], "angle"),
     }
-    if result.line.top_angle is not None:
-        # the hang-off angle the case asked for, as the statics give it: the direction of the
-        # line's pull on the top (its segment's tension plus the top node's share of weight
-        # lies along the tangent at the top), and the anchor's distance the case layer solved
-        top_f = st.top_force
-        out[summary_key("top", "angle")] = _out(
-            math.atan2(float(np.hypot(top_f[0], top_f[1])), abs(float(top_f[2]))), "angle"
-        )
-        out[column_name("layback")] = _out(
-            float(np.hypot(*(result.line.bottom_position[:2] - result.line.top_position[:2]))),
-            "layback",
-        )
+    hang_off = hang_off_figures(result)
+    if hang_off is not None:
+        out[summary_key("top", "angle")] = _out(hang_off[0], "angle")
+        out[column_name("layback")] = _out(hang_off[1], "layback")
     if not math.isnan(st.touchdown_arc_length):
         out[column_name("touchdown_arc_length")] = _out(
             st.touchdown_arc_length, "touchdown_arc_length"
@@ -427,6 +436,18 @@ def present(
     ]
     if not math.isnan(st.touchdown_arc_length):
         rows.append(("Touch-down point (static)", st.touchdown_arc_length, "touchdown_arc_length"))
+    hang_off = hang_off_figures(result)
+    if hang_off is not None and result.line.top_angle is not None:
+        rows += [
+            ("Hang-off angle (static)", hang_off[0], "angle"),
+            ("Layback, hang-off to anchor", hang_off[1], "layback"),
+        ]
+        text += (
+            f" The anchor was placed for a hang-off angle of "
+            f"{with_unit(result.line.top_angle, 'angle')} (riser.top.angle) by the elastic "
+            "catenary with sea-bed contact, which also gave the top tension; the statics with "
+            "the line's bending stiffness and the sea-bed springs give the angle above."
+        )
     if result.dynamic is not None:
         d = result.dynamic
         rows += [
