@@ -680,7 +680,9 @@ def lumped_mass_fatigue(
         notes.append(
             "Scatter-diagram sea states: each cell's Hs, Tp (and heading) with the case's "
             "spectrum type, components, seed and discretisation; current, offset and vessel "
-            "motion as in the case."
+            "motion as in the case. One 600 s window of a random sea scatters its damage by "
+            "some 25 % between seeds (docs/lumped_mass.md): give 1800 s or more, or compare "
+            "seeds, before relying on it."
         )
     else:
         notes.append("No scatter diagram: the case's own loading with probability 1.")
