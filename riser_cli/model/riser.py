@@ -31,6 +31,12 @@ class EndConnection:
         Nonlinear flex-joint law, angles increasing from 0.
     position : tuple of float or None
         [x, y, z] of the end [m], for lines that are not near-vertical.
+    angle : float or None
+        Top only: hang-off angle from the vertical [rad] of a catenary, for which the case
+        layer solved the anchor position and the top tension (``riser.top.angle``).
+    azimuth : float
+        Top only, with ``angle``: direction from the hang-off to the anchor, from x toward y
+        [rad].
     """
 
     connection: ConnectionType
@@ -38,6 +44,8 @@ class EndConnection:
     rotational_stiffness: float = 0.0
     moment_angle: tuple[tuple[float, float], ...] | None = None
     position: tuple[float, float, float] | None = None
+    angle: float | None = None
+    azimuth: float = 0.0
 
     @property
     def restrains_translation(self) -> bool:
@@ -178,6 +186,8 @@ class Section:
         layer sets at most one of the two).
     taper : Taper or None
         Lower-end values of a tapered section; None = uniform.
+    sn_curve : str or None
+        DNV-RP-C203 S-N curve class of the section's fatigue; None = the fatigue settings'.
     """
 
     name: str
@@ -205,6 +215,7 @@ class Section:
     fabrication_tolerance: float = 0.0
     fabrication_tolerance_fraction: float = 0.0
     taper: Taper | None = None
+    sn_curve: str | None = None
 
     @property
     def nominal_wall(self) -> float:

@@ -14,9 +14,11 @@ from dataclasses import replace
 import numpy as np
 
 from riser_cli.checks.envelope import response_envelope
+from riser_cli.checks.fatigue import SECONDS_PER_YEAR
 from riser_cli.model.analyses import LumpedMassSettings
 from riser_cli.model.case import Case
-from riser_cli.model.checks import StationEnvelope
+from riser_cli.model.checks import FatigueAssessment, StationEnvelope
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import column_name, summary_key, to_output
 from riser_cli.model.results import (
     Assessment,
@@ -33,6 +35,7 @@ from riser_cli.model.results import (
 )
 from riser_cli.physics.mesh import Mesh
 from riser_cli.physics.properties import contents_column, discretise, pipe_pressures
+from riser_cli.pipeline.assess_fatigue import lumped_mass_fatigue
 from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
@@ -44,8 +47,9 @@ TITLE = "Lumped-mass line statics and dynamics"
 def solve(
     case: Case, settings: LumpedMassSettings, progress: StepProgress | None = None
 ) -> LumpedMassResult:
-    """Statics, then dynamics over ``duration`` (none for 0), of the case's line."""
-    return solve_lumped_mass(case, settings)
+    """Statics, then dynamics over ``duration`` (none for 0), of the case's line; with
+    ``fatigue:`` the stress histories at every node too (the case's own sea state)."""
+    return solve_lumped_mass(case, settings, stress_histories=case.fatigue is not None)
 
 
 def assess(
@@ -54,11 +58,28 @@ def assess(
     result: LumpedMassResult,
     progress: StepProgress | None = None,
 ) -> Assessment:
-    """Summary, the per-node envelope of the design checks and the solver's warnings."""
+    """Summary, the per-node envelope of the design checks, the solver's warnings and, with
+    ``fatigue:`` and a duration, the rainflow fatigue at every node over the sea states
+    (:func:`riser_cli.pipeline.assess_fatigue.lumped_mass_fatigue`)."""
+    out = summary(result)
+    fatigue: FatigueAssessment | None = None
+    fatigue_warnings: tuple[Diagnostic, ...] = ()
+    if case.fatigue is not None:
+        fatigue, fatigue_warnings = lumped_mass_fatigue(case, settings, result)
+    if fatigue is not None:
+        head = fatigue.governing
+        life = float(head.life[head.governing_index])
+        out["min_fatigue_life_years"] = (
+            float(life / SECONDS_PER_YEAR) if math.isfinite(life) else None
+        )
+        out[summary_key("min_fatigue_life", "arc_length")] = float(
+            fatigue.arc_length[head.governing_index]
+        )
     return Assessment(
-        summary=summary(result),
+        summary=out,
         envelopes=(check_envelope(case, result),),
-        warnings=result.warnings,
+        fatigue=() if fatigue is None else (fatigue,),
+        warnings=tuple(result.warnings) + tuple(fatigue_warnings),
     )
 
 
@@ -76,6 +97,23 @@ def _horizontal_distance(result: LumpedMassResult) -> np.ndarray:
     if norm < 1e-9 * max(line.length, 1.0):
         return np.linalg.norm(rel, axis=1)
     return rel @ (direction / norm)
+
+
+def hang_off_figures(result: LumpedMassResult) -> tuple[float, float] | None:
+    """Static top angle [rad] and layback [m] of a line set up by ``riser.top.angle``.
+
+    The angle is the direction of the line's pull on the top support (the top segment's
+    tension plus the top node's share of the weight lies along the tangent at the top); the
+    layback the horizontal distance from the hang-off to the anchor the case layer placed.
+    None for other lines.
+    """
+    line = result.line
+    if line.top_angle is None:
+        return None
+    top_f = result.static.top_force
+    angle = math.atan2(float(np.hypot(top_f[0], top_f[1])), abs(float(top_f[2])))
+    layback = float(np.hypot(*(line.bottom_position[:2] - line.top_position[:2])))
+    return angle, layback
 
 
 def summary(result: LumpedMassResult) -> dict:
@@ -107,6 +145,10 @@ def summary(result: LumpedMassResult) -> dict:
         summary_key("static_top", "angle"): _out(st.angle[0], "angle"),
         summary_key("static_bottom", "angle"): _out(st.angle[-1], "angle"),
     }
+    hang_off = hang_off_figures(result)
+    if hang_off is not None:
+        out[summary_key("top", "angle")] = _out(hang_off[0], "angle")
+        out[column_name("layback")] = _out(hang_off[1], "layback")
     if not math.isnan(st.touchdown_arc_length):
         out[column_name("touchdown_arc_length")] = _out(
             st.touchdown_arc_length, "touchdown_arc_length"
@@ -395,6 +437,18 @@ def present(
     ]
     if not math.isnan(st.touchdown_arc_length):
         rows.append(("Touch-down point (static)", st.touchdown_arc_length, "touchdown_arc_length"))
+    hang_off = hang_off_figures(result)
+    if hang_off is not None and result.line.top_angle is not None:
+        rows += [
+            ("Hang-off angle (static)", hang_off[0], "angle"),
+            ("Layback, hang-off to anchor", hang_off[1], "layback"),
+        ]
+        text += (
+            f" The anchor was placed for a hang-off angle of "
+            f"{with_unit(result.line.top_angle, 'angle')} (riser.top.angle) by the elastic "
+            "catenary with sea-bed contact, which also gave the top tension; the statics with "
+            "the line's bending stiffness and the sea-bed springs give the angle above."
+        )
     if result.dynamic is not None:
         d = result.dynamic
         rows += [
