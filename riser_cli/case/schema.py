@@ -358,6 +358,14 @@ def convert_units(instance: object) -> object:
     return _normalise(copy.deepcopy(instance), resolve_refs(case_schema()), defaults=False)
 
 
+def _plain_string(value: str, branch: dict) -> bool:
+    """True when ``branch`` is a string (not a quantity) whose pattern ``value`` matches."""
+    if branch.get("type") != "string" or "x-unit" in branch:
+        return False
+    pattern = branch.get("pattern")
+    return pattern is None or re.search(pattern, value) is not None
+
+
 def _normalise(value: object, schema: dict, defaults: bool) -> object:
     """:func:`normalise` (``defaults``) or :func:`convert_units`, in place."""
     schema = resolve_refs(schema)
@@ -371,8 +379,10 @@ def _normalise(value: object, schema: dict, defaults: bool) -> object:
     if "anyOf" in schema and "properties" not in schema:
         # a quantity or a mapping (a pressure, or {pressure, elevation}): the branch of the
         # value's kind converts it
-        for branch in schema["anyOf"]:
-            branch = resolve_refs(branch)
+        branches = [resolve_refs(branch) for branch in schema["anyOf"]]
+        if isinstance(value, str) and any(_plain_string(value, b) for b in branches):
+            return value  # a string of its own kind ("5 %" of the depth): the model reads it
+        for branch in branches:
             if isinstance(value, dict) == ("properties" in branch):
                 return _normalise(value, branch, defaults)
         return value

@@ -157,12 +157,14 @@ def _converted(quantity, text: str, unit: str) -> float:
     if not isinstance(quantity, pint.Quantity):
         quantity = ureg.Quantity(quantity, "")
     target = ureg.Unit(unit)
+    # a bare number has no unit at all; pint also calls "5 %" unitless, but it is 0.05
+    bare = quantity.unitless and str(quantity.units) == "dimensionless"
     if quantity.dimensionless and not target.dimensionality:
         # plain numbers and angles: "0.1 rad" -> degrees; a bare "5" means 5 of the target unit
-        if quantity.unitless:
+        if bare:
             return float(quantity.magnitude)
         return float(quantity.to(target).magnitude)
-    if quantity.unitless:
+    if bare:
         return float(quantity.magnitude)
     try:
         return float(quantity.to(target).magnitude)

@@ -611,12 +611,9 @@ def operating_tension_change(
     k_s = restraint_stiffness(riser, environment)
     if k_s == 0.0:
         return 0.0
-    d_temp = temperature_change(riser, environment)
-    # thermal part: alpha dT is constant in a section, so the integral is exact per section
-    growth = sum(
-        float(free_axial_strain(section, environment, d_temp)) * section.length
-        for section in riser.sections
-    )
+    if internal_pressure_change is None:
+        return -k_s * free_growth(riser, environment)
+    growth = _thermal_growth(riser, environment)
     if internal_pressure_change is not None:
         if mesh is None:
             raise ValueError("internal_pressure_change needs the mesh it is given on")
@@ -626,9 +623,25 @@ def operating_tension_change(
             [float(free_axial_strain(section, environment, 0.0, 1.0)) for section in riser.sections]
         )
         growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
-    else:
-        growth += _pressure_growth(riser, environment)
     return -k_s * growth
+
+
+def free_growth(riser: Riser, environment: Environment) -> float:
+    """Growth of the riser's length from installation to operation at constant effective
+    tension ``integral d_eps ds`` [m] (:func:`free_axial_strain`): the thermal part and the
+    Poisson / end-cap part of the operating bore pressure. A restrained riser turns it into
+    tension (:func:`operating_tension_change`); a tensioner lets it through as stroke
+    (:mod:`riser_cli.physics.stroke`)."""
+    return _thermal_growth(riser, environment) + _pressure_growth(riser, environment)
+
+
+def _thermal_growth(riser: Riser, environment: Environment) -> float:
+    """``sum alpha dT L_i`` [m]: alpha dT is constant in a section, so exact per section."""
+    d_temp = temperature_change(riser, environment)
+    return sum(
+        float(free_axial_strain(section, environment, d_temp)) * section.length
+        for section in riser.sections
+    )
 
 
 def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) -> float:

@@ -13,8 +13,12 @@ measured from the neutral position: no offset, calm sea. Three things move the t
   by that change times its axial compliance ``C = integral ds / EA``, which gives back part of
   the stroke. Spring and riser in series: ``h = h_rigid / (1 + f k C)``.
 
-So ``h(t) = (-z_v(t) - d_proj) / (1 + f k C)`` with ``z_v`` the vessel's vertical motion at the
-hang-off point (heave minus set-down). Left out: the riser's axial dynamics (the analyses take
+- the riser grows with its contents' temperature and pressure (the free growth
+  ``delta = integral d_eps ds`` of :func:`riser_cli.physics.properties.free_growth`); a
+  tensioner lets it through as stroke, reduced by the same series-spring factor.
+
+So ``h(t) = (-z_v(t) - d_proj + delta) / (1 + f k C)`` with ``z_v`` the vessel's vertical motion
+at the hang-off point (heave minus set-down). Left out: the riser's axial dynamics (the analyses take
 it axially rigid below the stretch above), and the change of the projection from the
 riser's dynamic lateral motion (second order in the motion).
 """
@@ -126,6 +130,9 @@ class StrokeEnvelope:
         The TLP set-down at the mean offset [m].
     gain : float
         ``1 / (1 + f k C)`` [-].
+    growth : float
+        The riser's free growth from temperature and pressure, part of the mean before the
+        stretch [m].
     """
 
     analysis: str
@@ -136,6 +143,7 @@ class StrokeEnvelope:
     projection: float = 0.0
     set_down: float = 0.0
     gain: float = 1.0
+    growth: float = 0.0
 
 
 def stroke_envelope(
@@ -146,13 +154,14 @@ def stroke_envelope(
     vertical_mean: float,
     gain: float,
     statistic: str,
+    growth: float = 0.0,
 ) -> StrokeEnvelope:
     """The stroke from the vessel's vertical motion at the hang-off point z_v (heave minus
-    set-down: its lowest, highest and mean [m]) and the projection shortening [m]:
-    ``h = gain (-z_v - d_proj)``, the neutral stroke at zero."""
-    mean = gain * (-vertical_mean - projection)
-    highest = gain * (-vertical_min - projection)
-    lowest = gain * (-vertical_max - projection)
+    set-down: its lowest, highest and mean [m]), the projection shortening [m] and the riser's
+    free growth [m]: ``h = gain (-z_v - d_proj + delta)``, the neutral stroke at zero."""
+    mean = gain * (-vertical_mean - projection + growth)
+    highest = gain * (-vertical_min - projection + growth)
+    lowest = gain * (-vertical_max - projection + growth)
     return StrokeEnvelope(
         analysis=analysis,
         mean=mean,
@@ -161,4 +170,5 @@ def stroke_envelope(
         statistic=statistic,
         projection=projection,
         gain=gain,
+        growth=growth,
     )

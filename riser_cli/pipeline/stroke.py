@@ -31,6 +31,7 @@ from riser_cli.model.case import Case
 from riser_cli.model.checks import CheckResult, CodeCheck, CriterionResult, DesignChecks
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.quantities import to_output
+from riser_cli.physics.properties import free_growth
 from riser_cli.physics.stroke import (
     StrokeEnvelope,
     axial_compliance,
@@ -87,6 +88,7 @@ def time_domain_stroke(case: Case, result: Any) -> StrokeEnvelope | None:
         mean,
         _gain(case, result.line),
         f"extremes over {result.statistics_start:g} to {result.statistics_end:g} s",
+        free_growth(case.riser, case.environment),
     )
     return replace(envelope, set_down=vessel_set_down(case.vessel))
 
@@ -125,6 +127,7 @@ def frequency_domain_stroke(case: Case, result: Any, storm_duration: float) -> S
         -set_down,
         _gain(case, problem.line),
         statistic,
+        free_growth(case.riser, case.environment),
     )
     return replace(envelope, set_down=set_down)
 
@@ -213,7 +216,8 @@ def stroke_check(
             ),
             notes=(
                 f"{s.analysis}: stroke {s.statistic}; mean {s.mean:.3g} m (projection "
-                f"shortening {s.projection:.3g} m, set-down {s.set_down:.3g} m), "
+                f"shortening {s.projection:.3g} m, set-down {s.set_down:.3g} m, "
+                f"thermal and pressure growth {s.growth:.3g} m), "
                 f"stretch factor 1 / (1 + f k C) = {s.gain:.4g}",
             ),
         )

@@ -28,13 +28,14 @@ FT, INCH, LB, LBF, PSI = 0.3048, 0.0254, 0.45359237, 4.4482216152605, 4.44822161
         ("20 te", "kg", 20000.0),
         ("100 kN*m/deg", "N*m/radian", 100e3 * 180 / math.pi),
         ("2.5", "m", 2.5),
+        ("12.5 %", "", 0.125),  # a percentage is a hundredth, not a bare number
     ],
 )
 def test_conversions(text, unit, expected):
     assert to_canonical(text, unit) == pytest.approx(expected, rel=1e-12)
 
 
-@pytest.mark.parametrize("text", ["5 kg", "3 m/s", "abc", "ft", "5 fathomz"])
+@pytest.mark.parametrize("text", ["5 kg", "3 m/s", "abc", "ft", "5 fathomz", "5 %", "5%"])
 def test_bad_lengths(text):
     with pytest.raises(UnitProblem):
         to_canonical(text, "m")

@@ -215,3 +215,40 @@ def test_a_tlp_surging_about_its_offset_sets_down_in_both_dynamic_analyses():
     assert fd_range == pytest.approx(linear, rel=1e-9)
     assert td_range == pytest.approx(exact, rel=2e-3)
     assert td_range == pytest.approx(fd_range, rel=2e-3)
+
+
+@pytest.mark.parametrize("stiffness", [0.0, 2.0e6])
+def test_a_hot_pressurised_riser_grows_into_the_tensioner_stroke(stiffness):
+    """The riser's free growth from 60 K of heating and 20 MPa at the top, delta = alpha dT L +
+    (1 - 2 nu) p A_i L / EA (hand calculation), rises through the tensioner: the mean stroke
+    gains delta / (1 + f k C) against the same riser cold and unpressurised (no offset, so no
+    projection shortening whose change with the tension would mix in; relative 1e-6), and a
+    linear tensioner's
+    restraint changes the effective tension by -k_s delta with k_s = 1 / (C + 1 / k)."""
+    tensioner = {"stroke_limit": 3.0}
+    if stiffness:
+        tensioner.update(type="linear", stiffness=stiffness)
+    cold = _vertical(tensioner=tensioner, motion={"type": "harmonic", "period": 12.0})
+    cold["analyses"] = {"frequency_domain": {"elements": 100}}
+    cold["vessel"]["offset"] = 0.0
+    hot = copy.deepcopy(cold)
+    hot["environment"]["sea_temperature"] = "4 degC"
+    hot["riser"].update(contents_temperature="64 degC", internal_pressure="20 MPa")
+    a_i = math.pi / 4 * ID**2
+    growth = 1.17e-5 * 60.0 * LENGTH + (1 - 2 * 0.3) * 20e6 * a_i * LENGTH / EA
+    compliance = LENGTH / EA
+    gain = 1.0 / (1.0 + stiffness * compliance)
+    mean = {
+        name: riser.run(doc).summary["analyses"]["frequency_domain"]["mean_stroke_m"]
+        for name, doc in (("cold", cold), ("hot", hot))
+    }
+    assert mean["hot"] - mean["cold"] == pytest.approx(gain * growth, rel=1e-6)
+    if stiffness:
+        k_s = 1.0 / (compliance + 1.0 / stiffness)
+        top = {
+            name: riser.run({**doc, "analyses": {"properties": {}}}).summary["analyses"][
+                "properties"
+            ]["top_effective_tension_kN"]
+            for name, doc in (("cold", cold), ("hot", hot))
+        }
+        assert (top["hot"] - top["cold"]) * 1e3 == pytest.approx(-k_s * growth, rel=1e-6)
