@@ -566,11 +566,22 @@ def restraint_stiffness(riser: Riser, environment: Environment) -> float:
     k_t = riser.axial_restraint_stiffness
     if k_t <= 0.0:
         return 0.0
-    compliance = sum(
-        section.length / section_properties(section, 0.0, environment).axial_stiffness
-        for section in riser.sections
-    )
+    compliance = sum(_section_compliance(section, environment) for section in riser.sections)
     return 1.0 / (compliance + 1.0 / k_t)
+
+
+def _section_compliance(section: Section, environment: Environment) -> float:
+    """``integral ds / EA`` over a section [m/N]: exact for a uniform one, eight-point
+    Gauss-Legendre over a taper (1/EA of a linear taper is smooth, rational in s)."""
+    if section.taper is None:
+        return section.length / section_properties(section, 0.0, environment).axial_stiffness
+    x, weights = np.polynomial.legendre.leggauss(8)
+    at = 0.5 * section.length * (x + 1.0)
+    inverse = [
+        1.0 / section_properties(section_at(section, float(a)), 0.0, environment).axial_stiffness
+        for a in at
+    ]
+    return float(0.5 * section.length * np.dot(weights, inverse))
 
 
 def operating_tension_change(
@@ -662,9 +673,17 @@ def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) 
         z = riser.top.elevation - s
         operating, _ = pipe_pressures(z, riser, environment, "operating")
         installed, _ = pipe_pressures(z, riser, environment, "minimum")
-        per_unit = float(free_axial_strain(section, environment, 0.0, 1.0))
-        dp = operating - installed
-        growth += per_unit * float(np.sum(0.5 * (dp[1:] + dp[:-1]) * np.diff(s)))
+        if section.taper is None:
+            per_unit: float | np.ndarray = float(free_axial_strain(section, environment, 0.0, 1.0))
+        else:  # the local tube: A_i / EA changes along a taper
+            per_unit = np.array(
+                [
+                    float(free_axial_strain(section_at(section, x), environment, 0.0, 1.0))
+                    for x in s - ends[index]
+                ]
+            )
+        strain = per_unit * (operating - installed)
+        growth += float(np.sum(0.5 * (strain[1:] + strain[:-1]) * np.diff(s)))
     return growth
 
 

@@ -311,3 +311,22 @@ def test_a_fixed_pipe_with_an_operating_pressure_gets_the_end_cap_force_in_every
     # a tensioner that holds a constant tension lets the pipe grow: no change
     free = _tension(_case(internal_pressure="30 MPa"))
     np.testing.assert_allclose(free, cold, rtol=0, atol=1e-6)
+
+
+def test_a_fixed_tapered_pipe_is_restrained_by_its_local_axial_stiffness():
+    """A fixed-fixed pipe that tapers from 0.2731 m x 15.9 mm to 0.36 m x 40 mm, heated by 86 K:
+    ``dT = -alpha dT L / integral ds / EA(s)`` with EA(s) = E pi t (OD - t) of the local tube
+    (hand integral by a 20001-point trapezoid rule in the test; relative 1e-6)."""
+    doc = copy.deepcopy(PIPE)
+    doc["riser"]["sections"][0]["taper"] = {"outer_diameter": 0.36, "wall_thickness": 0.040}
+    doc["riser"]["axial_restraint"] = "fixed"
+    cold = riser.load_case(copy.deepcopy(doc)).case
+    doc["riser"]["contents_temperature"] = "90 degC"
+    hot = riser.load_case(doc).case
+    s = np.linspace(0.0, 100.0, 20001)
+    od = OD + (0.36 - OD) * s / 100.0
+    t = T + (0.040 - T) * s / 100.0
+    inverse = 1.0 / (E * math.pi * t * (od - t))
+    compliance = float(np.sum(0.5 * (inverse[1:] + inverse[:-1]) * np.diff(s)))
+    expected = -ALPHA * 86.0 * 100.0 / compliance
+    np.testing.assert_allclose(_tension(hot) - _tension(cold), expected, rtol=1e-6)
