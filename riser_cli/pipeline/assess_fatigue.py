@@ -419,6 +419,24 @@ def _history_statistics(states, area, inertia, d_o, n_points):
     return out
 
 
+def _simulated_cells(case: Case) -> tuple[tuple[SeaState, ...], list[Case], list[float]]:
+    """The sea states a simulation-based fatigue runs (the scatter diagram's cells, or the
+    case's own sea state with probability 1), the case of each and its period [s]."""
+    fatigue = case.fatigue
+    waves = case.environment.waves
+    if fatigue is not None and fatigue.scatter_diagram:
+        cells = tuple(fatigue.scatter_diagram)
+        cell_cases = [
+            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
+            for c in cells
+        ]
+        return cells, cell_cases, [c.tp for c in cells]
+    hs = waves.height if waves is not None else 0.0
+    period = _case_period(case)
+    cell = SeaState(hs, period, 1.0, waves.heading if waves is not None else None)
+    return (cell,), [case], [period]
+
+
 def time_domain_fatigue(
     case: Case,
     settings: TimeDomainSettings,
@@ -459,19 +477,7 @@ def time_domain_fatigue(
     waves = case.environment.waves
     seen = {(w.code, w.message) for w in result.warnings}
     warnings: list[Diagnostic] = []
-    if fatigue.scatter_diagram:
-        cells = fatigue.scatter_diagram
-        cell_cases = [
-            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
-            for c in cells
-        ]
-        periods = [c.tp for c in cells]
-    else:
-        hs = waves.height if waves is not None else 0.0
-        period = _case_period(case)
-        cells = (SeaState(hs, period, 1.0, waves.heading if waves is not None else None),)
-        cell_cases = [case]
-        periods = [period]
+    cells, cell_cases, periods = _simulated_cells(case)
     states, headings = [], []
     for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
         own = cell_case.environment.waves == waves
@@ -600,19 +606,7 @@ def lumped_mass_fatigue(
     waves = case.environment.waves
     seen = {(w.code, w.message) for w in result.warnings}
     warnings: list[Diagnostic] = []
-    if fatigue.scatter_diagram:
-        cells = fatigue.scatter_diagram
-        cell_cases = [
-            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
-            for c in cells
-        ]
-        periods = [c.tp for c in cells]
-    else:
-        hs = waves.height if waves is not None else 0.0
-        period = _case_period(case)
-        cells = (SeaState(hs, period, 1.0, waves.heading if waves is not None else None),)
-        cell_cases = [case]
-        periods = [period]
+    cells, cell_cases, periods = _simulated_cells(case)
     states, headings = [], []
     for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
         own = cell_case.environment.waves == waves
