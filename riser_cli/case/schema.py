@@ -373,6 +373,14 @@ def _normalise(value: object, schema: dict, defaults: bool) -> object:
         # value's kind converts it
         for branch in schema["anyOf"]:
             branch = resolve_refs(branch)
+            if (
+                isinstance(value, str)
+                and branch.get("type") == "string"
+                and re.search(branch.get("pattern", ""), value)
+            ):
+                # a string of its own form ("5 %" of an offset): the quantity branch would
+                # read the per cent as a plain number of the quantity's unit
+                return value
             if isinstance(value, dict) == ("properties" in branch):
                 return _normalise(value, branch, defaults)
         return value
