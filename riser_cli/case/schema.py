@@ -371,16 +371,15 @@ def _normalise(value: object, schema: dict, defaults: bool) -> object:
     if "anyOf" in schema and "properties" not in schema:
         # a quantity or a mapping (a pressure, or {pressure, elevation}): the branch of the
         # value's kind converts it
-        for branch in schema["anyOf"]:
-            branch = resolve_refs(branch)
-            if (
-                isinstance(value, str)
-                and branch.get("type") == "string"
-                and re.search(branch.get("pattern", ""), value)
-            ):
-                # a string of its own form ("5 %" of an offset): the quantity branch would
-                # read the per cent as a plain number of the quantity's unit
-                return value
+        branches = [resolve_refs(branch) for branch in schema["anyOf"]]
+        if isinstance(value, str) and any(
+            branch.get("type") == "string" and re.search(branch.get("pattern", ""), value)
+            for branch in branches
+        ):
+            # a string of its own form ("5 %" of an offset) stays: the quantity branch would
+            # read the per cent as a plain number of the quantity's unit
+            return value
+        for branch in branches:
             if isinstance(value, dict) == ("properties" in branch):
                 return _normalise(value, branch, defaults)
         return value
