@@ -566,11 +566,25 @@ def restraint_stiffness(riser: Riser, environment: Environment) -> float:
     k_t = riser.axial_restraint_stiffness
     if k_t <= 0.0:
         return 0.0
-    compliance = sum(
-        section.length / section_properties(section, 0.0, environment).axial_stiffness
-        for section in riser.sections
-    )
+    compliance = sum(section_compliance(section, environment) for section in riser.sections)
     return 1.0 / (compliance + 1.0 / k_t)
+
+
+def section_compliance(section: Section, environment: Environment, points: int = 8) -> float:
+    """Axial compliance of a section ``integral ds / EA`` [m/N]: ``L / EA`` when uniform; a
+    tapered one's EA varies along it, so Gauss-Legendre quadrature on ``points`` stations
+    (1 / EA of a linear taper is smooth: 8 points give about 1e-12 of a stress joint's)."""
+    if section.taper is None:
+        return section.length / section_properties(section, 0.0, environment).axial_stiffness
+    x, w = np.polynomial.legendre.leggauss(points)
+    half = 0.5 * section.length
+    return half * sum(
+        wi
+        / section_properties(
+            section_at(section, half * (1.0 + xi)), 0.0, environment
+        ).axial_stiffness
+        for xi, wi in zip(x, w, strict=True)
+    )
 
 
 def operating_tension_change(
@@ -622,10 +636,19 @@ def operating_tension_change(
             raise ValueError("internal_pressure_change needs the mesh it is given on")
         dp = np.asarray(internal_pressure_change, dtype=float)
         dp_mid = 0.5 * (dp[:-1] + dp[1:])  # exact for a pressure linear in each element
+        # a tapered section's A_i / EA at each element's midpoint (uniform ones: constant)
+        starts = riser.section_ends
         per_unit = np.array(
-            [float(free_axial_strain(section, environment, 0.0, 1.0)) for section in riser.sections]
+            [
+                float(
+                    free_axial_strain(
+                        section_at(riser.sections[k], float(mid) - starts[k]), environment, 0.0, 1.0
+                    )
+                )
+                for k, mid in zip(mesh.element_section, mesh.midpoints, strict=True)
+            ]
         )
-        growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
+        growth += float(np.sum(per_unit * dp_mid * mesh.element_lengths))
     else:
         growth += _pressure_growth(riser, environment)
     return -k_s * growth
@@ -638,7 +661,9 @@ def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) 
 
     ``dp_i`` is piecewise linear in depth (kinks at the contents' free surface and where a
     pressure above its reference falls to zero), so a trapezoid rule on ``points`` stations per
-    section is exact but for the kinks (relative error below 1e-5 of the growth).
+    section is exact but for the kinks (relative error below 1e-5 of the growth). Along a
+    tapered section the factor ``A_i / EA`` is taken at each station (its local tube), which
+    the trapezoid rule integrates to about 1e-6.
     """
     if riser.internal_pressure == 0.0:
         return 0.0
@@ -649,9 +674,18 @@ def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) 
         z = riser.top.elevation - s
         operating, _ = pipe_pressures(z, riser, environment, "operating")
         installed, _ = pipe_pressures(z, riser, environment, "minimum")
-        per_unit = float(free_axial_strain(section, environment, 0.0, 1.0))
-        dp = operating - installed
-        growth += per_unit * float(np.sum(0.5 * (dp[1:] + dp[:-1]) * np.diff(s)))
+        # (1 - 2 nu) A_i / EA per pascal: constant in a uniform section, along a taper local
+        if section.taper is None:
+            per_unit = np.full(s.size, float(free_axial_strain(section, environment, 0.0, 1.0)))
+        else:
+            per_unit = np.array(
+                [
+                    float(free_axial_strain(section_at(section, x), environment, 0.0, 1.0))
+                    for x in s - ends[index]
+                ]
+            )
+        integrand = per_unit * (operating - installed)
+        growth += float(np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(s)))
     return growth
 
 

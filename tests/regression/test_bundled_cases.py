@@ -621,3 +621,115 @@ def test_production_riser_viv_by_hand():
     assert factor.min() >= 1.0 - 1e-12
     # the VIV's Cd/Cd0 profile (on its own stations) read at the static elements' midpoints
     assert factor.max() == pytest.approx(viv["max_drag_amplification"], rel=0.02)
+
+
+def test_ttr_tlp_by_hand():
+    """The TLP production riser by hand: weight, the tensioner-restrained thermal and end-cap
+    tension change, wall tension from the pressures, Lame hoop stress, set-down, DNV burst."""
+    from tests.regression.bundled import bundled_api_run
+
+    base = load_baseline(CASES / "expected" / "ttr-tlp-1000m" / "summary.json")
+    props = base["analyses"]["properties"]
+    rho_s, rho_o, rho_w, e_mod = 7850.0, 800.0, 1025.0, 207e9
+    bore = 9.25 * INCH  # the same bore in every joint (10.75 - 2 x 0.75, 11.75 - 2 x 1.25)
+    od_tj, od_pj, od_sj = 11.75 * INCH, 10.75 * INCH, 14.75 * INCH
+    a_i = math.pi / 4.0 * bore**2
+
+    def area(d: float) -> float:
+        return math.pi / 4.0 * d**2
+
+    # stress joint: OD linear from 10.75 to 14.75 in over 20 m; the mean of D^2 of a linear D
+    # is (D1^2 + D1 D2 + D2^2) / 3
+    mean_ao_sj = math.pi / 4.0 * (od_pj**2 + od_pj * od_sj + od_sj**2) / 3.0
+    air_tj = G * (rho_s * (area(od_tj) - a_i) + rho_o * a_i)
+    wet_tj = air_tj - G * rho_w * area(od_tj)
+    wet_pj = G * (rho_s * (area(od_pj) - a_i) + rho_o * a_i - rho_w * area(od_pj))
+    wet_sj = G * (rho_s * (mean_ao_sj - a_i) + rho_o * a_i - rho_w * mean_ao_sj)
+    # the top 15 m (tensioner ring at +15 m to MWL) in air
+    weight = 15.0 * air_tj + 15.0 * wet_tj + 965.0 * wet_pj + 20.0 * wet_sj
+    assert props["riser_weight_kN"] == pytest.approx(weight / 1e3, rel=1e-6)
+    assert props["riser_length_m"] == pytest.approx(1015.0)
+    assert props["bottom_mass_weight_kN"] == 0.0
+
+    # compliance integral ds / EA: uniform joints L / (E A_s); along the taper
+    # A_s = pi/4 (D^2 - d^2) with D linear, integral dD / (D^2 - d^2) = ln((D-d)/(D+d)) / 2d
+    def taper_integral(d1: float, d2: float) -> float:
+        def f(d: float) -> float:
+            return math.log((d - bore) / (d + bore)) / (2.0 * bore)
+
+        return 20.0 / (d2 - d1) * (f(d2) - f(d1)) / (math.pi / 4.0)
+
+    compliance = (
+        30.0 / (e_mod * (area(od_tj) - a_i))
+        + 965.0 / (e_mod * (area(od_pj) - a_i))
+        + taper_integral(od_pj, od_sj) / e_mod
+    )
+    k_tensioner = 100e3
+    k_series = 1.0 / (compliance + 1.0 / k_tensioner)
+    # free strain: thermal (70 - 4 degC) on all 1015 m, and the Poisson / end-cap term of the
+    # 20 MPa surface pressure, (1 - 2 nu) p A_i / EA, with the bore area the same everywhere
+    p_op, alpha, d_temp, nu = 20e6, 1.17e-5, 66.0, 0.3
+    free = alpha * d_temp * 1015.0 + (1.0 - 2.0 * nu) * p_op * a_i * compliance
+    change = -k_series * free
+    assert props["operating_tension_change_kN"] == pytest.approx(change / 1e3, rel=1e-6)
+    top = 1500e3 + change
+    bottom = top - weight
+    assert props["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-6)
+    assert props["bottom_effective_tension_kN"] == pytest.approx(bottom / 1e3, rel=1e-6)
+    assert props["min_effective_tension_kN"] == pytest.approx(bottom / 1e3, rel=1e-6)
+    assert props["tension_ratio"] == pytest.approx(top / weight, rel=1e-6)
+    # T_wall = T_eff + p_i A_i - p_o A_o: 20 MPa and no sea at the top (+15 m); at the
+    # wellhead the oil's head over 1015 m and the sea's over 1000 m, on the stress joint's OD
+    assert props["top_wall_tension_kN"] == pytest.approx((top + p_op * a_i) / 1e3, rel=1e-6)
+    p_i_bottom = p_op + rho_o * G * 1015.0
+    p_o_bottom = rho_w * G * 1000.0
+    assert props["bottom_wall_tension_kN"] == pytest.approx(
+        (bottom + p_i_bottom * a_i - p_o_bottom * area(od_sj)) / 1e3, rel=1e-6
+    )
+    analyses = base["analyses"]
+    for label in ("near", "far", "cross"):
+        static = analyses[f"static_{label}"]
+        assert static["top_effective_tension_kN"] == pytest.approx(top / 1e3, rel=1e-6)
+        assert static["bottom_effective_tension_kN"] == pytest.approx(bottom / 1e3, rel=1e-6)
+    assert analyses["natural_frequency"]["top_tension_kN"] == pytest.approx(top / 1e3, rel=1e-6)
+    assert analyses["natural_frequency"]["tension_ratio"] == pytest.approx(top / weight, rel=1e-6)
+
+    # near, far and cross: 6 % of 1000 m; far with the current (heading 0), near against it,
+    # cross 90 deg to its left; the TLP on 960 m tendons sets down by l - sqrt(l^2 - x^2)
+    offsets = analyses["load_cases"]
+    assert {k: v["offset_m"] for k, v in offsets.items()} == pytest.approx(
+        {"near": 60.0, "far": 60.0, "cross": 60.0}
+    )
+    assert {k: v["heading_deg"] for k, v in offsets.items()} == pytest.approx(
+        {"near": 180.0, "far": 0.0, "cross": 90.0}
+    )
+    set_down = 960.0 - math.sqrt(960.0**2 - 60.0**2)
+    for label in ("near", "far", "cross"):
+        for name in ("frequency_domain", "time_domain"):
+            assert analyses[f"{name}_{label}"]["set_down_m"] == pytest.approx(set_down, rel=1e-9)
+
+    # design pressure 5000 psi, incidental 1.1 x; API RP 2RD extreme: C_f 1.2 x 2/3 x SMYS
+    checks = base["checks"]
+    psi = LBF / INCH**2
+    assert checks["dnv_st_f201"]["design_pressure_MPa"] == pytest.approx(5000 * psi / 1e6)
+    assert checks["dnv_st_f201"]["incidental_pressure_MPa"] == pytest.approx(5500 * psi / 1e6)
+    assert checks["dnv_st_f201"]["safety_class_factor"] == pytest.approx(1.26)
+    assert checks["api_rp_2rd"]["design_factor"] == pytest.approx(1.2)
+    assert checks["api_rp_2rd"]["allowable_stress_MPa"] == pytest.approx(1.2 * 2 / 3 * 555.0)
+
+    run = bundled_api_run(CASES / "ttr-tlp-1000m.yaml")
+    # Lame hoop stress at the inner fibre at the top, 20 MPa inside, none outside:
+    # p (r_o^2 + r_i^2) / (r_o^2 - r_i^2); the analyses' stresses take the nominal wall
+    stresses = run.results["static_far"].first.stresses
+    ro2, ri2 = (od_tj / 2.0) ** 2, (bore / 2.0) ** 2
+    assert stresses.hoop_inner[0] == pytest.approx(p_op * (ro2 + ri2) / (ro2 - ri2), rel=1e-9)
+    # DNV-ST-F201 burst at the top on t1 = t (1 - 0.125) - 3 mm, the incidental pressure and
+    # no sea: p_b = 2/sqrt(3) 2 t1 / (D - t1) min(f_y, f_u / 1.15), f = (SMYS - 12 MPa) 0.96
+    t1 = 1.25 * INCH * (1.0 - 0.125) - 0.003
+    f_y, f_u = (555e6 - 12e6) * 0.96, (625e6 - 12e6) * 0.96
+    p_b = 2.0 / math.sqrt(3.0) * 2.0 * t1 / (od_tj - t1) * min(f_y, f_u / 1.15)
+    (dnv,) = [code for code in run.checks.codes if code.code == "dnv_st_f201"]
+    properties = next(r for r in dnv.results if r.analysis == "properties")
+    burst = next(c for c in properties.criteria if c.name == "burst")
+    assert properties.arc_length[0] == 0.0
+    assert burst.utilisation[0] == pytest.approx(5500 * psi / (p_b / (1.15 * 1.26)), rel=1e-9)

@@ -311,3 +311,56 @@ def test_a_fixed_pipe_with_an_operating_pressure_gets_the_end_cap_force_in_every
     # a tensioner that holds a constant tension lets the pipe grow: no change
     free = _tension(_case(internal_pressure="30 MPa"))
     np.testing.assert_allclose(free, cold, rtol=0, atol=1e-6)
+
+
+def test_a_tapered_joint_restrains_with_its_local_wall():
+    """A pipe whose wall thickens linearly (a stress joint, same bore) against a linear
+    tensioner k: the compliance of the taper is ``integral ds / (E A_s(s))`` with
+    ``A_s = pi/4 (D^2 - d^2)``, D linear in s, in closed form
+    ``L / (D_2 - D_1) [ln((D - d)/(D + d)) / 2d]_{D_1}^{D_2} / (E pi/4)``, and its end-cap
+    growth ``(1 - 2 nu) p A_i`` times that; a second method is the same pipe cut into 400
+    uniform steps of the local wall (relative 1e-5). The wall at the taper's top alone (a
+    larger compliance) would give a 6 % larger force here."""
+    bore, d1, d2, length = OD - 2 * T, OD, OD + 0.1, 30.0
+    k, p, d_temp = 5.0e6, 20.0e6, 66.0
+
+    def f(d: float) -> float:
+        return math.log((d - bore) / (d + bore)) / (2.0 * bore)
+
+    compliance = length / (d2 - d1) * (f(d2) - f(d1)) / (E * math.pi / 4.0)
+    a_i = math.pi / 4.0 * bore**2
+    free = ALPHA * d_temp * length + (1.0 - 2.0 * 0.3) * p * a_i * compliance
+    expected = -free / (compliance + 1.0 / k)
+    tensioner = {"tensioner": {"type": "linear", "stiffness": k}}
+    doc = copy.deepcopy(PIPE)
+    doc["environment"]["water_depth"] = length
+    doc["riser"].update(
+        contents_temperature="70 degC",
+        internal_pressure="20 MPa",
+        sections=[
+            {
+                "length": length,
+                "outer_diameter": d1,
+                "inner_diameter": bore,
+                "taper": {"outer_diameter": d2, "inner_diameter": bore},
+            }
+        ],
+    )
+    doc["vessel"] = tensioner
+    case = riser.load_case(doc).case
+    # relative 1e-6: the trapezoid rule of the pressure part along the taper
+    assert operating_tension_change(case.riser, case.environment) == pytest.approx(expected, 1e-6)
+    steps = 400
+    step = length / steps
+    doc["riser"]["sections"] = [
+        {
+            "length": step,
+            "outer_diameter": d1 + (d2 - d1) * (i + 0.5) / steps,
+            "inner_diameter": bore,
+        }
+        for i in range(steps)
+    ]
+    stepped = riser.load_case(doc).case
+    assert operating_tension_change(stepped.riser, stepped.environment) == pytest.approx(
+        expected, rel=1e-5
+    )
