@@ -787,15 +787,19 @@ class DiscreteRiser:
         return self.inner_diameter + 2.0 * self.corrosion_allowance
 
     def fabrication_allowance(self, element: np.ndarray) -> np.ndarray | None:
-        """Fabrication tolerance as a length at the given elements [m]: the length given plus
-        the fraction given times the local nominal wall; None = none given."""
+        """Fabrication tolerance as a length at each node [m], on the side of ``element`` (one
+        element index per node, as :meth:`node_tube`): the length given plus the fraction
+        given times the local nominal wall at the node (along a taper the node's own wall, not
+        the element's mean, the wall the checks take there); None = none given."""
         if self.fabrication_tolerance is None and self.fabrication_tolerance_fraction is None:
             return None
-        out = np.zeros(np.asarray(element).shape)
+        element = np.asarray(element, dtype=int)
+        out = np.zeros(element.shape)
         if self.fabrication_tolerance is not None:
             out = out + self.fabrication_tolerance[element]
         if self.fabrication_tolerance_fraction is not None:
-            out = out + self.fabrication_tolerance_fraction[element] * self.wall_thickness[element]
+            od, id_, _, _ = self.node_tube(element)
+            out = out + self.fabrication_tolerance_fraction[element] * 0.5 * (od - id_)
         return out
 
     def node_tube(

@@ -626,6 +626,8 @@ def test_production_riser_viv_by_hand():
 def test_ttr_tlp_by_hand():
     """The TLP production riser by hand: weight, the tensioner-restrained thermal and end-cap
     tension change, wall tension from the pressures, Lame hoop stress, set-down, DNV burst."""
+    import numpy as np
+
     from tests.regression.bundled import bundled_api_run
 
     base = load_baseline(CASES / "expected" / "ttr-tlp-1000m" / "summary.json")
@@ -733,3 +735,24 @@ def test_ttr_tlp_by_hand():
     burst = next(c for c in properties.criteria if c.name == "burst")
     assert properties.arc_length[0] == 0.0
     assert burst.utilisation[0] == pytest.approx(5500 * psi / (p_b / (1.15 * 1.26)), rel=1e-9)
+
+    # the production joints' wall (t1 = 0.75 in x 0.875 - 3 mm) at s = 30 m, 15 m below MWL:
+    # the oil's head (800 kg/m3 from +15 m) grows slower with depth than the sea's, so the
+    # burst load p_li - p_e is largest at the top of the joints, which governs the check
+    def burst_at(s_m: float, od: float, wall: float) -> float:
+        t1_ = wall * (1.0 - 0.125) - 0.003
+        z = 15.0 - s_m
+        load = 5500 * psi + rho_o * G * (15.0 - z) - rho_w * G * max(0.0, -z)
+        resistance = 2.0 / math.sqrt(3.0) * 2.0 * t1_ / (od - t1_) * min(f_y, f_u / 1.15)
+        return load / (resistance / (1.15 * 1.26))
+
+    expected = burst_at(30.0, od_pj, 0.75 * INCH)
+    assert checks["dnv_st_f201"]["max_utilisation"] == pytest.approx(expected, rel=1e-9)
+    assert checks["dnv_st_f201"]["governing_arc_length_m"] == pytest.approx(30.0)
+    assert checks["dnv_st_f201"]["governing_criterion"] == "burst"
+    # at the stress joint's top (s = 995 m) its local wall, 0.75 in, and 12.5 % of that wall
+    top_of_joint = int(np.argmin(np.abs(np.asarray(properties.arc_length) - 995.0)))
+    assert properties.arc_length[top_of_joint] == pytest.approx(995.0)
+    assert burst.utilisation[top_of_joint] == pytest.approx(
+        burst_at(995.0, od_pj, 0.75 * INCH), rel=1e-9
+    )

@@ -164,3 +164,23 @@ def test_a_coarse_user_mesh_in_a_taper_is_warned():
     run = riser.run(riser.load_case(doc))
     messages = [w.message for w in run.warnings if w.code == "mesh-too-coarse"]
     assert any("taper of stress joint" in m for m in messages)
+
+
+def test_a_fractional_fabrication_tolerance_takes_the_local_wall_along_a_taper():
+    """``fabrication_tolerance: 0.125`` on the stress joint: at every node the DNV envelope's
+    t_fab is 12.5 % of the wall there, linear from 20 mm at the joint's top to 40 mm at the
+    wellhead (2.5 to 5 mm), not of an element's mean wall; at the joint's top it is the
+    pipe's 2.5 mm, so the check's wall is continuous where the two sections meet."""
+    from riser_cli.checks.envelope import properties_envelope
+
+    doc = copy.deepcopy(STRESS_JOINT)
+    for section in doc["riser"]["sections"]:
+        section["fabrication_tolerance"] = 0.125
+    case = riser.load_case(doc).case
+    line = discretise(
+        case.riser, case.environment, build_mesh(case.riser, MeshSettings(elements=30))
+    )
+    env = properties_envelope(line, case.riser)
+    s = np.asarray(env.arc_length)
+    wall = np.where(s <= 280.0, 0.020, 0.020 + 0.020 * (s - 280.0) / 20.0)
+    np.testing.assert_allclose(env.fabrication_tolerance, 0.125 * wall, rtol=1e-12)
