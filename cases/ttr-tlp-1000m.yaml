@@ -9,7 +9,9 @@
 #   MWL, fixed at the wellhead on the sea bed.
 # - Oil at 800 kg/m**3 and 70 degC; 20 MPa operating at the top, 5000 psi (34.5 MPa) design
 #   and shut-in pressure (the closed-in tubing head pressure); 3 mm corrosion allowance and
-#   12.5 % fabrication tolerance on every wall (API 5L seamless).
+#   12.5 % fabrication tolerance on every wall (API 5L seamless). S-N curves per section (F1
+#   girth welds, C1 machined stress joint) are kept for a fatigue block; this storm case has
+#   none.
 # - A linear hydraulic tensioner, 100 kN/m, +/- 3.5 m stroke; its stiffness in series with the
 #   pipe restrains the thermal and end-cap growth.
 # - TLP with 960 m tendons; near, far and cross offsets of 6 % of the depth (60 m) as one
