@@ -566,22 +566,25 @@ def restraint_stiffness(riser: Riser, environment: Environment) -> float:
     k_t = riser.axial_restraint_stiffness
     if k_t <= 0.0:
         return 0.0
-    compliance = sum(_section_compliance(section, environment) for section in riser.sections)
+    compliance = sum(section_compliance(section, environment) for section in riser.sections)
     return 1.0 / (compliance + 1.0 / k_t)
 
 
-def _section_compliance(section: Section, environment: Environment) -> float:
-    """``integral ds / EA`` over a section [m/N]: exact for a uniform one, eight-point
-    Gauss-Legendre over a taper (1/EA of a linear taper is smooth, rational in s)."""
+def section_compliance(section: Section, environment: Environment, points: int = 8) -> float:
+    """Axial compliance of a section ``integral ds / EA`` [m/N]: ``L / EA`` when uniform; a
+    tapered one's EA varies along it, so Gauss-Legendre quadrature on ``points`` stations
+    (1 / EA of a linear taper is smooth: 8 points give about 1e-12 of a stress joint's)."""
     if section.taper is None:
         return section.length / section_properties(section, 0.0, environment).axial_stiffness
-    x, weights = np.polynomial.legendre.leggauss(8)
-    at = 0.5 * section.length * (x + 1.0)
-    inverse = [
-        1.0 / section_properties(section_at(section, float(a)), 0.0, environment).axial_stiffness
-        for a in at
-    ]
-    return float(0.5 * section.length * np.dot(weights, inverse))
+    x, w = np.polynomial.legendre.leggauss(points)
+    half = 0.5 * section.length
+    return half * sum(
+        wi
+        / section_properties(
+            section_at(section, half * (1.0 + xi)), 0.0, environment
+        ).axial_stiffness
+        for xi, wi in zip(x, w, strict=True)
+    )
 
 
 def operating_tension_change(
@@ -624,17 +627,24 @@ def operating_tension_change(
         return 0.0
     if internal_pressure_change is None:
         return -k_s * free_growth(riser, environment)
+    if mesh is None:
+        raise ValueError("internal_pressure_change needs the mesh it is given on")
+    dp = np.asarray(internal_pressure_change, dtype=float)
+    dp_mid = 0.5 * (dp[:-1] + dp[1:])  # exact for a pressure linear in each element
+    # a tapered section's A_i / EA at each element's midpoint (uniform ones: constant)
+    starts = riser.section_ends
+    per_unit = np.array(
+        [
+            float(
+                free_axial_strain(
+                    section_at(riser.sections[k], float(mid) - starts[k]), environment, 0.0, 1.0
+                )
+            )
+            for k, mid in zip(mesh.element_section, mesh.midpoints, strict=True)
+        ]
+    )
     growth = _thermal_growth(riser, environment)
-    if internal_pressure_change is not None:
-        if mesh is None:
-            raise ValueError("internal_pressure_change needs the mesh it is given on")
-        dp = np.asarray(internal_pressure_change, dtype=float)
-        dp_mid = 0.5 * (dp[:-1] + dp[1:])  # exact for a pressure linear in each element
-        per_unit = np.array(
-            [float(free_axial_strain(section, environment, 0.0, 1.0)) for section in riser.sections]
-        )
-        growth += float(np.sum(per_unit[mesh.element_section] * dp_mid * mesh.element_lengths))
-    return -k_s * growth
+    return -k_s * (growth + float(np.sum(per_unit * dp_mid * mesh.element_lengths)))
 
 
 def free_growth(riser: Riser, environment: Environment) -> float:
@@ -662,7 +672,9 @@ def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) 
 
     ``dp_i`` is piecewise linear in depth (kinks at the contents' free surface and where a
     pressure above its reference falls to zero), so a trapezoid rule on ``points`` stations per
-    section is exact but for the kinks (relative error below 1e-5 of the growth).
+    section is exact but for the kinks (relative error below 1e-5 of the growth). Along a
+    tapered section the factor ``A_i / EA`` is taken at each station (its local tube), which
+    the trapezoid rule integrates to about 1e-6.
     """
     if riser.internal_pressure == 0.0:
         return 0.0
@@ -673,17 +685,18 @@ def _pressure_growth(riser: Riser, environment: Environment, points: int = 401) 
         z = riser.top.elevation - s
         operating, _ = pipe_pressures(z, riser, environment, "operating")
         installed, _ = pipe_pressures(z, riser, environment, "minimum")
+        # (1 - 2 nu) A_i / EA per pascal: constant in a uniform section, along a taper local
         if section.taper is None:
-            per_unit: float | np.ndarray = float(free_axial_strain(section, environment, 0.0, 1.0))
-        else:  # the local tube: A_i / EA changes along a taper
+            per_unit = np.full(s.size, float(free_axial_strain(section, environment, 0.0, 1.0)))
+        else:
             per_unit = np.array(
                 [
                     float(free_axial_strain(section_at(section, x), environment, 0.0, 1.0))
                     for x in s - ends[index]
                 ]
             )
-        strain = per_unit * (operating - installed)
-        growth += float(np.sum(0.5 * (strain[1:] + strain[:-1]) * np.diff(s)))
+        integrand = per_unit * (operating - installed)
+        growth += float(np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(s)))
     return growth
 
 
@@ -785,15 +798,19 @@ class DiscreteRiser:
         return self.inner_diameter + 2.0 * self.corrosion_allowance
 
     def fabrication_allowance(self, element: np.ndarray) -> np.ndarray | None:
-        """Fabrication tolerance as a length at the given elements [m]: the length given plus
-        the fraction given times the local nominal wall; None = none given."""
+        """Fabrication tolerance as a length at each node [m], on the side of ``element`` (one
+        element index per node, as :meth:`node_tube`): the length given plus the fraction
+        given times the local nominal wall at the node (along a taper the node's own wall, not
+        the element's mean, the wall the checks take there); None = none given."""
         if self.fabrication_tolerance is None and self.fabrication_tolerance_fraction is None:
             return None
-        out = np.zeros(np.asarray(element).shape)
+        element = np.asarray(element, dtype=int)
+        out = np.zeros(element.shape)
         if self.fabrication_tolerance is not None:
             out = out + self.fabrication_tolerance[element]
         if self.fabrication_tolerance_fraction is not None:
-            out = out + self.fabrication_tolerance_fraction[element] * self.wall_thickness[element]
+            od, id_, _, _ = self.node_tube(element)
+            out = out + self.fabrication_tolerance_fraction[element] * 0.5 * (od - id_)
         return out
 
     def node_tube(
