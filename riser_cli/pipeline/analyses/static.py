@@ -303,7 +303,7 @@ def present(
                 ("Top angle", first.top_angle, "angle"),
                 ("Bottom angle", first.bottom_angle, "angle"),
                 ("Largest inclination", float(first.angle.max()), "angle"),
-                ("Set-down, integral of (1 - cos angle) ds", first.set_down, "length"),
+                ("Top drop (projection shortening), integral of (1 - cos angle) ds", first.set_down, "length"),
                 ("Top effective tension", float(first.effective_tension[0]), "effective_tension"),
                 (
                     "Bottom effective tension",
