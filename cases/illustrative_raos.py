@@ -114,20 +114,37 @@ def raos(heading_deg: float, periods: np.ndarray) -> np.ndarray:
     return out
 
 
-def table_text() -> str:
-    """The CSV file's text (the case format: amplitudes [m/m, deg/m], phase lags [deg])."""
+#: The CSV header of this script's table.
+HEADER = (
+    "# ILLUSTRATIVE RAOs, NOT A REAL VESSEL and not the RAOs of Wang, Zhou & Hu (2025):",
+    "# a 227 x 40 x 13.2 m box under Froude-Krylov excitation, written by",
+    "# cases/illustrative_raos.py (see its docstring for the formulas and chosen periods).",
+)
+
+
+def table_text(
+    rao_function=None,
+    headings: np.ndarray = HEADINGS,
+    periods: np.ndarray = PERIODS,
+    header: tuple[str, ...] = HEADER,
+) -> str:
+    """The CSV file's text (the case format: amplitudes [m/m, deg/m], phase lags [deg]).
+
+    ``rao_function(heading_deg, periods) -> (n, 6)`` complex RAOs (default :func:`raos`, this
+    box); ``header`` the comment lines that say what the table is. Other illustrative vessels
+    (``cases/illustrative_semi_raos.py``) write their tables with it.
+    """
+    rao_function = raos if rao_function is None else rao_function
     dofs = ("surge", "sway", "heave", "roll", "pitch", "yaw")
     lines = [
-        "# ILLUSTRATIVE RAOs, NOT A REAL VESSEL and not the RAOs of Wang, Zhou & Hu (2025):",
-        "# a 227 x 40 x 13.2 m box under Froude-Krylov excitation, written by",
-        "# cases/illustrative_raos.py (see its docstring for the formulas and chosen periods).",
+        *header,
         "# heading [deg, direction of travel], period [s], translations [m/m], rotations",
         "# [deg/m], phase lags [deg] relative to the wave elevation at the RAO origin.",
         "heading,period," + ",".join(f"{d}_amplitude,{d}_phase" for d in dofs),
     ]
-    for heading in HEADINGS:
-        r = raos(float(heading), PERIODS)
-        for i, period in enumerate(PERIODS):
+    for heading in headings:
+        r = rao_function(float(heading), periods)
+        for i, period in enumerate(periods):
             cells = [f"{heading:g}", f"{period:g}"]
             for j in range(6):
                 if abs(r[i, j]) < 1e-12:  # round-off of cos(90 deg) and the like
