@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from riser_cli.pipeline.regression import (
@@ -621,3 +622,145 @@ def test_production_riser_viv_by_hand():
     assert factor.min() >= 1.0 - 1e-12
     # the VIV's Cd/Cd0 profile (on its own stations) read at the static elements' midpoints
     assert factor.max() == pytest.approx(viv["max_drag_amplification"], rel=0.02)
+
+
+def _scr_semi_hand():
+    """The SCR case's pipe and its elastic catenary at the 12 deg hang-off angle, by hand.
+
+    One uniform pipe (the four sections differ in their S-N curve only), 10.75 x 0.875 in
+    steel with 700 kg/m3 oil, hung 20 m below MWL in 1500 m of water. With V = H / tan(angle)
+    at the top and V = 0 at the touch-down point, the elastic catenary (Irvine 1981 eqs
+    2.7-2.8, integrated over the suspended length V / w) has the drop
+    Z = H / w (1 / sin(angle) - 1) + H^2 / (2 EA w tan(angle)^2): a quadratic in H.
+    """
+    d_o, t = 10.75 * INCH, 0.875 * INCH
+    d_i = d_o - 2 * t
+    a_o, a_i = math.pi / 4 * d_o**2, math.pi / 4 * d_i**2
+    a_s = a_o - a_i
+    w = G * (7850.0 * a_s + 700.0 * a_i - 1025.0 * a_o)  # effective weight [N/m]
+    ea = 207e9 * a_s
+    angle = math.radians(12.0)
+    height = 1500.0 - 20.0
+    qa = 1.0 / (2.0 * ea * w * math.tan(angle) ** 2)
+    qb = (1.0 / math.sin(angle) - 1.0) / w
+    h = (-qb + math.sqrt(qb**2 + 4.0 * qa * height)) / (2.0 * qa)
+    v = h / math.tan(angle)
+    suspended = v / w  # unstretched arc length to the touch-down point
+    layback = h / w * math.asinh(v / h) + h * suspended / ea + (2150.0 - suspended) * (1 + h / ea)
+    # the drop of the solution, integrated directly: it must be the height of the top
+    drop = h / w * (math.sqrt(1.0 + (v / h) ** 2) - 1.0) + v * suspended / (2.0 * ea)
+    assert drop == pytest.approx(height, rel=1e-12)
+    return {
+        "d_o": d_o, "t": t, "a_i": a_i, "a_o": a_o, "w": w, "h": h, "v": v,
+        "top_tension": math.hypot(h, v), "suspended": suspended, "layback": layback,
+    }  # fmt: skip
+
+
+def test_scr_semi_catenary_closed_form():
+    """The hang-off angle's top tension, layback, horizontal tension and touch-down point
+    against the closed-form elastic catenary (_scr_semi_hand): the case layer's catenary
+    (properties top tension, layback) to 1e-6; the lumped-mass statics, which add the pipe's
+    bending stiffness and the sea-bed springs, give the top tension within 0.1 % (measured
+    8e-5), the horizontal tension within 0.1 % (measured 3e-4), the angle within 0.01 deg
+    (measured 0.003 deg) and the touch-down point within 10 m (measured 3.6 m beyond the
+    catenary's 1827.1 m: EI shifts it by about the boundary-layer length sqrt(EI / H) = 8.4 m,
+    docs/lumped_mass.md)."""
+    hand = _scr_semi_hand()
+    base = _baseline("scr-semi-1500m")
+    props, lm = base["properties"], base["lumped_mass"]
+    assert props["top_effective_tension_kN"] == pytest.approx(hand["top_tension"] / 1e3, rel=1e-6)
+    assert lm["layback_m"] == pytest.approx(hand["layback"], rel=1e-6)
+    assert lm["static_top_tension_kN"] == pytest.approx(hand["top_tension"] / 1e3, rel=1e-3)
+    assert lm["static_horizontal_tension_kN"] == pytest.approx(hand["h"] / 1e3, rel=1e-3)
+    assert lm["static_bottom_effective_tension_kN"] == pytest.approx(hand["h"] / 1e3, rel=1e-3)
+    assert lm["top_angle_deg"] == pytest.approx(12.0, abs=0.01)
+    assert lm["touchdown_arc_length_m"] == pytest.approx(hand["suspended"], abs=10.0)
+    # the shortest fatigue life is in the touch-down zone (the D-curve section, 1600-2050 m)
+    assert 1600.0 < lm["min_fatigue_life_arc_length_m"] < 2050.0
+    assert abs(lm["min_fatigue_life_arc_length_m"] - hand["suspended"]) < 30.0
+
+
+def test_scr_semi_weight_and_wall_tension_by_hand():
+    """Effective weight per length g (steel + oil - displaced water) = 1041.4 N/m over the
+    2150 m (properties.riser_weight_kN), and the wall tension at the hang-off from the
+    effective tension and the pressures, T_wall = T_eff + p_i A_i - p_o A_o with p_i the
+    15 MPa operating pressure and p_o the sea's at 20 m (1e-6)."""
+    hand = _scr_semi_hand()
+    props = _baseline("scr-semi-1500m")["properties"]
+    assert hand["w"] == pytest.approx(1041.35, abs=0.01)
+    assert props["riser_length_m"] == pytest.approx(5 + 1595 + 450 + 100)
+    assert props["riser_weight_kN"] == pytest.approx(hand["w"] * 2150.0 / 1e3, rel=1e-6)
+    p_o = 1025.0 * G * 20.0
+    wall = hand["top_tension"] + 15e6 * hand["a_i"] - p_o * hand["a_o"]
+    assert props["top_wall_tension_kN"] == pytest.approx(wall / 1e3, rel=1e-6)
+    assert props["bottom_mass_weight_kN"] == 0.0
+
+
+def test_scr_semi_design_checks_by_hand():
+    """DNV-ST-F201 burst at the hang-off, where the net bursting pressure is largest (the oil
+    is lighter than the sea, so p_i - p_e falls with depth): (p_li - p_e) gamma_m gamma_SC /
+    p_b(t1), p_li = 1.1 x 25 MPa, t1 = t (1 - 0.125) - 3 mm, p_b = 2/sqrt(3) 2 t1 / (D - t1)
+    min(f_y, f_u / 1.15) with f = 0.96 x (448, 531) MPa, gamma_m 1.15, gamma_SC 1.26 (safety
+    class high); it governs the check. API RP 2RD operating limits on the corroded wall
+    (bore side): sigma_a = 2/3 x 448 MPa, T_lim = A sigma_a, M_lim = Z sigma_a. Fatigue: the
+    required life DFF x design life = 10 x 25 years (1e-9)."""
+    hand = _scr_semi_hand()
+    checks = load_baseline(CASES / "expected" / "scr-semi-1500m" / "summary.json")["checks"]
+    d_o, t = hand["d_o"], hand["t"]
+    t1 = t * (1 - 0.125) - 3e-3
+    f_y, f_u = 0.96 * 448e6, 0.96 * 531e6
+    p_b = 2 / math.sqrt(3) * 2 * t1 / (d_o - t1) * min(f_y, f_u / 1.15)
+    p_e = 1025.0 * G * 20.0
+    burst = (1.1 * 25e6 - p_e) * 1.15 * 1.26 / p_b
+    dnv = checks["dnv_st_f201"]
+    assert dnv["max_utilisation"] == pytest.approx(burst, rel=1e-6)
+    assert (dnv["governing_criterion"], dnv["governing_arc_length_m"]) == ("burst", 0.0)
+    assert dnv["safety_class_factor"] == pytest.approx(1.26)
+    assert dnv["design_pressure_MPa"] == pytest.approx(25.0)
+    assert dnv["incidental_pressure_MPa"] == pytest.approx(27.5)
+    api = checks["api_rp_2rd"]
+    sigma_a = 2 / 3 * 448e6
+    d_c = d_o - 2 * (t - 3e-3)
+    area = math.pi / 4 * (d_o**2 - d_c**2)
+    modulus = math.pi / 32 * (d_o**4 - d_c**4) / d_o
+    assert api["allowable_stress_MPa"] == pytest.approx(sigma_a / 1e6, rel=1e-9)
+    assert api["tension_limit_kN"] == pytest.approx(area * sigma_a / 1e3, rel=1e-9)
+    assert api["moment_limit_kNm"] == pytest.approx(modulus * sigma_a / 1e3, rel=1e-9)
+    assert api["design_factor"] == 1.0
+    fatigue = checks["fatigue"]
+    assert fatigue["required_life_yr"] == pytest.approx(250.0, rel=1e-9)
+    assert (fatigue["design_fatigue_factor"], fatigue["design_life_yr"]) == (10.0, 25.0)
+    assert fatigue["sea_states"] == 4
+    assert fatigue["max_utilisation"] == pytest.approx(250.0 / fatigue["min_fatigue_life_yr"])
+
+
+def test_scr_semi_lumped_mass_settings_by_hand():
+    """The window and loading of the case: 600 s after a 60 s ramp, 60 wave components."""
+    lm = _baseline("scr-semi-1500m")["lumped_mass"]
+    assert (lm["statistics_start_time_s"], lm["statistics_end_time_s"]) == (60.0, 600.0)
+    assert lm["wave_components"] == 60
+
+
+def test_illustrative_semi_raos_are_the_scripts_output():
+    """The CSV is what cases/illustrative_semi_raos.py writes; in long waves (200 s) the semi
+    follows the sea (heave 1 m/m, surge the particle orbit -i, 1 %); the heave natural period
+    of the chosen hull, 2 pi sqrt((V + Ca V_p) / (g A_w)), is 20.0 s by hand; near the
+    cancellation period, 2 pi sqrt((1 + Ca) V_p / (g A_w)) = 17.8 s in long-wave terms, the
+    heave RAO has its minimum between 10 s and the resonance."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("semi", CASES / "illustrative_semi_raos.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert (CASES / "scr-semi-1500m-raos.csv").read_text() == module.table_text()
+    volume = 4 * 16.0**2 * 21.0 + 9.0 * 16.0 * 4 * 70.0
+    assert 2 * math.pi * math.sqrt((volume + 40320.0) / (G * 1024.0)) == pytest.approx(20.04, abs=0.01)
+    assert module.HEAVE_PERIOD == pytest.approx(20.04, abs=0.01)
+    r = module.raos(180.0, np.array([200.0]))[0]
+    assert abs(r[2]) == pytest.approx(1.0, rel=1e-2)
+    assert r[0] == pytest.approx(1j, rel=1e-2)  # heading 180: the orbit along -x
+    assert np.abs(r[3:]).max() == 0.0
+    cancellation = 2 * math.pi * math.sqrt(2 * 40320.0 / (G * 1024.0))
+    periods = np.linspace(10.0, 19.0, 91)
+    heave = np.abs(module.raos(180.0, periods)[:, 2])
+    assert abs(periods[np.argmin(heave)] - cancellation) < 1.0
