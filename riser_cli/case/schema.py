@@ -370,7 +370,14 @@ def _normalise(value: object, schema: dict, defaults: bool) -> object:
         return value
     if "anyOf" in schema and "properties" not in schema:
         # a quantity or a mapping (a pressure, or {pressure, elevation}): the branch of the
-        # value's kind converts it
+        # value's kind converts it; a string that a string branch's pattern takes (an offset
+        # "5 %" of the depth) is left for the builder: pint reads "%" as a plain number
+        branches = [resolve_refs(branch) for branch in schema["anyOf"]]
+        if isinstance(value, str) and any(
+            b.get("type") == "string" and "pattern" in b and re.search(b["pattern"], value)
+            for b in branches
+        ):
+            return value
         for branch in schema["anyOf"]:
             branch = resolve_refs(branch)
             if isinstance(value, dict) == ("properties" in branch):

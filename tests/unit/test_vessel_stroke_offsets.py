@@ -130,3 +130,14 @@ def test_a_case_without_the_keys_gets_no_stroke_keys():
     summary = riser.run(doc).summary
     assert "tensioner_stroke" not in summary.get("checks", {})
     assert not any("stroke" in key for key in summary["analyses"]["frequency_domain"])
+
+
+def test_an_offset_in_per_cent_is_of_the_water_depth_not_metres():
+    """5 % of 1500 m is 75 m (in 100 m of water 5 % and 5 m coincide): the unit walk of the
+    schema must leave "5%" to the builder, pint reading "%" as a plain number."""
+    doc = _doc(offsets={"near": "5%", "far": "2.5 %", "cross": "30 m"})
+    doc["environment"]["water_depth"] = 1500.0
+    doc["riser"]["sections"][0]["length"] = 1500.0
+    doc["riser"]["top_tension"] = 2.0e7
+    offsets = riser.load_case(doc).case.vessel.offsets
+    assert (offsets.near, offsets.far, offsets.cross) == pytest.approx((75.0, 37.5, 30.0))
