@@ -52,7 +52,7 @@
 # Offsets: vessel.offsets is left out here. Under a load-case set every analysis, the fatigue
 #   included, runs once per offset: three times the run time, and a fatigue life per offset
 #   (the life of a vessel held at that offset for 25 years) instead of the weighted life of a
-#   design. The offsets belong in the extreme-storm design checks.
+#   design. The offsets belong in the storm's design checks: scr-semi-1500m-offsets.yaml.
 name: Steel catenary riser, 10 in, from a semisubmersible in 1500 m
 description: >
   10.75 in x 0.875 in X65 steel catenary riser carrying crude at 15 MPa, hung off a flex joint

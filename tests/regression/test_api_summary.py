@@ -16,7 +16,7 @@ from tests.unit.test_python_api import assert_same_summary
 pytestmark = pytest.mark.xdist_group("bundled")
 
 #: Cases whose second (command-line) run takes more than ~10 s: in the slow run.
-SLOW = {"drillship-1500m", "production-riser-1500m-viv", "scr-semi-1500m"}
+SLOW = {"drillship-1500m", "production-riser-1500m-viv", "scr-semi-1500m", "scr-semi-1500m-offsets"}
 
 
 @pytest.mark.parametrize(

@@ -754,7 +754,9 @@ def test_illustrative_semi_raos_are_the_scripts_output():
     spec.loader.exec_module(module)
     assert (CASES / "scr-semi-1500m-raos.csv").read_text() == module.table_text()
     volume = 4 * 16.0**2 * 21.0 + 9.0 * 16.0 * 4 * 70.0
-    assert 2 * math.pi * math.sqrt((volume + 40320.0) / (G * 1024.0)) == pytest.approx(20.04, abs=0.01)
+    assert 2 * math.pi * math.sqrt((volume + 40320.0) / (G * 1024.0)) == pytest.approx(
+        20.04, abs=0.01
+    )
     assert module.HEAVE_PERIOD == pytest.approx(20.04, abs=0.01)
     r = module.raos(180.0, np.array([200.0]))[0]
     assert abs(r[2]) == pytest.approx(1.0, rel=1e-2)
@@ -764,3 +766,89 @@ def test_illustrative_semi_raos_are_the_scripts_output():
     periods = np.linspace(10.0, 19.0, 91)
     heave = np.abs(module.raos(180.0, periods)[:, 2])
     assert abs(periods[np.argmin(heave)] - cancellation) < 1.0
+
+
+def _grounded_catenary(span: float, height: float, length: float, w: float, ea: float):
+    """(H, V at the top, suspended length) of an elastic catenary with its end resting on a
+    flat bed, top ``span`` from the anchor horizontally and ``height`` above the bed (Irvine
+    1981 eqs 2.7-2.8 as in _scr_semi_hand, with the top's V = w l_s unknown). For a given H
+    the drop fixes l_s (the drop grows with l_s); then the horizontal span grows with H: two
+    nested bisections."""
+
+    def drop(h, ls):
+        v = w * ls
+        return h / w * (math.sqrt(1.0 + (v / h) ** 2) - 1.0) + v * ls / (2.0 * ea)
+
+    def suspended(h):
+        lo, hi = 0.0, length
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if drop(h, mid) < height else (lo, mid)
+        return 0.5 * (lo + hi)
+
+    def reach(h):
+        ls = suspended(h)
+        v = w * ls
+        return h / w * math.asinh(v / h) + h * ls / ea + (length - ls) * (1.0 + h / ea)
+
+    lo, hi = 1.0, 1e8
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        lo, hi = (mid, hi) if reach(mid) < span else (lo, mid)
+    h = math.sqrt(lo * hi)
+    ls = suspended(h)
+    return h, w * ls, ls
+
+
+def test_scr_semi_offsets_by_hand():
+    """The offsets case: 5 % of the 1500 m depth is 75 m; near toward the anchor (+x, heading
+    0), far away from it (180 deg), cross 90 deg to the left of far (270 deg); the layback is
+    the mean-position catenary's 1198.07 m (_scr_semi_hand) less and plus 75 m, and
+    sqrt(1198.07^2 + 75^2) across. The static top tension at each offset against the
+    elastic catenary between the hang-off and the anchor (_grounded_catenary): within 0.1 %
+    (measured -1.2e-4 near, where the pipe's EI carries most in the tighter sag bend, -4e-5
+    far, -7e-5 across); the touch-down point within 10 m (measured 5 to 7 m further down; the
+    bending boundary layer sqrt(EI / H) is 7 to 10 m)."""
+    hand = _scr_semi_hand()
+    base = _baseline("scr-semi-1500m-offsets")
+    sets = base["load_cases"]
+    assert {k: (v["offset_m"], v["heading_deg"]) for k, v in sets.items()} == {
+        "near": (75.0, 0.0),
+        "far": (75.0, 180.0),
+        "cross": (75.0, 270.0),
+    }
+    d_o, t = hand["d_o"], hand["t"]
+    ea = 207e9 * math.pi / 4 * (d_o**2 - (d_o - 2 * t) ** 2)
+    spans = {
+        "near": hand["layback"] - 75.0,
+        "far": hand["layback"] + 75.0,
+        "cross": math.hypot(hand["layback"], 75.0),
+    }
+    for label, span in spans.items():
+        lm = base[f"lumped_mass_{label}"]
+        assert lm["layback_m"] == pytest.approx(span, rel=1e-9)
+        h, v, ls = _grounded_catenary(span, 1480.0, 2150.0, hand["w"], ea)
+        top = math.hypot(h, v) / 1e3
+        assert lm["static_top_tension_kN"] == pytest.approx(top, rel=1e-3), label
+        assert lm["touchdown_arc_length_m"] == pytest.approx(ls, abs=10.0), label
+    # the mean position's own catenary comes back from the two-point solution
+    h, v, ls = _grounded_catenary(hand["layback"], 1480.0, 2150.0, hand["w"], ea)
+    assert (h, ls) == pytest.approx((hand["h"], hand["suspended"]), rel=1e-9)
+
+
+def test_scr_semi_offsets_design_checks_by_hand():
+    """The offsets case has the pipe and pressures of scr-semi-1500m: the same DNV-ST-F201
+    burst utilisation at the hang-off (the bore and sea pressures there do not depend on the
+    offset) and the same API RP 2RD limits (1e-9)."""
+    mean = load_baseline(CASES / "expected" / "scr-semi-1500m" / "summary.json")["checks"]
+    sets = load_baseline(CASES / "expected" / "scr-semi-1500m-offsets" / "summary.json")
+    sets = sets["checks"]
+    assert sets["dnv_st_f201"]["max_utilisation"] == pytest.approx(
+        mean["dnv_st_f201"]["max_utilisation"], rel=1e-9
+    )
+    for key in ("governing_criterion", "governing_arc_length_m", "safety_class_factor"):
+        assert sets["dnv_st_f201"][key] == mean["dnv_st_f201"][key]
+    for key in ("design_pressure_MPa", "incidental_pressure_MPa"):
+        assert sets["dnv_st_f201"][key] == pytest.approx(mean["dnv_st_f201"][key])
+    for key in ("allowable_stress_MPa", "tension_limit_kN", "moment_limit_kNm", "design_factor"):
+        assert sets["api_rp_2rd"][key] == pytest.approx(mean["api_rp_2rd"][key], rel=1e-9)
