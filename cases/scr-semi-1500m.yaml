@@ -43,8 +43,9 @@
 # Design checks: DNV-ST-F201 safety class high (in operation within the platform zone) and
 #   API RP 2RD operating, on the lumped-mass envelope of the case's own sea state.
 #
-# Run time: about 60 s here (one 300 s simulation per scatter cell, 0.1 s steps, 20 m segments
-#   graded to 2.5 m over the touch-down zone and 2 m at the flex joint). A design run uses
+# Run time: about 50 s on a 2-core machine (one 600 s simulation per scatter cell, the first
+#   60 s a ramp, 0.1 s steps, 20 m segments graded by 1.3 to 2.5 m over the touch-down zone
+#   and 2 m at the flex joint, 198 segments in all). A design run uses
 #   3-hour records (or several seeds) per cell (docs/lumped_mass.md: one 600 s window of a
 #   random sea scatters by +20 / -25 % in damage), a scatter diagram of tens of cells and
 #   headings, 1-2 m segments over the touch-down zone, the extreme (100-year) storm for the
