@@ -115,7 +115,7 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
         assert "## Fatigue" in report
         assert (out / "fatigue.csv").exists() and (out / "fatigue_life.png").exists()
         entry = summary["checks"]["fatigue"]
-        fatigue_analyses = {"frequency_domain", "time_domain"} & set(analyses)
+        fatigue_analyses = {"frequency_domain", "time_domain", "lumped_mass"} & set(analyses)
         # with VIV, its damage adds to the wave damage: the sum ("combined") governs
         governing = {"viv", "combined"} if "viv" in analyses else fatigue_analyses
         assert entry["governing_analysis"] in governing
