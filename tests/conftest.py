@@ -18,6 +18,14 @@ if os.environ.get("PYTEST_XDIST_WORKER"):
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
 BUNDLED = sorted(CASES.glob("*.yaml"))
+#: Bundled cases whose run (a minute or more: the SCR's lumped-mass dynamics and touch-down
+#: fatigue) is compared with its baseline in the slow run only, to keep the default run short;
+#: their hand calculations, which read the baseline, stay in the default run.
+SLOW_BUNDLED = {"scr-semi-1500m", "scr-semi-1500m-offsets"}
+#: :data:`BUNDLED` as pytest parameters, the slow ones marked ``slow``.
+BUNDLED_RUNS = [
+    pytest.param(p, marks=pytest.mark.slow) if p.stem in SLOW_BUNDLED else p for p in BUNDLED
+]
 
 #: A 100 m line of 50 kg/m, 0.1 m diameter, hanging free from a pin 10 m below MWL in 200 m of
 #: water (1025 kg/m^3, g = 9.80665 m/s^2): the lumped-mass tests' line (copy it before changing).

@@ -9,14 +9,14 @@ import pytest
 from typer.testing import CliRunner
 
 from riser_cli.cli.app import app
-from tests.conftest import BUNDLED
+from tests.conftest import BUNDLED, SLOW_BUNDLED
 from tests.regression.bundled import bundled_api_run
 from tests.unit.test_python_api import assert_same_summary
 
 pytestmark = pytest.mark.xdist_group("bundled")
 
 #: Cases whose second (command-line) run takes more than ~10 s: in the slow run.
-SLOW = {"drillship-1500m", "production-riser-1500m-viv", "scr-semi-1500m", "scr-semi-1500m-offsets"}
+SLOW = {"drillship-1500m", "production-riser-1500m-viv"} | SLOW_BUNDLED
 
 
 @pytest.mark.parametrize(

@@ -19,7 +19,7 @@ from riser_cli.pipeline.regression import (
     load_baseline,
 )
 from riser_cli.reports.summary_json import summary_dict
-from tests.conftest import BUNDLED, CASES
+from tests.conftest import BUNDLED, BUNDLED_RUNS, CASES
 from tests.regression.bundled import bundled_run
 
 G = 9.80665
@@ -30,7 +30,7 @@ FT, INCH, LB, LBF = 0.3048, 0.0254, 0.45359237, 4.4482216152605
 pytestmark = pytest.mark.xdist_group("bundled")
 
 
-@pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
+@pytest.fixture(scope="module", params=BUNDLED_RUNS, ids=lambda p: p.stem)
 def case_run(request):
     path = request.param
     return path, summary_dict(bundled_run(path))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.conftest import BUNDLED
+from tests.conftest import BUNDLED_RUNS
 from tests.markup import markup_found
 from tests.regression.bundled import bundled_run
 
@@ -17,7 +17,7 @@ from tests.regression.bundled import bundled_run
 pytestmark = pytest.mark.xdist_group("bundled")
 
 
-@pytest.mark.parametrize("path", BUNDLED, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", BUNDLED_RUNS, ids=lambda p: p.stem)
 def test_bundled_report_blocks_hold_no_markdown(path):
     results = bundled_run(path)
     sections = [results.overview, results.case_data, *results.all_outputs()]

@@ -19,7 +19,7 @@ import yaml
 
 from riser_cli.pipeline import write_results
 from riser_cli.reports.plots import drawable
-from tests.conftest import BUNDLED
+from tests.conftest import BUNDLED_RUNS
 from tests.regression.bundled import bundled_run
 from tests.unit.test_report_plots import assert_on_canvas
 
@@ -30,7 +30,7 @@ PNG = b"\x89PNG\r\n\x1a\n"
 pytestmark = pytest.mark.xdist_group("bundled")
 
 
-@pytest.fixture(scope="module", params=BUNDLED, ids=lambda p: p.stem)
+@pytest.fixture(scope="module", params=BUNDLED_RUNS, ids=lambda p: p.stem)
 def results(request):
     return request.param, bundled_run(request.param)
 
