@@ -64,9 +64,14 @@ def lame_stresses(p_inner, p_outer, d_outer, d_inner, radius=None):
     r = ro if radius is None else np.asarray(radius)
     denom = ro**2 - ri**2
     a = (p_inner * ri**2 - p_outer * ro**2) / denom
-    b = (p_inner - p_outer) * ri**2 * ro**2 / denom
-    hoop = a + b / r**2
-    radial = a - b / r**2
+    # b / r^2 with b = (p_i - p_o) r_i^2 r_o^2 / denom, written with (r_i / r)^2 so that the
+    # inner fibre of a near-solid bore (r = r_i, r_i^2 underflowing to 0) stays finite
+    # (a bore that underflows to r_i = r = 0 is a pin hole: (r_i / r)^2 -> 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(r > 0.0, (ri / np.where(r > 0.0, r, 1.0)) ** 2, 1.0)
+    b_over_r2 = (p_inner - p_outer) * ratio * ro**2 / denom
+    hoop = a + b_over_r2
+    radial = a - b_over_r2
     return hoop, radial
 
 

@@ -317,3 +317,18 @@ def test_the_sections_allowances_reach_the_envelope_and_dnv_t1():
     p_b = 2 / math.sqrt(3) * 2 * 0.0145 / (0.273 - 0.0145) * 430.08e6
     expected = (p_li - env.external_pressure[i]) * 1.15 * 1.14 / p_b
     assert burst.max_utilisation == pytest.approx(expected, rel=1e-9)
+
+
+def test_lame_at_the_inner_fibre_of_a_pin_hole_bore_is_finite_and_the_limit():
+    """A bore that shrinks to nothing (down to a sub-normal 5e-324 m, where r_i^2 underflows):
+    the inner fibre's hoop stress tends to the pin-hole limit p_i - 2 p_o and the radial one to
+    -p_i (the Lame closed form as r_i -> 0, independent arithmetic), never NaN."""
+    from riser_cli.physics.stress import lame_stresses
+
+    p_i, p_o, od = 1.0e6, 2.0e6, 0.3
+    for d_i in (1e-3, 1e-100, 5e-324):
+        hoop, radial = lame_stresses(
+            np.array([p_i]), np.array([p_o]), np.array([od]), np.array([d_i]), np.array([d_i / 2])
+        )
+        assert hoop[0] == pytest.approx(p_i - 2 * p_o, rel=1e-4)
+        assert radial[0] == pytest.approx(-p_i, rel=1e-9)
