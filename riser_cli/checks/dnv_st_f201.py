@@ -132,6 +132,17 @@ def combined_external(m_d, t_ed, p_e, p_min, m_k, t_k, p_c, gamma_sc, gamma_m):
 NO_YIELD = "no section has a yield_strength"
 
 
+def _criterion(name: str, description: str, utilisation: np.ndarray) -> CriterionResult:
+    """A per-station criterion; not evaluated (no yield strength) when nothing is finite."""
+    return CriterionResult(
+        name=name,
+        description=description,
+        utilisation=utilisation,
+        passed=_passed(utilisation),
+        note=NO_YIELD if not np.isfinite(utilisation).any() else "",
+    )
+
+
 def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
     """DNV-ST-F201 combined loading, burst and collapse of one analysis, per station."""
     c = criteria
@@ -194,29 +205,15 @@ def check(env: StationEnvelope, criteria: DnvStF201Criteria) -> CheckResult:
         )
     if c.tensile_strength is None:
         notes.append("no tensile_strength given: f_u = f_y assumed (conservative)")
-    comb = CriterionResult(
-        name="combined_loading",
-        description=(
-            "LRFD combined bending, effective tension and net pressure "
-            f"(gamma_SC {gsc:g}, gamma_m {gm:g}, gamma_F {c.gamma_f:g}, gamma_E {c.gamma_e:g})"
-        ),
-        utilisation=combined,
-        passed=_passed(combined),
-        note=NO_YIELD if not np.isfinite(combined).any() else "",
+    comb = _criterion(
+        "combined_loading",
+        "LRFD combined bending, effective tension and net pressure "
+        f"(gamma_SC {gsc:g}, gamma_m {gm:g}, gamma_F {c.gamma_f:g}, gamma_E {c.gamma_e:g})",
+        combined,
     )
-    burst_item = CriterionResult(
-        name="burst",
-        description="(p_li - p_e) <= p_b(t1) / (gamma_m gamma_SC)",
-        utilisation=burst,
-        passed=_passed(burst),
-        note=NO_YIELD if not np.isfinite(burst).any() else "",
-    )
-    collapse_item = CriterionResult(
-        name="collapse",
-        description="(p_e - p_min) <= p_c(t1) / (gamma_m gamma_SC)",
-        utilisation=collapse,
-        passed=_passed(collapse),
-        note=NO_YIELD if not np.isfinite(collapse).any() else "",
+    burst_item = _criterion("burst", "(p_li - p_e) <= p_b(t1) / (gamma_m gamma_SC)", burst)
+    collapse_item = _criterion(
+        "collapse", "(p_e - p_min) <= p_c(t1) / (gamma_m gamma_SC)", collapse
     )
     i = comb.governing_index
     if i is not None:

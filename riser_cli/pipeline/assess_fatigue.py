@@ -419,6 +419,19 @@ def _history_statistics(states, area, inertia, d_o, n_points):
     return out
 
 
+def _new_warnings(
+    found: Sequence[Diagnostic], seen: set[tuple[str, str]], label: str
+) -> list[Diagnostic]:
+    """The warnings of a fatigue simulation not seen before (``seen`` updated), each message
+    prefixed with the run's ``label``."""
+    out = []
+    for w in found:
+        if (w.code, w.message) not in seen:
+            seen.add((w.code, w.message))
+            out.append(replace(w, message=f"{label}: {w.message}"))
+    return out
+
+
 def _simulated_cells(case: Case) -> tuple[tuple[SeaState, ...], list[Case], list[float]]:
     """The sea states a simulation-based fatigue runs (the scatter diagram's cells, or the
     case's own sea state with probability 1), the case of each and its period [s]."""
@@ -487,15 +500,8 @@ def time_domain_fatigue(
             solved = solve_time_domain(
                 cell_case, _fatigue_settings(settings, period), progress=progress
             )
-            for w in solved.warnings:
-                if (w.code, w.message) not in seen:
-                    seen.add((w.code, w.message))
-                    label = (
-                        f"fatigue sea state {index + 1}"
-                        if fatigue.scatter_diagram
-                        else "fatigue run"
-                    )
-                    warnings.append(replace(w, message=f"{label}: {w.message}"))
+            label = f"fatigue sea state {index + 1}" if fatigue.scatter_diagram else "fatigue run"
+            warnings += _new_warnings(solved.warnings, seen, label)
         histories = stress_histories(solved)
         states.append(histories.sea_state(cell.hs, cell.tp, cell.probability))
         cell_waves_ = cell_case.environment.waves
@@ -616,15 +622,8 @@ def lumped_mass_fatigue(
             solved = solve_lumped_mass(
                 cell_case, _lumped_fatigue_settings(settings, period), stress_histories=True
             )
-            for w in solved.warnings:
-                if (w.code, w.message) not in seen:
-                    seen.add((w.code, w.message))
-                    label = (
-                        f"fatigue sea state {index + 1}"
-                        if fatigue.scatter_diagram
-                        else "fatigue run"
-                    )
-                    warnings.append(replace(w, message=f"{label}: {w.message}"))
+            label = f"fatigue sea state {index + 1}" if fatigue.scatter_diagram else "fatigue run"
+            warnings += _new_warnings(solved.warnings, seen, label)
         history = solved.stress
         if history is None:
             raise AssertionError("solve_lumped_mass(stress_histories=True) records the stresses")
