@@ -163,6 +163,7 @@ def build_criteria(criteria: dict | None) -> Criteria:
         dnv_st_f201=dnv,
         euler_buckling=euler,
         not_evaluated=criteria.get("not_evaluated", "fail"),
+        extreme=criteria.get("extreme", "sample_max"),
     )
 
 

@@ -8,6 +8,7 @@ governing analysis is the one with the largest utilisation.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from riser_cli.checks import api_rp_2rd, api_rp_16q, dnv_st_f201, euler_buckling
 from riser_cli.model.case import Case
@@ -44,7 +45,20 @@ def checked_codes(case: Case) -> tuple[str, ...]:
 
 
 def check_envelope(case: Case, code: str, envelope: StationEnvelope) -> CheckResult:
-    """One code against one envelope."""
+    """One code against one envelope; an envelope of a chosen extreme statistic
+    (``criteria.extreme``) says so in the result's notes."""
+    result = _check_envelope(case, code, envelope)
+    if envelope.statistic:
+        note = f"{envelope.analysis}: the dynamic extremes checked are {envelope.statistic}"
+        result = replace(
+            result,
+            notes=(*result.notes, note),
+            figures={**result.figures, "extreme_statistic": envelope.statistic},
+        )
+    return result
+
+
+def _check_envelope(case: Case, code: str, envelope: StationEnvelope) -> CheckResult:
     criteria = getattr(case.criteria, code)
     if code == api_rp_2rd.CODE:
         return api_rp_2rd.check(envelope, criteria)

@@ -594,6 +594,19 @@ class TimeDomainSettings:
     history_every_station : bool
         Record the time histories at every node (for fatigue: the stress resultants of the
         whole riser), not only at ``history_stations``; memory grows with nodes x samples.
+    seeds : int or tuple of int
+        Realisations of a random sea (docs/extreme-statistics.md): a count n runs the wave
+        seeds ``waves.seed``, ``waves.seed + 1`` ... ``waves.seed + n - 1`` (1 = the case's
+        sea alone, the default), a tuple runs those seeds (the first is the one whose
+        histories, figures and fatigue the analysis reports).
+    storm_duration : float
+        Duration of the design storm of the extreme statistics [s] (3 hours).
+    pot_threshold : float
+        Threshold of the Weibull fit of the peaks, in standard deviations of the response
+        above its mean [-].
+    workers : int or None
+        Processes running the seeds; None = one per core (at most one per seed), one inside a
+        process that is itself a worker (a batch variant).
     """
 
     name: ClassVar[str] = "time_domain"
@@ -616,6 +629,17 @@ class TimeDomainSettings:
     snapshot_times: tuple[float, ...] = ()
     convergence_study: bool = False
     history_every_station: bool = False
+    seeds: int | tuple[int, ...] = 1
+    storm_duration: float = 10800.0
+    pot_threshold: float = 1.4
+    workers: int | None = None
+
+    def seed_list(self, base: int) -> tuple[int, ...]:
+        """The wave seeds to run: ``base`` (the case's ``waves.seed``) and the ones after it
+        for a count, the listed ones otherwise."""
+        if isinstance(self.seeds, int):
+            return tuple(base + i for i in range(self.seeds))
+        return tuple(self.seeds)
 
     @classmethod
     def from_options(cls, options: Options) -> Self:
@@ -645,7 +669,23 @@ class TimeDomainSettings:
             history_every_station=_option(
                 options, "history_every_station", d.history_every_station, bool
             ),
+            seeds=_seeds(options.get("seeds", d.seeds)),
+            storm_duration=_option(options, "storm_duration", d.storm_duration, float),
+            pot_threshold=_option(options, "pot_threshold", d.pot_threshold, float),
+            workers=_workers(options.get("workers")),
         )
+
+
+def _seeds(value: Any) -> int | tuple[int, ...]:
+    """``seeds`` of the case: a count or a list of seeds."""
+    if isinstance(value, int):
+        return value
+    return tuple(int(v) for v in value)
+
+
+def _workers(value: Any) -> int | None:
+    """``workers`` of the case: a count, or ``auto`` / absent (None)."""
+    return None if value in (None, "auto") else int(value)
 
 
 @dataclass(frozen=True)

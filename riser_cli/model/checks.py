@@ -91,6 +91,10 @@ class StationEnvelope:
     corrosion_allowance, fabrication_tolerance : ndarray or None
         Wall taken off by the strength checks at each station [m] (corrosion on the bore side;
         the fabrication tolerance as a length, DNV t1); None = the criteria's case-wide values.
+    statistic : str
+        What the dynamic extremes are when not the sample extremes of one record (the
+        time domain's ``criteria.extreme: mpm | p90``), in words for the check's notes;
+        empty = the analysis' own extremes.
     """
 
     analysis: str
@@ -122,6 +126,7 @@ class StationEnvelope:
     incidental_pressure: float | None = None
     corrosion_allowance: np.ndarray | None = None
     fabrication_tolerance: np.ndarray | None = None
+    statistic: str = ""
 
     def bore_pressure(self, reference: float) -> np.ndarray:
         """Bore pressure at the stations of a load case whose pressure at the reference

@@ -210,6 +210,10 @@ class Criteria:
         What ``riser run --fail-on-check`` makes of a check (a code, one of its criteria, or
         fatigue) that the run could not evaluate: ``fail`` (exit 1, the default: nothing was
         shown to pass) or ``ignore`` (only real failures exit 1).
+    extreme : {"sample_max", "mpm", "p90"}
+        Statistic of the time-domain envelopes the codes check: the sample extremes of the
+        case's seed, or per station the Gumbel most probable maximum or 90 % value of the seed
+        maxima for the storm duration (docs/extreme-statistics.md).
     """
 
     api_rp_2rd: ApiRp2rdCriteria | None = None
@@ -217,6 +221,7 @@ class Criteria:
     dnv_st_f201: DnvStF201Criteria | None = None
     euler_buckling: EulerBucklingCriteria | None = None
     not_evaluated: Literal["fail", "ignore"] = "fail"
+    extreme: Literal["sample_max", "mpm", "p90"] = "sample_max"
 
     def codes(self) -> tuple[str, ...]:
         """Keys of the codes asked for, in a fixed order."""

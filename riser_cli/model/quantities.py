@@ -168,6 +168,10 @@ QUANTITIES: dict[str, QuantitySpec] = {
         _q("relative_change", "pct", "Change relative to a reference run"),
         _q("time_step", "s", "Time step of the integration"),
         _q("element_length", "m", "Length of the longest element of the mesh"),
+        # extreme statistics of several seeds (issue 18)
+        _q("seed", "", "Wave seed of one realisation of a random sea"),
+        _q("storm_duration", "s", "Duration of the design storm of the extreme statistics"),
+        _q("record_duration", "s", "Length of the statistics window of one simulated record"),
         # checks
         _q("utilisation", "", "Utilisation of a design-code limit (1 = at the limit)"),
         _q("code", "", "Design code (criteria key)"),

@@ -3,9 +3,10 @@ study, rainflow fatigue) and present (envelopes, time histories, snapshots, spec
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -15,7 +16,7 @@ from riser_cli.model.analyses import TimeDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.checks import FatigueAssessment
 from riser_cli.model.diagnostics import Diagnostic
-from riser_cli.model.quantities import to_output
+from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import (
     Assessment,
     Block,
@@ -28,10 +29,19 @@ from riser_cli.model.results import (
     Series,
     Table,
     TableBlock,
+    TextTable,
 )
 from riser_cli.pipeline.assess_fatigue import time_domain_fatigue
-from riser_cli.pipeline.layout import along_riser
+from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
+from riser_cli.pipeline.seeds import (
+    ExtremeStatistics,
+    ResponseExtremes,
+    SeedMap,
+    extreme_statistics,
+    seed_records,
+    with_seed,
+)
 from riser_cli.solvers.time_domain import (
     ENVELOPE_QUANTITIES,
     HISTORY_QUANTITIES,
@@ -66,9 +76,13 @@ class TimeDomainAssessment(Assessment):
     Attributes
     ----------
     convergence : ConvergenceStudy or None
+    extremes : ExtremeStatistics or None
+        The extreme statistics of ``seeds`` (two or more seeds of a random sea,
+        :mod:`riser_cli.pipeline.seeds`); None for one seed.
     """
 
     convergence: ConvergenceStudy | None = None
+    extremes: ExtremeStatistics | None = None
 
 
 @contextmanager
@@ -112,12 +126,53 @@ def _input_problems() -> Iterator[None]:
         raise
 
 
+def seeds_of(case: Case, settings: TimeDomainSettings) -> tuple[int, ...]:
+    """The wave seeds of the run (``settings.seeds`` about ``waves.seed``); more than one is
+    refused where nothing is random (regular waves, a wave record, no waves), and
+    ``criteria.extreme: mpm | p90`` needs two or more."""
+    waves = case.environment.waves
+    base = waves.seed if waves is not None else 1
+    seeds = settings.seed_list(base)
+    random_sea = waves is not None and waves.type not in ("regular", "record")
+    if len(seeds) > 1 and not random_sea:
+        what = "no waves" if waves is None else f"{waves.type} waves"
+        raise CaseError(
+            [
+                Problem(
+                    f"seeds asks for {len(seeds)} realisations, but a case with {what} has "
+                    "nothing random: every seed gives the same run",
+                    path=_PATH + ("seeds",),
+                    hint="leave seeds out (one run), or give a random sea (jonswap, "
+                    "pierson_moskowitz, spectrum_table)",
+                )
+            ]
+        )
+    if len(seeds) < 2 and case.criteria.extreme != "sample_max":
+        raise CaseError(
+            [
+                Problem(
+                    f"criteria.extreme: {case.criteria.extreme} fits the maxima of several seeds, "
+                    "but the time domain runs one",
+                    path=_PATH + ("seeds",),
+                    hint="give seeds: 10 (or more) in a random sea, or criteria.extreme: "
+                    "sample_max",
+                )
+            ]
+        )
+    return seeds
+
+
 def solve(
     case: Case, settings: TimeDomainSettings, progress: StepProgress | None = None
 ) -> TimeDomainResult:
-    """Simulate the case (``progress(t, t_end)`` as it steps); a case the solver refuses (a
-    history too large, an unstable explicit step, a vessel motion without period) is reported
-    as an input problem (:class:`~riser_cli.case.errors.CaseError`)."""
+    """Simulate the case (``progress(t, t_end)`` as it steps) with the first of its seeds; a
+    case the solver refuses (a history too large, an unstable explicit step, a vessel motion
+    without period, seeds without a random sea) is reported as an input problem
+    (:class:`~riser_cli.case.errors.CaseError`)."""
+    first = seeds_of(case, settings)[0]
+    waves = case.environment.waves
+    if waves is not None and waves.seed != first:
+        case = with_seed(case, first)  # a list of seeds: the first replaces waves.seed
     with _input_problems():
         return solve_time_domain(case, settings, progress=progress)
 
@@ -127,12 +182,22 @@ def assess(
     settings: TimeDomainSettings,
     result: TimeDomainResult,
     progress: StepProgress | None = None,
+    seed_map: SeedMap | None = None,
 ) -> TimeDomainAssessment:
     """Summary, the design-check envelope over the statistics window, the convergence study
-    when asked, and with ``fatigue:`` one simulation per sea state
+    when asked, the extreme statistics of the further seeds (run through ``seed_map``,
+    default :func:`riser_cli.pipeline.seeds.seed_map_for` the settings), and with
+    ``fatigue:`` one simulation per sea state
     (:func:`riser_cli.pipeline.assess_fatigue.time_domain_fatigue`); ``progress`` follows
-    each further simulation."""
+    each further simulation run in this process."""
+    seeds = seeds_of(case, settings)
+    extremes: ExtremeStatistics | None = None
     with _input_problems():
+        if len(seeds) > 1:
+            records = seed_records(case, settings, seeds, result, seed_map, progress)
+            extremes = extreme_statistics(
+                records, settings.storm_duration, settings.pot_threshold, result.line.mesh.nodes
+            )
         study = (
             convergence_study(case, settings, result, progress=progress)
             if settings.convergence_study
@@ -142,12 +207,16 @@ def assess(
         fatigue_warnings: tuple[Diagnostic, ...] = ()
         if case.fatigue is not None:
             fatigue, fatigue_warnings = time_domain_fatigue(case, settings, result, progress)
+    summary = _summary(result, study)
+    if extremes is not None:
+        summary["extremes"] = extremes_summary(extremes, case.criteria.extreme)
     return TimeDomainAssessment(
-        summary=_summary(result, study),
-        envelopes=(design_envelope(case, result),),
+        summary=summary,
+        envelopes=(design_envelope(case, result, extremes),),
         fatigue=() if fatigue is None else (fatigue,),
         warnings=tuple(result.warnings) + tuple(fatigue_warnings),
         convergence=study,
+        extremes=extremes,
     )
 
 
@@ -196,6 +265,199 @@ def _summary(result: TimeDomainResult, study: ConvergenceStudy | None) -> dict:
             for run, change in zip(study.runs[1:], changes[1:], strict=True)
         }
     return summary
+
+
+#: Words of the responses of the extreme statistics, for the report.
+_RESPONSE_TEXT = {
+    "max_effective_tension": "Maximum effective tension",
+    "min_effective_tension": "Minimum effective tension",
+    "max_bending_moment": "Maximum bending moment",
+    "max_bending_stress": "Maximum bending stress",
+    "max_von_mises_stress": "Maximum von Mises stress",
+    "max_top_angle": "Maximum top angle",
+    "max_bottom_angle": "Maximum bottom angle",
+}
+
+
+def _extreme_rows(extremes: ExtremeStatistics) -> list[tuple[str, ResponseExtremes, int]]:
+    """(summary name, response statistics, index of the station reported) of each response:
+    the governing station (largest Gumbel MPM), and the top and bottom for the angles."""
+    rows = []
+    for name, r in extremes.responses.items():
+        if r.response.ends:
+            rows += [("max_top_angle", r, 0), ("max_bottom_angle", r, 1)]
+        else:
+            rows.append((name, r, r.governing))
+    return rows
+
+
+def extremes_summary(extremes: ExtremeStatistics, chosen: str) -> dict:
+    """``analyses.time_domain.extremes`` of summary.json (docs/extreme-statistics.md): the
+    seeds, the durations, and per response at its governing station the maxima per seed, their
+    mean and standard deviation, the Gumbel fit (record duration), the storm's most probable
+    maximum and 90 % value, and the Weibull estimate at that station when it has histories."""
+    out: dict = {
+        "seeds": list(extremes.seeds),
+        "record_duration_s": extremes.record_duration,
+        "storm_duration_s": extremes.storm_duration,
+        "records_per_storm": extremes.records_per_storm,
+        "gumbel_fit": "moments",
+        "pot_threshold_sigmas": extremes.pot_threshold,
+        "design_statistic": chosen,
+    }
+    for name, r, j in _extreme_rows(extremes):
+        q = r.response.quantity
+        unit = unit_of(q).suffix
+
+        def value(v: float, signed: bool = True, r: ResponseExtremes = r) -> float | None:
+            return _output(r, v, signed)
+
+        station = int(r.stations[j])
+        w = r.weibull_at(station)
+        out[name] = {
+            "station": station,
+            "arc_length_m": float(extremes_arc_length(extremes, r, j)),
+            f"seed_values_{unit}": [value(v) for v in r.seed_maxima[:, j]],
+            f"mean_{unit}": value(r.mean[j]),
+            f"std_{unit}": value(r.std[j], signed=False),
+            f"gumbel_location_{unit}": value(r.gumbel_location[j]),
+            f"gumbel_scale_{unit}": value(r.gumbel_scale[j], signed=False),
+            f"mpm_{unit}": value(r.mpm[j]),
+            f"p90_{unit}": value(r.p90[j]),
+            f"weibull_mpm_{unit}": None if w is None else value(r.weibull_mpm[w]),
+            "weibull_shape": None
+            if w is None or not math.isfinite(r.weibull_shape[w])
+            else float(r.weibull_shape[w]),
+        }
+    return out
+
+
+def _output(r: ResponseExtremes, v: float, signed: bool = True) -> float | None:
+    """A statistic of a response in its output unit (signed back for a minimum); None when
+    not finite (a Weibull fit without enough peaks)."""
+    x = float(r.signed(v)) if signed else float(v)
+    return float(to_output(x, r.response.quantity)) if math.isfinite(x) else None
+
+
+def extremes_arc_length(extremes: ExtremeStatistics, r: ResponseExtremes, j: int) -> float:
+    """Arc length [m] of station ``j`` of a response's statistics."""
+    return float(extremes.arc_lengths[int(r.stations[j])])
+
+
+def _extremes_table(result: TimeDomainResult, extremes: ExtremeStatistics) -> Table:
+    """``time_domain_extremes.csv``: one row per station, the statistics of every response."""
+    mesh = result.line.mesh
+    n = mesh.nodes.size
+    columns = [
+        Column("station", _station_labels(n)),
+        Column("arc_length", mesh.nodes),
+        Column("elevation", result.line.elevation),
+    ]
+    for name, r in extremes.responses.items():
+        q = r.response.quantity
+        prefix = name.split("_", 1)[0]  # max or min
+
+        def full(values, signed: bool = True, r: ResponseExtremes = r) -> np.ndarray:
+            out = np.full(n, np.nan)
+            out[r.stations] = r.signed(values) if signed else values
+            return out
+
+        weibull = np.full(n, np.nan)
+        weibull[r.weibull_stations] = r.signed(r.weibull_mpm)
+        columns += [
+            Column(q, full(r.mean), f"{prefix}_seed_mean"),
+            Column(q, full(r.std, signed=False), f"{prefix}_seed_std"),
+            Column(q, full(r.gumbel_location), f"{prefix}_gumbel_location"),
+            Column(q, full(r.gumbel_scale, signed=False), f"{prefix}_gumbel_scale"),
+            Column(q, full(r.mpm), f"{prefix}_mpm"),
+            Column(q, full(r.p90), f"{prefix}_p90"),
+            Column(q, weibull, f"{prefix}_weibull_mpm"),
+        ]
+    return Table(
+        name=f"{NAME}_extremes",
+        title="Extreme statistics of the seeds along the riser",
+        description=f"One row per station; {len(extremes.seeds)} seeds, records of "
+        f"{extremes.record_duration:g} s, storm of {extremes.storm_duration:g} s. seed_mean and "
+        "seed_std: the maxima (minima for min_) per seed; gumbel_location and _scale: the Gumbel "
+        "fit of them (method of moments) for one record; mpm and p90: the storm's most probable "
+        "and 90 % values; weibull_mpm: the storm's most probable value from the Weibull fit of "
+        "the peaks over the threshold, at the history stations only (empty elsewhere). Angles "
+        "at the top and bottom only.",
+        columns=tuple(columns),
+    )
+
+
+def _seeds_table(extremes: ExtremeStatistics) -> Table:
+    """``time_domain_seeds.csv``: each seed's extremes at the governing stations."""
+    rows = _extreme_rows(extremes)
+    columns = [Column("seed", tuple(str(s) for s in extremes.seeds))]
+    for name, r, j in rows:
+        stat = (
+            "top_max"
+            if name == "max_top_angle"
+            else "bottom_max"
+            if name == "max_bottom_angle"
+            else name.split("_", 1)[0]
+        )
+        columns.append(Column(r.response.quantity, r.signed(r.seed_maxima[:, j]), stat))
+    return Table(
+        name=f"{NAME}_seeds",
+        title="Extremes of each seed at the governing stations",
+        description="One row per wave seed: the sample extreme of each response over the "
+        "seed's statistics window, at the station of the response's largest Gumbel most probable "
+        "maximum (the table of the report).",
+        columns=tuple(columns),
+    )
+
+
+def _extremes_report(extremes: ExtremeStatistics) -> list[Block]:
+    """The extreme statistics in the report: the method, and one row per response."""
+    n = len(extremes.seeds)
+    text = (
+        f"Extreme statistics of {n} seeds of the sea state (wave seeds "
+        f"{', '.join(str(s) for s in extremes.seeds)}), records of {extremes.record_duration:g} s "
+        f"after the start-up. Per station, the maxima of the {n} records are fitted by a Gumbel "
+        "distribution (method of moments), carried to the storm of "
+        f"{extremes.storm_duration:g} s by the N-scaling of its location (n = "
+        f"{extremes.records_per_storm:.4g} records per storm); the most probable maximum (MPM) "
+        "and the 90 % non-exceedance value (P90) are the storm's. The second estimate is the "
+        "most probable storm maximum of a Weibull fit of the peaks above the mean + "
+        f"{extremes.pot_threshold:g} sigma of all seeds pooled, at the history stations "
+        "(docs/extreme-statistics.md)."
+    )
+    rows = []
+    for name, r, j in _extreme_rows(extremes):
+        q = r.response.quantity
+        w = r.weibull_at(int(r.stations[j]))
+        rows.append(
+            (
+                _RESPONSE_TEXT[name],
+                with_unit(extremes_arc_length(extremes, r, j), "arc_length"),
+                with_unit(float(r.signed(r.mean[j])), q),
+                with_unit(float(r.std[j]), q),
+                with_unit(float(r.signed(r.gumbel_location[j])), q),
+                with_unit(float(r.gumbel_scale[j]), q),
+                with_unit(float(r.signed(r.mpm[j])), q),
+                with_unit(float(r.signed(r.p90[j])), q),
+                "–" if w is None else with_unit(float(r.signed(r.weibull_mpm[w])), q),
+            )
+        )
+    table = TextTable(
+        headers=(
+            "response",
+            "governing s",
+            "mean of seeds",
+            "std of seeds",
+            "Gumbel mu (record)",
+            "Gumbel beta",
+            "storm MPM",
+            "storm P90",
+            "Weibull storm MPM",
+        ),
+        rows=tuple(rows),
+        title="Extremes of the seeds at the governing stations",
+    )
+    return [Paragraph(text), table]
 
 
 def _envelope_table(case: Case, result: TimeDomainResult) -> Table:
@@ -503,8 +765,12 @@ def present(
         _spectrum_table(result),
         statistics,
     ]
-    if study is not None:
-        tables.append(_convergence_table(study))
+    convergence = None if study is None else _convergence_table(study)
+    if convergence is not None:
+        tables.append(convergence)
+    extremes = assessment.extremes
+    if extremes is not None:
+        tables += [_extremes_table(result, extremes), _seeds_table(extremes)]
     figures = _figures(result)
     steps = result.integration
     text = (
@@ -552,43 +818,74 @@ def present(
     )
     report: list[Block] = [Paragraph(text), KeyFigures(rows=rows), TableBlock(statistics)]
     report += [FigureRef(f.name) for f in figures]
-    if study is not None:
+    if convergence is not None:
         report += [
             Paragraph(
                 "Convergence study: the run repeated with the time step halved and with the "
                 "element length halved; the change of each maximum from the base run says how "
                 "far the base step and mesh are from converged."
             ),
-            TableBlock(tables[-1]),
+            TableBlock(convergence),
         ]
+    if extremes is not None:
+        report += _extremes_report(extremes)
     return Presentation(tables=tuple(tables), figures=figures, report=tuple(report))
 
 
-def design_envelope(case: Case, result: TimeDomainResult):
+def design_envelope(
+    case: Case, result: TimeDomainResult, extremes: ExtremeStatistics | None = None
+):
     """The station envelope the design checks see (``riser_cli.checks``), over the statistics
     window: effective tension min/max, bending moment max, von Mises max, and the top and
     bottom angles' mean and max (the flex-joint angles; the vessel and the wellhead are taken
     vertical, as in the static analysis, unless the vessel turns a flex-joint top: then the
     angle across the joint; the mean is that of the angle vector, the maximum that of its
     magnitude). The wall tension follows from the effective one (the pressure
-    terms do not change in time)."""
+    terms do not change in time).
+
+    The extremes are those of the record of the first seed (``criteria.extreme:
+    sample_max``), or per station the Gumbel most probable maximum (``mpm``) or 90 % value
+    (``p90``) of the seed maxima for the storm duration (``extremes`` needed); the mean
+    angles stay those of the first seed's record."""
     env = result.envelopes
     angle = env["angle"]
     top_mean, top_max = result.mean_end_angles[0], float(angle.maximum[0])
     if result.top_joint_angle is not None:  # a flex joint turned by the vessel
         top_mean, top_max = result.top_joint_angle
-    return response_envelope(
+    t_min, t_max = env["effective_tension"].minimum, env["effective_tension"].maximum
+    moment, von_mises = env["bending_moment"].maximum, env["von_mises_stress"].maximum
+    bottom_max = float(angle.maximum[-1])
+    chosen = case.criteria.extreme
+    statistic = ""
+    if extremes is not None and chosen != "sample_max":
+        t_min = extremes.envelope_values("min_effective_tension", chosen)
+        t_max = extremes.envelope_values("max_effective_tension", chosen)
+        moment = extremes.envelope_values("max_bending_moment", chosen)
+        von_mises = extremes.envelope_values("max_von_mises_stress", chosen)
+        top_max, bottom_max = (float(v) for v in extremes.envelope_values("max_angle", chosen))
+        statistic = statistic_text(extremes, chosen)
+    envelope = response_envelope(
         NAME,
         result.line,
         case.riser,
-        effective_tension_min=env["effective_tension"].minimum,
-        effective_tension_max=env["effective_tension"].maximum,
-        bending_moment_max=env["bending_moment"].maximum,
-        von_mises_max=env["von_mises_stress"].maximum,
+        effective_tension_min=t_min,
+        effective_tension_max=t_max,
+        bending_moment_max=moment,
+        von_mises_max=von_mises,
         top_angle_mean=top_mean,
         top_angle_max=top_max,
         bottom_angle_mean=result.mean_end_angles[1],
-        bottom_angle_max=float(angle.maximum[-1]),
+        bottom_angle_max=bottom_max,
+    )
+    return replace(envelope, statistic=statistic) if statistic else envelope
+
+
+def statistic_text(extremes: ExtremeStatistics, chosen: str) -> str:
+    """``criteria.extreme`` in words: which Gumbel value of how many seeds, for what storm."""
+    what = "most probable maximum" if chosen == "mpm" else "90 % non-exceedance value"
+    return (
+        f"the Gumbel {what} of the maxima of {len(extremes.seeds)} seeds per station, for a "
+        f"{extremes.storm_duration:g} s storm (criteria.extreme: {chosen})"
     )
 
 
