@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 import multiprocessing
 import os
+import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
@@ -196,11 +197,20 @@ def process_map(workers: int) -> SeedMap:
     return mapped
 
 
+def _spawnable_main() -> bool:
+    """False when a ``spawn``-started worker could not import the main module again: a script
+    read from standard input (its ``__file__`` is ``<stdin>``); an interactive session has no
+    ``__file__`` and spawns fine."""
+    main_file = getattr(sys.modules.get("__main__"), "__file__", None)
+    return main_file is None or os.path.exists(main_file)
+
+
 def seed_map_for(settings: TimeDomainSettings, count: int) -> SeedMap:
     """The map ``settings.workers`` asks for, for ``count`` further seeds: serial for one
-    worker, one seed, or inside a process that is itself a worker; else a process pool of
-    ``workers`` (default the cores, at most ``count``) processes."""
-    if multiprocessing.parent_process() is not None:
+    worker, one seed, inside a process that is itself a worker, or under a main module that a
+    worker could not import (a script on standard input); else a process pool of ``workers``
+    (default the cores, at most ``count``) processes."""
+    if multiprocessing.parent_process() is not None or not _spawnable_main():
         return serial_map
     workers = settings.workers or (os.cpu_count() or 1)
     workers = min(workers, count)

@@ -11,12 +11,14 @@ number of cycles N of a record, so every reference below is independent of the c
 
 from __future__ import annotations
 
+import doctest
 import math
 
 import numpy as np
 import pytest
 from scipy.signal import lfilter
 
+from riser_cli.numerics import extremes
 from riser_cli.numerics.extremes import (
     EULER_GAMMA,
     GumbelFit,
@@ -150,3 +152,10 @@ def test_the_scatter_of_the_mean_of_seed_maxima_shrinks_as_one_over_sqrt_seeds(r
         groups = maxima[: (maxima.size // n) * n].reshape(-1, n).mean(axis=1)
         ratio = groups.std(ddof=1) * math.sqrt(n) / s1
         assert abs(ratio - 1.0) < band, (n, ratio)
+
+
+def test_the_docstring_examples_hold():
+    """The examples in riser_cli.numerics.extremes (a quantile, the N-scaling by e, the
+    peaks of a short record, sigma sqrt(2 ln 1000) = 3.7169) are true."""
+    failed, attempted = doctest.testmod(extremes)
+    assert attempted >= 4 and failed == 0
