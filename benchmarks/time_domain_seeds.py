@@ -1,10 +1,17 @@
 """Several seeds of the time domain: serial and parallel wall time, and the statistics (issue 18).
 
 The bundled mining riser (``cases/mining-riser-5000m.yaml``, JONSWAP Hs 6 m, Tp 10 s) with a
-coarse mesh (200 elements) and short records (``--duration``, default 600 s) is run with
+coarser mesh (10 m elements, 500 in all) and short records (``--duration``, default 600 s) is run with
 ``seeds`` (default 4) on one worker and on ``--workers`` (default: every core); the script
 prints the wall time of each, checks that the extreme statistics are identical, and prints the
 Gumbel and Weibull storm values of the maximum bending stress and top tension.
+
+The first seed is the analysis' own run, in the main process; the pool runs the others, so the
+wall time is about one seed plus ceil((n - 1) / workers) seeds plus the start of the spawned
+interpreters (about 2 s each, importing numpy and scipy). Measured on a shared 2-core machine
+(six other sessions running): 5 seeds of 300 s, 12.3 s on one worker and 19.2 s on two (the
+pool's start and the shared cores outweigh 3 s seeds), the statistics identical; the pool pays
+off for records of minutes (a 3-hour storm per seed).
 
 Run: ``python benchmarks/time_domain_seeds.py [--seeds 4] [--duration 600] [--workers 2]``.
 """
@@ -25,7 +32,7 @@ def _run(base, seeds: int, duration: float, workers: int) -> tuple[float, dict]:
     case = riser.vary(
         base,
         {
-            "analyses.time_domain.elements": 200,
+            "analyses.time_domain.element_length": 10.0,
             "analyses.time_domain.duration": duration,
             "analyses.time_domain.seeds": seeds,
             "analyses.time_domain.workers": workers,
@@ -45,7 +52,7 @@ def main() -> None:
     base = riser.load_case(CASE)
     serial, one = _run(base, args.seeds, args.duration, 1)
     parallel, many = _run(base, args.seeds, args.duration, args.workers)
-    print(f"{args.seeds} seeds of {args.duration:g} s, 200 elements")
+    print(f"{args.seeds} seeds of {args.duration:g} s, 10 m elements")
     print(f"  1 worker:   {serial:7.1f} s wall")
     print(f"  {args.workers} workers: {parallel:7.1f} s wall (spawned interpreters included)")
     print(f"  identical statistics: {one == many}")
