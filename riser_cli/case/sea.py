@@ -196,7 +196,15 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     if not has_file:
         return []
     name = raos.pop("file")
-    tables, problems = read_rao_csv(_rao_file_path(name, filename))
+    if raos.get("format") == "netcdf" or (
+        "format" not in raos and name.lower().endswith((".nc", ".nc4", ".cdf"))
+    ):
+        # Capytaine/xarray dataset (issue 18); the reader dispatch folds this in
+        from riser_cli.case.rao_netcdf import read_rao_netcdf
+
+        tables, problems = read_rao_netcdf(_rao_file_path(name, filename), raos)
+    else:
+        tables, problems = read_rao_csv(_rao_file_path(name, filename))
     raos["headings"] = tables
     raos["from_file"] = name
     return problems
