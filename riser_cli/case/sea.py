@@ -21,6 +21,7 @@ reference point; ``#`` lines are comments.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import math
 import os
@@ -181,18 +182,34 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
         return []
     path = ("vessel", "motion", "raos")
     has_file, has_inline = "file" in raos, "headings" in raos
-    if has_file == has_inline:
+    if has_file + has_inline + ("hull" in raos) != 1:
         return [
             Problem(
-                "give the RAOs either as a file or as inline headings, not both"
-                if has_file
-                else "the RAOs need a file or inline headings",
+                "give the RAOs as one of a file, inline headings and a hull"
+                if has_file or has_inline
+                else "the RAOs need a file, inline headings or a hull",
                 path=path,
                 line=marks.line(path),
-                hint="raos: {file: raos.csv} or raos: {headings: [...]}",
+                hint="raos: {file: raos.csv}, raos: {headings: [...]} or raos: {hull: {box: ...}}",
                 file=filename,
             )
         ]
+    if "hull" in raos:
+        # computed with Capytaine once, then read from the cache (issue 18)
+        from riser_cli.case.hydro_cache import hull_raos
+
+        tables, cached, problems = hull_raos(raos, doc["environment"], filename, path + ("hull",))
+        problems = [
+            dataclasses.replace(
+                p, line=p.line or marks.line(path + ("hull",)), file=p.file or filename
+            )
+            for p in problems
+        ]
+        raos.pop("hull")
+        raos.pop("cache", None)
+        raos["headings"] = tables
+        raos["from_file"] = cached
+        return problems
     if not has_file:
         return []
     name = raos.pop("file")

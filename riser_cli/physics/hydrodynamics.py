@@ -113,11 +113,13 @@ class HydroCoefficients:
 
 def capytaine_version() -> str | None:
     """The installed Capytaine's version, or None when the extra is not installed."""
+    # the distribution's metadata: importing Capytaine itself takes a second or two
+    from importlib import metadata
+
     try:
-        import capytaine  # the optional extra
-    except ImportError:
+        return metadata.version("capytaine")
+    except metadata.PackageNotFoundError:
         return None
-    return str(capytaine.__version__)
 
 
 def _box_mesh(cpt, hull: Hull):  # noqa: ANN001, ANN202 - capytaine types
