@@ -14,12 +14,14 @@
 # - the triangular mode of the current: 1.0 m/s, the paper's baseline surface current (sec.
 #   4.1.2) taken as the most likely value (mean 1.03 m/s);
 # - VESSEL MOTION: Wang et al. computed their vessel's RAOs with AQWA but published no numbers.
-#   mining-riser-5000m-raos.csv holds ILLUSTRATIVE RAOs of a 227 x 40 x 13.2 m box (their Table 2
-#   dimensions) under Froude-Krylov loading, written by cases/illustrative_raos.py; they are not
-#   a real vessel. Without a moving vessel the hanging riser has no dynamic tension at all and
-#   the tension would not depend on Hs or Tp. The RAO origin is the riser's hang-off point
-#   (a moonpool at midships; the 5 m height of the hang-off above the waterline is left out of
-#   the lever arm);
+#   mining-riser-5000m-raos.nc holds Capytaine RAOs (radiation, diffraction, hydrostatics) of a
+#   227 x 40 x 13.2 m BOX with the vessel's 68,000 t (their Table 2) and their radii of gyration
+#   (0.34 B, 0.25 L, 0.26 L, their sec. 3.2); KG 11.0 m and 5 % of critical roll damping are
+#   assumptions. Written by cases/capytaine_mining_raos.py (sources in its docstring); a box
+#   stand-in for their MPV hull, not their RAOs. Without a moving vessel the hanging riser has
+#   no dynamic tension at all and the tension would not depend on Hs or Tp. The RAO origin is
+#   the riser's hang-off point (a moonpool at midships; the 5 m height of the hang-off above the
+#   waterline is left out of the lever arm);
 # - per-sample frequency-domain settings (docs/monte-carlo.md; the convergence check is
 #   `python benchmarks/monte_carlo_mining.py --convergence`): 40 JONSWAP components, a graded
 #   mesh of 54 elements (0.625 m over the top 10 m, 2.5 m over the bottom 10 m, growing by 1.7
@@ -31,7 +33,7 @@
 name: Deep-sea mining riser 5000 m, Monte Carlo risk (Wang, Zhou & Hu 2025)
 description: >
   5000 m rigid mining riser (244 x 20 mm P110 pipe) with a 20 t buffer at its free lower end,
-  hanging from a vessel with ILLUSTRATIVE RAOs; Wang, Zhou & Hu's (2025) Table 7 sea states and
+  hanging from a box-shaped vessel with Capytaine RAOs; Wang, Zhou & Hu's (2025) Table 7 sea states and
   currents sampled 10,000 times (Latin hypercube) through the frequency-domain analysis, API RP
   2RD limits of their Table 9.
 environment:
@@ -46,7 +48,7 @@ vessel:
   motion:
     type: rao
     hang_off: [0.0, 0.0, 0.0]
-    raos: {file: mining-riser-5000m-raos.csv}
+    raos: {file: mining-riser-5000m-raos.nc}
 riser:
   top: {elevation: 5.0, connection: pinned}
   bottom: {connection: free}

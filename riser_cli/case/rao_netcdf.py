@@ -256,7 +256,9 @@ def _solve(dataset: _Dataset, options: dict, omega: np.ndarray, centre: np.ndarr
     if dataset.has("excitation_force"):
         force = dataset.array("excitation_force", dims)
     else:
-        force = dataset.array("diffraction_force", dims) + dataset.array("Froude_Krylov_force", dims)
+        force = dataset.array("diffraction_force", dims) + dataset.array(
+            "Froude_Krylov_force", dims
+        )
     excitation = np.zeros((n_w, force.shape[1], 6), dtype=complex)
     excitation[:, :, rows] = force
     stiffness = _matrix(dataset, "hydrostatic_stiffness", rows, cols)

@@ -18,6 +18,7 @@ sway, heave, roll, pitch, yaw about one reference point.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -26,7 +27,7 @@ ROLL = 3
 
 
 def rigid_body_mass_matrix(
-    mass: float, centre_of_gravity: tuple[float, float, float], radii: tuple[float, float, float]
+    mass: float, centre_of_gravity: Sequence[float], radii: Sequence[float]
 ) -> np.ndarray:
     """Rigid-body mass matrix about the origin from mass, CoG and radii of gyration.
 
@@ -39,9 +40,9 @@ def rigid_body_mass_matrix(
     ----------
     mass : float
         Vessel mass m [kg].
-    centre_of_gravity : tuple of float
+    centre_of_gravity : sequence of 3 floats
         CoG (x, y, z) relative to the reference point [m].
-    radii : tuple of float
+    radii : sequence of 3 floats
         Radii of gyration (r_xx, r_yy, r_zz) about the CoG [m].
 
     Returns

@@ -122,7 +122,7 @@ def capytaine_version() -> str | None:
         return None
 
 
-def _box_mesh(cpt, hull: Hull):  # noqa: ANN001, ANN202 - capytaine types
+def _box_mesh(cpt, hull: Hull):  # capytaine's types are not annotated
     """The wetted box (open at the waterline) and its lid just below the waterline."""
     length, beam, draught = hull.box  # type: ignore[misc]
     size = hull.panel_size if hull.panel_size > 0.0 else beam / 10.0

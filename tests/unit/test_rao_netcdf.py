@@ -15,8 +15,7 @@ import numpy as np
 import pytest
 from scipy.io import netcdf_file
 
-from riser_cli.case import CaseError, load_case
-from riser_cli.case import hydro_cache
+from riser_cli.case import CaseError, hydro_cache, load_case
 from riser_cli.case.rao_netcdf import read_rao_netcdf
 from riser_cli.case.sea import read_rao_csv
 from riser_cli.model.vessel import RAO_DOFS, RaoMotion

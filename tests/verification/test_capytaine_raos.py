@@ -135,7 +135,9 @@ def test_second_load_reads_the_cache_without_capytaine(barge, monkeypatch):
 
     monkeypatch.setattr(hydrodynamics, "compute_hydrodynamics", no_bem)
     again = load_case(path)
-    assert np.array_equal(again.case.vessel.motion.raos.amplitudes, loaded.case.vessel.motion.raos.amplitudes)
+    assert np.array_equal(
+        again.case.vessel.motion.raos.amplitudes, loaded.case.vessel.motion.raos.amplitudes
+    )
     assert again.case_hash == loaded.case_hash
 
 
@@ -178,7 +180,7 @@ def test_reader_on_a_capytaine_dataset_matches_capytaines_raos_in_csv(tmp_path):
         for i in np.argsort(2 * np.pi / motion.omega.values):
             period = 2 * np.pi / float(motion.omega.values[i])
             cells = [repr(math.degrees(beta)), repr(period)]
-            for k, dof in enumerate(RAO_DOFS):
+            for k in range(len(RAO_DOFS)):
                 x = complex(motion.values[i, j, k])
                 scale = 180 / math.pi if k >= 3 else 1.0
                 cells += [repr(abs(x) * scale), repr(math.degrees(np.angle(x)))]

@@ -1,8 +1,9 @@
 """The Monte Carlo risk case of the mining riser (Wang, Zhou & Hu 2025): limits, RAOs, statistics.
 
 cases/mining-riser-5000m-risk.yaml samples Wang et al.'s Table 7 variables through the
-frequency-domain analysis of the 5000 m riser hung from a vessel with ILLUSTRATIVE RAOs
-(cases/illustrative_raos.py). The default run samples 300 of the 10,000 points; the full
+frequency-domain analysis of the 5000 m riser hung from a box-shaped vessel with Capytaine RAOs
+(cases/capytaine_mining_raos.py; the earlier ILLUSTRATIVE RAOs of cases/illustrative_raos.py
+remain for the drag-iteration test). The default run samples 300 of the 10,000 points; the full
 10,000-sample run is the slow test at the end (and benchmarks/monte_carlo_mining.py).
 """
 
@@ -27,7 +28,7 @@ RESPONSES = ("effective_tension", "bending_moment", "von_mises_stress")
 def _copy(tmp_path, samples: int):
     case = yaml.safe_load(RISK.read_text())
     case["analyses"]["monte_carlo"]["samples"] = samples
-    case["vessel"]["motion"]["raos"]["file"] = str(CASES / "mining-riser-5000m-raos.csv")
+    case["vessel"]["motion"]["raos"]["file"] = str(CASES / "mining-riser-5000m-raos.nc")
     path = tmp_path / "risk.yaml"
     path.write_text(yaml.safe_dump(case, sort_keys=False))
     return path
