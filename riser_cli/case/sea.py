@@ -185,7 +185,7 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     if has_file + has_inline + ("hull" in raos) != 1:
         return [
             Problem(
-                "give the RAOs as one of a file, inline headings and a hull"
+                "give one source of RAOs (a file, inline headings or a hull), not both"
                 if has_file or has_inline
                 else "the RAOs need a file, inline headings or a hull",
                 path=path,
