@@ -18,6 +18,7 @@ from riser_cli.pipeline.regression import (
     compared_leaves,
     load_baseline,
 )
+from riser_cli.case import load_case
 from riser_cli.reports.summary_json import summary_dict
 from tests.conftest import BUNDLED, BUNDLED_RUNS, CASES
 from tests.regression.bundled import bundled_run
@@ -392,12 +393,48 @@ def test_random_sea_frequency_domain_sources(stem):
 
 def test_mining_risk_frequency_domain_settings():
     """The Monte Carlo case's per-sample settings: 40 components, fe, the default 3 h storm; the
-    vessel heaves (illustrative RAOs), so the hanging riser's top tension varies (issue 9)."""
+    vessel heaves (Capytaine RAOs of the box, issue 18), so the hanging riser's top tension
+    varies (issue 9)."""
     fd = _baseline("mining-riser-5000m-risk")["frequency_domain"]
     props = _baseline("mining-riser-5000m-risk")["properties"]
     assert fd["wave_components"] == 40 and fd["method"] == "fe"
     assert fd["storm_duration_s"] == 10800.0
     assert fd["max_effective_tension_kN"] > props["top_effective_tension_kN"]
+
+
+def test_mining_capytaine_raos_are_the_scripts_hull():
+    """cases/mining-riser-5000m-raos.nc holds the hull of cases/capytaine_mining_raos.py (Wang
+    et al. Table 2: 227 x 40 x 13.2 m, 68,000 t; radii 0.34 B, 0.25 L, 0.26 L) and, by hand:
+    heave stiffness rho g L B; roll stiffness rho g (I_wp + V z_B) - m g z_G of the box
+    (V = L B T, z_B = -T/2, z_G = KG - T), where Capytaine's one-point (centroid) rule over the
+    10 panels across the beam gives I_wp = L B^3 / 12 (1 - 1/10^2), 1 % below the exact
+    waterplane inertia (2 % of the roll stiffness); the mass matrix m, m (k_xx^2 + z_G^2) in roll; in 40 s waves (lambda = 11 L) the
+    box heaves with the sea, 1 m/m within 5 %; the case reads the file."""
+    from scipy.io import netcdf_file
+
+    with netcdf_file(CASES / "mining-riser-5000m-raos.nc", "r", mmap=False) as f:
+        attrs = {k: v.decode() if isinstance(v, bytes) else v for k, v in f._attributes.items()}
+        stiffness = np.array(f.variables["hydrostatic_stiffness"].data, dtype=float)
+        inertia = np.array(f.variables["inertia_matrix"].data, dtype=float)
+        omega = np.array(f.variables["omega"].data, dtype=float)
+        rao = np.array(f.variables["RAO"].data, dtype=float)
+    assert float(attrs["mass_kg"]) == 68_000e3 and float(attrs["kg_m"]) == 11.0
+    assert attrs["radii_of_gyration_m"].split() == ["13.6", "56.75", "59.02"]
+    rho, g, length, beam, draught, mass = 1030.0, 9.80665, 227.0, 40.0, 13.2, 68_000e3
+    z_g = 11.0 - draught
+    assert stiffness[2, 2] == pytest.approx(rho * g * length * beam, rel=1e-6)
+    volume = length * beam * draught
+    waterplane = length * beam**3 / 12 * (1 - 1 / 10**2)
+    roll = rho * g * (waterplane - volume * draught / 2) - mass * g * z_g
+    assert stiffness[3, 3] == pytest.approx(roll, rel=1e-6)
+    assert inertia[0, 0] == mass
+    assert inertia[3, 3] == pytest.approx(mass * (13.6**2 + z_g**2), rel=1e-12)
+    longest = int(np.argmin(omega))
+    assert 2 * math.pi / omega[longest] == 40.0
+    heave = np.hypot(rao[0, longest, :, 2], rao[1, longest, :, 2])
+    assert np.all(np.abs(heave - 1.0) < 0.05)
+    raos = load_case(CASES / "mining-riser-5000m-risk.yaml").case.vessel.motion.raos
+    assert raos.source == "mining-riser-5000m-raos.nc" and raos.headings.size == 24
 
 
 def test_catenary_mooring_closed_form():
