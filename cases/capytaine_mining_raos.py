@@ -24,7 +24,9 @@ Inputs and their sources:
   roll damping; 5 % is at the low end of ship practice, DNV-RP-C205 sec. 7.5);
 - sea water 1030 kg/m^3 (Table 3), g = 9.80665 m/s^2, deep water (5000 m);
 - panels of at most 4 m (1106 on the wetted box) and a lid on the waterplane against irregular
-  frequencies; periods 3.5 to 40 s, headings 0 to 345 deg by 15. Waves shorter than 3.5 s
+  frequencies (Capytaine's centroid rule over the 10 panels across the beam puts the
+  waterplane's roll inertia 1 % low, the roll stiffness 2 % low and the roll natural period
+  1 % long); periods 3.5 to 40 s, headings 0 to 345 deg by 15. Waves shorter than 3.5 s
   (16 panels per wavelength and fewer) are outside the table; the loader holds the 3.5 s
   values there, which are below 1e-3 m/m.
 
