@@ -205,3 +205,39 @@ def test_reader_on_a_capytaine_dataset_matches_capytaines_raos_in_csv(tmp_path):
             for dof in ("surge", "heave", "pitch"):
                 assert got[dof]["amplitude"] == pytest.approx(want[dof]["amplitude"], rel=1e-6)
                 assert got[dof]["phase"] == pytest.approx(want[dof]["phase"], abs=1e-4)
+
+
+def test_mesh_file_hull_gives_the_box_raos(tmp_path):
+    """The same barge given as a WAMIT GDF panel file (``hull: {mesh: barge.gdf}``, the panels
+    of the box mesh written out) gives the box's RAOs: heave, surge and pitch within 1 % at 4,
+    6 and 10 s, well above the barge's first irregular frequency (about 2.6 s), where the box's
+    lid and the mesh without one agree."""
+    import capytaine as cpt
+
+    mesh = cpt.mesh_parallelepiped(
+        size=(L, B, T), center=(0, 0, -T / 2), resolution=(14, 6, 2), missing_sides={"top"}
+    )
+    panels = np.asarray(mesh.vertices)[np.asarray(mesh.faces)]
+    lines = ["barge", f"1.0 {G}", "0 0", str(len(panels))]
+    lines += [" ".join(f"{v:.9g}" for v in vertex) for panel in panels for vertex in panel]
+    (tmp_path / "barge.gdf").write_text("\n".join(lines) + "\n")
+    results = {}
+    for name, hull in (
+        ("box", {"box": {"length": L, "beam": B, "draught": T, "panel_size": 1.5}}),
+        ("mesh", {"mesh": "barge.gdf"}),
+    ):
+        (tmp_path / name).mkdir()
+        path = _case(tmp_path / name)
+        case = yaml.safe_load(path.read_text())
+        raos = case["vessel"]["motion"]["raos"]["hull"]
+        raos.pop("box")
+        raos.update(hull)
+        raos["periods"], raos["headings"] = [4.0, 6.0, 10.0], [0.0]
+        if name == "mesh":
+            (tmp_path / name / "barge.gdf").write_text((tmp_path / "barge.gdf").read_text())
+        path.write_text(yaml.safe_dump(case, sort_keys=False))
+        results[name] = load_case(path).case.vessel.motion.raos
+    for k in (0, 2, 4):
+        assert results["mesh"].amplitudes[0, :, k] == pytest.approx(
+            results["box"].amplitudes[0, :, k], rel=1e-2, abs=1e-4
+        )
