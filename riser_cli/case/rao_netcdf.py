@@ -347,6 +347,13 @@ def raos_from_variables(variables: dict[str, _Var], options: dict) -> list[dict]
     return tables
 
 
+#: NetCDF RAO files read in this process: (path, mtime, size, options) -> (tables, problems); a
+#: batch reads the file of its base case once, not once per variant.
+_NETCDF_FILES: dict = {}
+_NETCDF_FILES_SIZE = 8
+_SOLVE_KEYS = ("mass_matrix", "mass", "centre_of_gravity", "radii_of_gyration", "roll_damping")
+
+
 def read_rao_netcdf(path: str, options: dict | None = None) -> tuple[list[dict], list[Problem]]:
     """Inline heading tables of a Capytaine/xarray NetCDF RAO file, and the problems found.
 
@@ -360,6 +367,9 @@ def read_rao_netcdf(path: str, options: dict | None = None) -> tuple[list[dict],
         axes), ``radii_of_gyration`` [m]; ``roll_damping`` (fraction of critical). Any of
         them makes the reader solve the equation of motion from the file's coefficients.
 
+    Memoised on the file's path, modification time and size and on these options (a copy is
+    returned each time).
+
     Returns
     -------
     tuple
@@ -368,6 +378,40 @@ def read_rao_netcdf(path: str, options: dict | None = None) -> tuple[list[dict],
         [deg]); problems name the file.
     """
     options = options or {}
+    try:
+        stat = os.stat(path)
+    except OSError:
+        stat = None
+    relevant = {k: options.get(k) for k in _SOLVE_KEYS}
+    key = (
+        (os.path.abspath(path), stat.st_mtime_ns, stat.st_size, repr(sorted(relevant.items())))
+        if stat
+        else None
+    )
+    if key is not None and key in _NETCDF_FILES:
+        tables, problems = _NETCDF_FILES[key]
+        return _copy(tables), list(problems)
+    tables, problems = _read(path, options)
+    if key is not None:
+        if len(_NETCDF_FILES) >= _NETCDF_FILES_SIZE:
+            _NETCDF_FILES.pop(next(iter(_NETCDF_FILES)))
+        _NETCDF_FILES[key] = (_copy(tables), tuple(problems))
+    return tables, problems
+
+
+def _copy(tables: list[dict]) -> list[dict]:
+    """A copy of heading tables (numbers, lists of numbers, dicts of lists)."""
+    return [
+        {
+            k: ({d: list(v) for d, v in value.items()} if isinstance(value, dict) else value)
+            for k, value in table.items()
+        }
+        | {"periods": list(table["periods"])}
+        for table in tables
+    ]
+
+
+def _read(path: str, options: dict) -> tuple[list[dict], list[Problem]]:
     if not os.path.isfile(path):
         return [], [
             Problem("no such RAO file", file=path, hint="the path is relative to the case file")

@@ -11,6 +11,7 @@ import math
 import numpy as np
 import pytest
 
+from riser_cli.case import load_case
 from riser_cli.pipeline.regression import (
     FROZEN,
     baseline_path,
@@ -18,7 +19,6 @@ from riser_cli.pipeline.regression import (
     compared_leaves,
     load_baseline,
 )
-from riser_cli.case import load_case
 from riser_cli.reports.summary_json import summary_dict
 from tests.conftest import BUNDLED, BUNDLED_RUNS, CASES
 from tests.regression.bundled import bundled_run

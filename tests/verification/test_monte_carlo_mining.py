@@ -115,10 +115,11 @@ def test_ten_thousand_samples_rank_like_table_11(tmp_path):
     """The issue's run: 10,000 LHS samples. Wang et al.'s Table 11 ranks Hs > Tp > X_cos > Vc >
     X_sin for the tension (0.785, 0.770, 0.074, 0.013, 0.008). Here Hs and Tp come first
     (|rho| > 0.75) and direction and current carry no information on the tension (|rho| <
-    0.03, p > 0.05: the illustrative box vessel is fore-aft symmetric and the quasi-static axial
-    model makes the tension independent of the current); for the von Mises stress Hs > Tp >
-    Vc > direction. Measured (benchmarks/monte_carlo_mining.py): tension Tp 0.788, Hs 0.788;
-    von Mises Hs 0.950, Tp 0.751, Vc 0.231."""
+    0.03, p > 0.05: the box vessel is fore-aft and port-starboard symmetric, so the motions do
+    not change with the sign of cos X or sin X, and the quasi-static axial model makes the
+    tension independent of the current); for the von Mises stress Hs > Tp > Vc > direction.
+    Measured with the Capytaine RAOs (benchmarks/monte_carlo_mining.py): tension Hs 0.803, Tp
+    0.765; von Mises Hs 0.942, Tp 0.730, Vc 0.235."""
     report, mc = _run(tmp_path, 10_000, workers=2)
     assert report.failed == 0
     r = mc["responses"]
