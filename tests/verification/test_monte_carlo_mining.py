@@ -1,8 +1,9 @@
 """The Monte Carlo risk case of the mining riser (Wang, Zhou & Hu 2025): limits, RAOs, statistics.
 
 cases/mining-riser-5000m-risk.yaml samples Wang et al.'s Table 7 variables through the
-frequency-domain analysis of the 5000 m riser hung from a vessel with ILLUSTRATIVE RAOs
-(cases/illustrative_raos.py). The default run samples 300 of the 10,000 points; the full
+frequency-domain analysis of the 5000 m riser hung from a box-shaped vessel with Capytaine RAOs
+(cases/capytaine_mining_raos.py; the earlier ILLUSTRATIVE RAOs of cases/illustrative_raos.py
+remain for the drag-iteration test). The default run samples 300 of the 10,000 points; the full
 10,000-sample run is the slow test at the end (and benchmarks/monte_carlo_mining.py).
 """
 
@@ -27,7 +28,7 @@ RESPONSES = ("effective_tension", "bending_moment", "von_mises_stress")
 def _copy(tmp_path, samples: int):
     case = yaml.safe_load(RISK.read_text())
     case["analyses"]["monte_carlo"]["samples"] = samples
-    case["vessel"]["motion"]["raos"]["file"] = str(CASES / "mining-riser-5000m-raos.csv")
+    case["vessel"]["motion"]["raos"]["file"] = str(CASES / "mining-riser-5000m-raos.nc")
     path = tmp_path / "risk.yaml"
     path.write_text(yaml.safe_dump(case, sort_keys=False))
     return path
@@ -114,10 +115,11 @@ def test_ten_thousand_samples_rank_like_table_11(tmp_path):
     """The issue's run: 10,000 LHS samples. Wang et al.'s Table 11 ranks Hs > Tp > X_cos > Vc >
     X_sin for the tension (0.785, 0.770, 0.074, 0.013, 0.008). Here Hs and Tp come first
     (|rho| > 0.75) and direction and current carry no information on the tension (|rho| <
-    0.03, p > 0.05: the illustrative box vessel is fore-aft symmetric and the quasi-static axial
-    model makes the tension independent of the current); for the von Mises stress Hs > Tp >
-    Vc > direction. Measured (benchmarks/monte_carlo_mining.py): tension Tp 0.788, Hs 0.788;
-    von Mises Hs 0.950, Tp 0.751, Vc 0.231."""
+    0.03, p > 0.05: the box vessel is fore-aft and port-starboard symmetric, so the motions do
+    not change with the sign of cos X or sin X, and the quasi-static axial model makes the
+    tension independent of the current); for the von Mises stress Hs > Tp > Vc > direction.
+    Measured with the Capytaine RAOs (benchmarks/monte_carlo_mining.py): tension Hs 0.803, Tp
+    0.765; von Mises Hs 0.942, Tp 0.730, Vc 0.235."""
     report, mc = _run(tmp_path, 10_000, workers=2)
     assert report.failed == 0
     r = mc["responses"]
