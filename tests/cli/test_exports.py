@@ -52,7 +52,9 @@ def _assert_workbook_matches_csvs(workbook_path, directory):
     for csv_path in csvs:
         sheet = book[csv_path.stem]
         assert sheet.freeze_panes == "A2"
-        expected = pd.read_csv(csv_path, comment="#")
+        # round_trip: the CSV's decimals parsed exactly (pandas 2's default parser may be a
+        # last bit off, pandas 3's is exact), so the comparison can stay exact
+        expected = pd.read_csv(csv_path, comment="#", float_precision="round_trip")
         header = [cell.value for cell in sheet[1]]
         assert header == list(expected.columns)
         body = list(sheet.iter_rows(min_row=2, values_only=True))
