@@ -1,11 +1,12 @@
 """Waves and vessel motion in the case: RAO and wave-record files, cross-field checks, model
 building, warnings.
 
-The RAO and wave-record CSV files are read here, relative to the case file's directory, and
-their contents are put inline into the resolved case (so the case hash covers them and solvers
-never read files).
+The RAO files (the project's CSV, WAMIT, OrcaFlex: :mod:`riser_cli.case.rao_files`, which
+converts each to the project's conventions) and the wave-record CSV files are read here,
+relative to the case file's directory, and their contents are put inline into the resolved case
+(so the case hash covers them and solvers never read files).
 
-CSV layout (one row per heading and period; lines starting with ``#`` are comments)::
+RAO CSV layout (one row per heading and period; lines starting with ``#`` are comments)::
 
     heading,period,surge_amplitude,surge_phase,heave_amplitude,heave_phase,pitch_amplitude,...
     0,4.0,0.01,90,0.02,10,0.05,95
@@ -24,11 +25,11 @@ import csv
 import io
 import math
 import os
-from typing import Any
 
 import numpy as np
 
 from riser_cli.case.errors import Problem
+from riser_cli.case.rao_files import guess_format, read_rao_file
 from riser_cli.case.yamlio import Marks
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
@@ -42,8 +43,6 @@ _DEG = math.pi / 180.0
 _ROTATIONS = ("roll", "pitch", "yaw")
 #: A spectrum may put this fraction of its energy outside the RAO periods without a warning.
 RAO_ENERGY_TOLERANCE = 1.0e-3
-#: RAO files larger than this are refused unread [bytes].
-MAX_RAO_FILE_BYTES = 20_000_000
 #: Wave record files larger than this are refused unread [bytes].
 MAX_RECORD_FILE_BYTES = 50_000_000
 #: Fewest samples of a wave record.
@@ -67,111 +66,12 @@ def _rao_file_path(name: str, case_file: str) -> str:
     return os.path.join(base, name)
 
 
-#: RAO files read in this process: (path, mtime, size) -> (tables, problems); a batch reads the
-#: file of its base case once, not once per variant.
-_RAO_FILES: dict = {}
-_RAO_FILES_SIZE = 8
-
-
 def read_rao_csv(path: str) -> tuple[list[dict], list[Problem]]:
     """Inline heading tables of an RAO CSV file, and the problems found (file and line).
 
     Memoised on the file's path, modification time and size (a copy is returned each time).
     """
-    try:
-        stat = os.stat(path)
-    except OSError:
-        stat = None
-    key = (os.path.abspath(path), stat.st_mtime_ns, stat.st_size) if stat else None
-    if key is not None and key in _RAO_FILES:
-        tables, problems = _RAO_FILES[key]
-        return _copy_tables(tables), list(problems)
-    tables, problems = _read_rao_csv(path)
-    if key is not None:
-        if len(_RAO_FILES) >= _RAO_FILES_SIZE:
-            _RAO_FILES.pop(next(iter(_RAO_FILES)))
-        _RAO_FILES[key] = (_copy_tables(tables), tuple(problems))
-    return tables, problems
-
-
-def _copy_tables(tables: list[dict]) -> list[dict]:
-    """A copy of heading tables (dicts of numbers, lists of numbers and dicts of lists)."""
-    out = []
-    for table in tables:
-        copied: dict[str, Any] = {}
-        for key, value in table.items():
-            if isinstance(value, dict):
-                copied[key] = {k: list(v) for k, v in value.items()}
-            elif isinstance(value, list):
-                copied[key] = list(value)
-            else:
-                copied[key] = value
-        out.append(copied)
-    return out
-
-
-def _read_rao_csv(path: str) -> tuple[list[dict], list[Problem]]:
-    problems: list[Problem] = []
-    if not os.path.isfile(path):
-        return [], [
-            Problem("no such RAO file", file=path, hint="the path is relative to the case file")
-        ]
-    if os.path.getsize(path) > MAX_RAO_FILE_BYTES:
-        return [], [Problem(f"the RAO file is larger than {MAX_RAO_FILE_BYTES:,} bytes", file=path)]
-    try:
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read()
-    except (OSError, UnicodeDecodeError) as exc:
-        return [], [Problem(f"cannot read the RAO file: {exc}", file=path)]
-    rows = [
-        (number, line)
-        for number, line in enumerate(text.splitlines(), start=1)
-        if line.strip() and not line.lstrip().startswith("#")
-    ]
-    if not rows:
-        return [], [Problem("the RAO file has no header and no rows", file=path)]
-    header_line, header_text = rows[0]
-    header = [name.strip().lower() for name in next(csv.reader(io.StringIO(header_text)))]
-    allowed = ["heading", "period"] + [f"{d}_{p}" for d in RAO_DOFS for p in ("amplitude", "phase")]
-    unknown = [name for name in header if name not in allowed]
-    missing = [name for name in ("heading", "period") if name not in header]
-    if unknown or missing or len(set(header)) != len(header):
-        text_bad = ", ".join(unknown) if unknown else "none"
-        return [], [
-            Problem(
-                f"RAO header: unknown columns {text_bad}"
-                + (f"; missing {', '.join(missing)}" if missing else "")
-                + ("; repeated columns" if len(set(header)) != len(header) else ""),
-                file=path,
-                line=header_line,
-                hint="columns: " + ", ".join(allowed),
-            )
-        ]
-    tables: dict[float, dict] = {}
-    for number, line in rows[1:]:
-        cells = next(csv.reader(io.StringIO(line)))
-        if len(cells) != len(header):
-            problems.append(
-                Problem(
-                    f"{len(cells)} values, the header has {len(header)}", file=path, line=number
-                )
-            )
-            continue
-        try:
-            values = {name: float(cell) for name, cell in zip(header, cells, strict=True)}
-        except ValueError:
-            problems.append(Problem("a value is not a number", file=path, line=number))
-            continue
-        table = tables.setdefault(values["heading"], {"heading": values["heading"], "periods": []})
-        table["periods"].append(values["period"])
-        for dof in RAO_DOFS:
-            if f"{dof}_amplitude" in values or f"{dof}_phase" in values:
-                entry = table.setdefault(dof, {"amplitude": [], "phase": []})
-                entry["amplitude"].append(values.get(f"{dof}_amplitude", 0.0))
-                entry["phase"].append(values.get(f"{dof}_phase", 0.0))
-    if not tables and not problems:
-        problems.append(Problem("the RAO file has a header but no rows", file=path))
-    return list(tables.values()), problems
+    return read_rao_file(path, "csv", {})
 
 
 def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
@@ -196,7 +96,36 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     if not has_file:
         return []
     name = raos.pop("file")
-    tables, problems = read_rao_csv(_rao_file_path(name, filename))
+    fmt = raos.get("format") or guess_format(name)
+    if fmt is None:
+        where = path + ("file",)
+        return [
+            Problem(
+                f"cannot tell the format of the RAO file {name!r} from its suffix",
+                path=where,
+                line=marks.line(where),
+                hint="add format: wamit | orcaflex | netcdf | csv",
+                file=filename,
+            )
+        ]
+    raos["format"] = fmt
+    tables, problems = read_rao_file(_rao_file_path(name, filename), fmt, raos.get(fmt) or {})
+    # a file's RAO origin (OrcaFlex's RAOOrigin) becomes raos.origin, once
+    origins = [t.pop("origin") for t in tables if "origin" in t]
+    if origins:
+        if "origin" in raos and not np.allclose(raos["origin"], origins[0]):
+            where = path + ("origin",)
+            problems.append(
+                Problem(
+                    f"raos.origin {raos['origin']} differs from the file's RAO origin "
+                    f"{origins[0]}",
+                    path=where,
+                    line=marks.line(where),
+                    hint="remove raos.origin: the file gives it",
+                    file=filename,
+                )
+            )
+        raos["origin"] = origins[0]
     raos["headings"] = tables
     raos["from_file"] = name
     return problems
@@ -478,7 +407,13 @@ def build_rao_table(raos: dict) -> RaoTable:
 def build_motion(m: dict) -> HarmonicMotion | RaoMotion:
     """Top motion model from the resolved ``vessel.motion`` dict."""
     if m.get("type") == "rao":
-        hang_off = tuple(float(v) for v in m.get("hang_off", (0.0, 0.0, 0.0)))
+        # the lever arm from the RAO reference point: hang_off and raos.origin are in the
+        # same vessel axes (origin default 0: hang_off relative to the RAO origin)
+        origin = m["raos"].get("origin", (0.0, 0.0, 0.0))
+        hang_off = tuple(
+            float(v) - float(o)
+            for v, o in zip(m.get("hang_off", (0.0, 0.0, 0.0)), origin, strict=True)
+        )
         return RaoMotion(raos=build_rao_table(m["raos"]), hang_off=hang_off)  # type: ignore[arg-type]
 
     def component(key: str) -> HarmonicComponent:
