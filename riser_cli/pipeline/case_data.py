@@ -17,6 +17,7 @@ from riser_cli.model.results import AnalysisOutput, Block, Code, Inline, Paragra
 from riser_cli.model.riser import EndConnection
 from riser_cli.model.vessel import HarmonicMotion, RaoMotion
 from riser_cli.pipeline.layout import with_unit
+from riser_cli.pipeline.vessel_raos import rao_blocks, rao_figures
 
 NAME = "case"
 TITLE = "Case data"
@@ -280,14 +281,19 @@ def design_basis_rows(case: Case) -> list[tuple[str, str]]:
 
 
 def present_case_data(case: Case) -> AnalysisOutput:
-    """The report section with the case's input data (no files)."""
+    """The report section with the case's input data; its only files are the figures of the
+    vessel's RAOs (when the vessel moves by RAOs)."""
 
     def table(rows: list[tuple[str, str]], title: str = "") -> TextTable:
         return TextTable(("item", "value"), tuple(rows), title=title)
 
+    motion = case.vessel.motion
+    figures = rao_figures(motion.raos) if isinstance(motion, RaoMotion) else ()
+    source = motion.raos.source if isinstance(motion, RaoMotion) else ""
     blocks: list[Block] = [
         table(environment_rows(case), "Environment"),
         table(vessel_rows(case), "Vessel"),
+        *rao_blocks(figures, source),
         Paragraph(
             "(sections and their derived properties: see the section-properties tables below)",
             lead="Riser",
@@ -302,4 +308,6 @@ def present_case_data(case: Case) -> AnalysisOutput:
         analyses += [", "] if index else []
         analyses.append(Code(name))
     blocks.append(Paragraph((*analyses, ".")))
-    return AnalysisOutput(name=NAME, title=TITLE, summary={}, report=tuple(blocks))
+    return AnalysisOutput(
+        name=NAME, title=TITLE, summary={}, figures=figures, report=tuple(blocks)
+    )

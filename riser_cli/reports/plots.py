@@ -174,7 +174,9 @@ def write(results: CaseResults, out: OutputDirectory, plots: bool = True, **_opt
     if not plots:
         return
     provenance = provenance_line(results)
-    for output in results.all_outputs():
+    # the case data's figures (the vessel's RAOs) first, then the analyses'
+    data = (results.case_data,) if results.case_data is not None else ()
+    for output in (*data, *results.all_outputs()):
         for figure in output.figures:
             shown = drawable(figure)
             if shown is not None:

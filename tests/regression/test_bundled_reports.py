@@ -142,6 +142,21 @@ def test_report_has_checks_envelopes_and_fatigue_where_the_case_asks(written):
         assert "API RP 16Q" in report and "Flex-joint (end) angles per analysis" in report
 
 
+def test_rao_cases_plot_their_raos_in_the_case_data(results, written):
+    """A vessel moving by RAOs: amplitude and phase PNGs per moving DOF, linked from the case
+    data (issue 18)."""
+    _, case_results = results
+    _, raw, out, report = written
+    if (raw.get("vessel") or {}).get("motion", {}).get("type") != "rao":
+        return
+    figures = case_results.case_data.figures
+    assert {"vessel_rao_heave_amplitude", "vessel_rao_heave_phase"} <= {f.name for f in figures}
+    case_data = report.split("## Case data", 1)[1].split("\n## ", 1)[0]
+    for figure in figures:
+        assert (out / f"{figure.name}.png").read_bytes().startswith(PNG), figure.name
+        assert f"]({figure.name}.png)" in case_data, figure.name
+
+
 def test_every_written_png_has_data_and_every_figure_with_data_is_written(results, written):
     _, case_results = results
     _, _, out, _ = written
