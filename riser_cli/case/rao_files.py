@@ -451,7 +451,8 @@ def read_rao_orcaflex(path: str, options: dict) -> tuple[list[dict], list[Proble
         conventions.update(vessel["Conventions"])
 
     def convention(key: str, default: str, allowed: tuple[str, ...]) -> str:
-        value = str(conventions.get(key, default) if conventions.get(key) is not None else default)
+        raw = conventions.get(key)
+        value = default if raw is None else str(raw)
         if value.lower() not in allowed:
             problems.append(
                 Problem(
@@ -514,14 +515,14 @@ def read_rao_orcaflex(path: str, options: dict) -> tuple[list[dict], list[Proble
         line = _line(item)
         if not isinstance(item, dict) or "RAODirection" not in item:
             return bad("an RAOs entry without RAODirection", line or _line(raos))
-        key = next((k for k in item if str(k).startswith("RAOPeriodOrFrequency")), None)
-        if key is None:
+        table_key = next((k for k in item if str(k).startswith("RAOPeriodOrFrequency")), None)
+        if table_key is None:
             return bad(
                 f"RAODirection {item['RAODirection']}: no RAO table",
                 line,
                 "the table key is 'RAOPeriodOrFrequency, RAOSurgeAmp, RAOSurgePhase, ...'",
             )
-        columns = [c.strip() for c in str(key).split(",")]
+        columns = [c.strip() for c in str(table_key).split(",")]
         missing = [c for c in columns_wanted if c not in columns]
         if missing:
             return bad(
@@ -535,7 +536,7 @@ def read_rao_orcaflex(path: str, options: dict) -> tuple[list[dict], list[Proble
         except ValueError:
             return bad(f"RAODirection {item['RAODirection']!r} is not a number", line)
         rows: list[tuple[float, list[float]]] = []
-        for row in item[key] or []:
+        for row in item[table_key] or []:
             row_line = _line(row) or line
             if not isinstance(row, list) or len(row) != len(columns):
                 size = len(row) if isinstance(row, list) else 1

@@ -117,8 +117,7 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
             where = path + ("origin",)
             problems.append(
                 Problem(
-                    f"raos.origin {raos['origin']} differs from the file's RAO origin "
-                    f"{origins[0]}",
+                    f"raos.origin {raos['origin']} differs from the file's RAO origin {origins[0]}",
                     path=where,
                     line=marks.line(where),
                     hint="remove raos.origin: the file gives it",

@@ -308,6 +308,4 @@ def present_case_data(case: Case) -> AnalysisOutput:
         analyses += [", "] if index else []
         analyses.append(Code(name))
     blocks.append(Paragraph((*analyses, ".")))
-    return AnalysisOutput(
-        name=NAME, title=TITLE, summary={}, figures=figures, report=tuple(blocks)
-    )
+    return AnalysisOutput(name=NAME, title=TITLE, summary={}, figures=figures, report=tuple(blocks))

@@ -62,8 +62,9 @@ def _wamit(frequency: bool = False, drop_column: int | None = None) -> str:
                 amplitude, lag = REFERENCE[(h, i, dof)]
                 modulus = math.radians(amplitude) * ULEN if dof in ROTATIONS else amplitude
                 lead = -lag
-                re, im = modulus * math.cos(math.radians(lead)), modulus * math.sin(
-                    math.radians(lead)
+                re, im = (
+                    modulus * math.cos(math.radians(lead)),
+                    modulus * math.sin(math.radians(lead)),
                 )
                 per = 2.0 * math.pi / period if frequency else period
                 cells = [f"{per:14.7E}", f"{h:14.7E}", f"{j + 1:6d}"] + [
