@@ -77,7 +77,7 @@ def _read_text(path: str) -> tuple[str | None, list[Problem]]:
             Problem(f"the RAO file is larger than {MAX_RAO_FILE_BYTES:,} bytes", file=path)
         ]
     try:
-        with open(path, encoding="utf-8") as handle:
+        with open(path, encoding="utf-8-sig") as handle:
             return handle.read(), []
     except (OSError, UnicodeDecodeError) as exc:
         return None, [Problem(f"cannot read the RAO file: {exc}", file=path)]

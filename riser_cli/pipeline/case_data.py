@@ -154,7 +154,7 @@ def vessel_rows(case: Case) -> list[tuple[str, str]]:
                 "motion of the top",
                 f"RAOs ({t.source}): {t.headings.size} headings, periods "
                 f"{_value(t.periods[0], 'period')} to {_value(t.periods[-1], 'period')}; "
-                f"hang-off point {_point(motion.hang_off)}",
+                f"hang-off point {_point(motion.hang_off)} from the RAO origin",
             )
         )
     tensioner = v.tensioner
