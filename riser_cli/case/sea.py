@@ -108,7 +108,6 @@ def expand_rao_file(doc: dict, marks: Marks, filename: str) -> list[Problem]:
                 file=filename,
             )
         ]
-    raos["format"] = fmt
     tables, problems = read_rao_file(_rao_file_path(name, filename), fmt, raos.get(fmt) or {})
     # a file's RAO origin (OrcaFlex's RAOOrigin) becomes raos.origin, once
     origins = [t.pop("origin") for t in tables if "origin" in t]

@@ -179,7 +179,7 @@ def test_wamit_file_equals_the_csv(minimal, write_case, tmp_path, from_csv, freq
     if frequency:
         options["wamit"]["period_kind"] = "frequency"
     loaded = _load(minimal, write_case, tmp_path, "vessel.4", _wamit(frequency), options)
-    assert loaded.resolved["vessel"]["motion"]["raos"]["format"] == "wamit"
+    assert loaded.resolved["vessel"]["motion"]["raos"]["from_file"] == "vessel.4"
     _same_motion(loaded, from_csv)
 
 
@@ -212,7 +212,7 @@ def test_orcaflex_vessel_type_equals_the_csv(minimal, write_case, tmp_path, from
         minimal, write_case, tmp_path, "vessel.yml", _orcaflex(), options, (15.0, 0.0, -7.0)
     )
     raos = loaded.resolved["vessel"]["motion"]["raos"]
-    assert raos["origin"] == [5.0, 0.0, -2.0] and raos["format"] == "orcaflex"
+    assert raos["origin"] == [5.0, 0.0, -2.0] and raos["from_file"] == "vessel.yml"
     _same_motion(loaded, from_csv)
 
 
