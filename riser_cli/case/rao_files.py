@@ -572,6 +572,8 @@ def read_rao_orcaflex(path: str, options: dict) -> tuple[list[dict], list[Proble
             rows.append((period, cells))
         if len(problems) >= _MAX_PROBLEMS:
             break
+        if not rows and not problems:
+            return bad(f"RAODirection {heading:g}: no row at a positive, finite period", line)
         rows.sort(key=lambda r: r[0])
         table: dict[str, Any] = {
             "heading": heading,

@@ -79,7 +79,7 @@ def _wamit(frequency: bool = False, drop_column: int | None = None) -> str:
 def _orcaflex(origin=(5.0, 0.0, -2.0), symmetry="None", headings=HEADINGS) -> str:
     """An OrcaFlex model's text data with two vessel types, the second with two draughts; the
     RAOs of 'Semi' / 'Operating' in frequency (rad/s), rotations in radians, phases leads in
-    radians relative to the crest."""
+    radians relative to the crest, and a row at infinite frequency."""
     columns = ["RAOPeriodOrFrequency"] + [
         f"RAO{d.capitalize()}{p}" for d in RAO_DOFS for p in ("Amp", "Phase")
     ]
@@ -93,6 +93,8 @@ def _orcaflex(origin=(5.0, 0.0, -2.0), symmetry="None", headings=HEADINGS) -> st
                 row += [math.radians(amplitude) if dof in ROTATIONS else amplitude]
                 row += [math.radians(-lag)]
             rows.append(row)
+        # OrcaFlex's infinite-frequency row (zero period): a limit, not a wave, to be skipped
+        rows.append([math.inf] + [0.0] * 12)
         raos.append({"RAODirection": h, ", ".join(columns): rows})
     dummy = {"RAOOrigin": [0, 0, 0], "PhaseOrigin": [None, None, None], "RAOs": raos[:1]}
     doc = {
