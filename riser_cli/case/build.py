@@ -232,7 +232,7 @@ def build_case(doc: dict) -> Case:
         riser=riser,
         analyses=build_analyses(doc.get("analyses", {})),
         criteria=build_criteria(doc.get("criteria")),
-        fatigue=build_fatigue(doc.get("fatigue")),
+        fatigue=build_fatigue(_fatigue_options(doc.get("fatigue"))),
         outputs=build_outputs(doc.get("outputs")),
     )
 
@@ -252,6 +252,26 @@ def build_current_profile(p: dict) -> CurrentProfile:
         speeds=tuple(row[1] for row in points),
         directions=directions,
     )
+
+
+def _fatigue_options(fatigue: dict | None) -> dict | None:
+    """The ``fatigue:`` block with its current profiles built (the one parser of a current
+    distribution, shared with the VIV analysis)."""
+    if not fatigue or not fatigue.get("current_profiles"):
+        return fatigue
+    return {
+        **fatigue,
+        "current_profiles": current_distribution_options(fatigue["current_profiles"]),
+    }
+
+
+def current_distribution_options(bins: list) -> list[dict]:
+    """The entries of a long-term current distribution (``analyses.viv.current_distribution``,
+    ``fatigue.current_profiles``) with their own profiles built as the environment's, ready for
+    :meth:`riser_cli.model.environment.CurrentBin.from_options`."""
+    return [
+        {**b, "profile": build_current_profile(b["profile"])} if "profile" in b else b for b in bins
+    ]
 
 
 def build_environment(env: dict) -> Environment:
@@ -480,10 +500,7 @@ def model_units(name: str, options: dict) -> dict:
     operability offset in percent of the depth, its iso-angle lines in degrees) converted, and
     the VIV current distribution's own profiles built as the environment's are."""
     if name == "viv" and options.get("current_distribution"):
-        bins = [
-            {**b, "profile": build_current_profile(b["profile"])} if "profile" in b else b
-            for b in options["current_distribution"]
-        ]
+        bins = current_distribution_options(options["current_distribution"])
         return {**options, "current_distribution": bins}
     if name != "operability":
         return options

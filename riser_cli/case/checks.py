@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+from riser_cli.case.criteria import current_distribution_problems
 from riser_cli.case.errors import Problem
 from riser_cli.case.yamlio import Marks
 from riser_cli.model.analyses import LumpedMassSettings, MeshSettings
@@ -452,19 +453,8 @@ def _viv_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     for issue in _sweep_problems(options, base, ("surface_speeds", "scale_factors"), "0.2, 0.5"):
         add(*issue)
     bins = options.get("current_distribution") or []
-    total = sum(b["probability"] for b in bins)
-    if total > 1.0 + 1e-9:
-        add(
-            f"the current distribution's probabilities add up to {total:.6g}, more than 1",
-            base + ("current_distribution",),
-            "give each current the fraction of the time it blows; the rest is still water",
-        )
-    for index, b in enumerate(bins):
-        if "scale" in b and "surface_speed" in b:
-            add(
-                "give scale or surface_speed, not both",
-                base + ("current_distribution", index, "surface_speed"),
-            )
+    for issue in current_distribution_problems(bins, base + ("current_distribution",), whole=False):
+        add(*issue)
     return out
 
 

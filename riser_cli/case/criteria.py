@@ -21,6 +21,7 @@ from riser_cli.model.criteria import (
     Outputs,
     SeaState,
 )
+from riser_cli.model.environment import CurrentBin
 
 _DEG = math.pi / 180.0
 
@@ -80,13 +81,51 @@ def criteria_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
                     "available: " + ", ".join(sorted(str(n) for n in names)),
                 )
     fatigue = doc.get("fatigue")
-    if isinstance(fatigue, dict) and fatigue.get("scatter_diagram"):
+    if isinstance(fatigue, dict) and fatigue.get("current_profiles"):
+        for issue in current_distribution_problems(
+            fatigue["current_profiles"], ("fatigue", "current_profiles"), whole=True
+        ):
+            add(*issue)
+    if isinstance(fatigue, dict) and isinstance(fatigue.get("scatter_diagram"), list):
         total = sum(row[2] for row in fatigue["scatter_diagram"])
         if abs(total - 1.0) > PROBABILITY_TOLERANCE:
             add(
                 f"the probabilities of the scatter diagram sum to {total:.6g}, not 1",
                 ("fatigue", "scatter_diagram"),
                 f"normalise them (tolerance {PROBABILITY_TOLERANCE:g})",
+            )
+    return out
+
+
+def current_distribution_problems(
+    bins: list, base: tuple, whole: bool
+) -> list[tuple[str, tuple, str]]:
+    """(message, path, hint) of a long-term current distribution (``analyses.viv.
+    current_distribution``, ``fatigue.current_profiles``): scale or surface speed, not both;
+    probabilities summing to 1 (``whole``) or to at most 1 (the rest still water)."""
+    out = []
+    total = sum(b["probability"] for b in bins)
+    if whole and abs(total - 1.0) > PROBABILITY_TOLERANCE:
+        out.append(
+            (
+                f"the current profiles' probabilities add up to {total:.6g}, not 1",
+                base,
+                "every sea state runs with every profile: give each the fraction of the time "
+                "it blows (a profile with scale 0 for the time without current)",
+            )
+        )
+    elif not whole and total > 1.0 + 1e-9:
+        out.append(
+            (
+                f"the current distribution's probabilities add up to {total:.6g}, more than 1",
+                base,
+                "give each current the fraction of the time it blows; the rest is still water",
+            )
+        )
+    for index, b in enumerate(bins):
+        if "scale" in b and "surface_speed" in b:
+            out.append(
+                ("give scale or surface_speed, not both", base + (index, "surface_speed"), "")
             )
     return out
 
@@ -183,7 +222,29 @@ def build_fatigue(fatigue: dict | None) -> FatigueSettings | None:
         scatter_diagram=tuple(
             SeaState(row[0], row[1], row[2], _deg(row[3]) if len(row) > 3 else None) for row in rows
         ),
+        scatter_source=_describe_source(fatigue.get("scatter_source")),
+        current_profiles=tuple(
+            CurrentBin.from_options(b) for b in fatigue.get("current_profiles") or ()
+        ),
     )
+
+
+def _describe_source(source: dict | None) -> str:
+    """A sentence on a scatter diagram read from files (``scatter_source`` of the loader)."""
+    if not source:
+        return ""
+    text = (
+        f"Scatter diagram read from {', '.join(source['files'])}: {source['cells']} non-empty "
+        f"cells, probabilities = occurrences / total ({source['total_occurrences']:g})"
+    )
+    lump = source.get("lump")
+    if lump:
+        text += (
+            f"; lumped into {lump['blocks']} blocks (Hs step {lump['hs_step']:.4g} m, Tp step "
+            f"{lump['tp_step']:.4g} s), each keeping its probability, Hs = (sum p Hs^m / sum p)"
+            f"^(1/m) with m = {lump['exponent']:g} and Tp the probability-weighted mean"
+        )
+    return text + "."
 
 
 def build_outputs(outputs: dict | None) -> Outputs:

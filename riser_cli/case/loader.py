@@ -30,6 +30,7 @@ from riser_cli.case.checks import (
 from riser_cli.case.criteria import criteria_problems
 from riser_cli.case.errors import CaseError, Problem
 from riser_cli.case.pressure import pressure_problems
+from riser_cli.case.scatter import expand_scatter_files
 from riser_cli.case.schema import normalise, range_problems, schema_problems
 from riser_cli.case.sea import (
     consistency_warnings,
@@ -187,6 +188,7 @@ def resolve(
         raise CaseError(problems)
     problems = expand_rao_file(doc, marks, filename)
     problems += expand_wave_record(doc, marks, filename)
+    problems += expand_scatter_files(doc, marks, filename)
     problems += sea_problems(doc, marks, filename)
     if problems:
         raise CaseError(problems)

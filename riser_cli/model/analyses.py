@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar, Literal, Protocol, Self, TypeVar
 
 from riser_cli.model.batch import MonteCarloSettings
-from riser_cli.model.environment import CurrentProfile
+from riser_cli.model.environment import CurrentBin
 
 #: The block of one analysis in the normalised case (``analyses.<name>``).
 Options = Mapping[str, Any]
@@ -751,38 +751,9 @@ class VivSweep:
         )
 
 
-@dataclass(frozen=True)
-class VivCurrentBin:
-    """One current of the long-term distribution weighting the VIV fatigue damage.
-
-    Attributes
-    ----------
-    probability : float
-        Fraction of the time with this current [-].
-    scale : float
-        Factor on the case's current profile [-] (used when ``surface_speed`` is None).
-    surface_speed : float or None
-        Surface speed [m/s]: the case's profile scaled to it.
-    profile : CurrentProfile or None
-        A profile of its own (instead of the case's, scaled by ``scale``).
-    """
-
-    probability: float
-    scale: float = 1.0
-    surface_speed: float | None = None
-    profile: CurrentProfile | None = None
-
-    @classmethod
-    def from_options(cls, options: Options) -> Self:
-        """One entry of ``analyses.viv.current_distribution``."""
-        d = cls(probability=1.0)
-        speed = options.get("surface_speed")
-        return cls(
-            probability=float(options["probability"]),
-            scale=_option(options, "scale", d.scale, float),
-            surface_speed=None if speed is None else float(speed),
-            profile=options.get("profile"),
-        )
+#: One current of ``analyses.viv.current_distribution``: the shared form of a long-term current
+#: distribution (also ``fatigue.current_profiles``).
+VivCurrentBin = CurrentBin
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,8 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
+from riser_cli.model.environment import CurrentBin
+
 _DEG = math.pi / 180.0
 
 #: API RP 2RD (1998) design-case factor C_f (standards.md 2.1). ``temporary`` is 1.2 as
@@ -239,12 +241,16 @@ class SeaState:
         Probability of occurrence [-].
     heading : float or None
         Wave heading [rad]; None = that of the case's waves.
+    current : CurrentBin or None
+        The long-term current profile this sea state runs with (``fatigue.current_profiles``;
+        ``probability`` is then the joint one); None = the case's current.
     """
 
     hs: float
     tp: float
     probability: float
     heading: float | None = None
+    current: CurrentBin | None = None
 
 
 @dataclass(frozen=True)
@@ -270,6 +276,13 @@ class FatigueSettings:
         Rainflow of time histories, or spectral damage from the frequency domain.
     scatter_diagram : tuple of SeaState
         Empty = the case's one sea state with probability 1.
+    scatter_source : str
+        Where the scatter diagram came from when read from files (files, cells, normalisation
+        and lumping), for the report; empty for an inline diagram.
+    current_profiles : tuple of CurrentBin
+        Long-term current profiles with their probabilities (summing to 1); every sea state
+        runs with every profile, the joint probability the product (wave and current taken
+        independent). Empty = the case's current all the time.
     """
 
     sn_curve: str = "F1"
@@ -281,6 +294,8 @@ class FatigueSettings:
     circumferential_points: int = 8
     method: Literal["rainflow", "narrow_band", "dirlik"] = "rainflow"
     scatter_diagram: tuple[SeaState, ...] = ()
+    scatter_source: str = ""
+    current_profiles: tuple[CurrentBin, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal, Self
 
 CurrentProfileType = Literal["uniform", "linear", "power_law", "table"]
 WaveType = Literal["regular", "jonswap", "pierson_moskowitz", "spectrum_table", "record"]
@@ -46,6 +47,45 @@ class Current:
 
     heading: float
     profile: CurrentProfile
+
+
+@dataclass(frozen=True)
+class CurrentBin:
+    """One current of a long-term distribution, with the fraction of the time it blows.
+
+    The one form of ``analyses.viv.current_distribution`` (the VIV fatigue) and
+    ``fatigue.current_profiles`` (the wave fatigue).
+
+    Attributes
+    ----------
+    probability : float
+        Fraction of the time with this current [-].
+    scale : float
+        Factor on the case's current profile [-] (used when ``surface_speed`` is None).
+    surface_speed : float or None
+        Surface speed [m/s]: the case's profile (or ``profile``) scaled to it.
+    profile : CurrentProfile or None
+        A profile of its own (instead of the case's, scaled by ``scale``); its heading is the
+        case current's.
+    """
+
+    probability: float
+    scale: float = 1.0
+    surface_speed: float | None = None
+    profile: CurrentProfile | None = None
+
+    @classmethod
+    def from_options(cls, options: Mapping[str, Any]) -> Self:
+        """One entry of a current distribution (its ``profile`` already a
+        :class:`CurrentProfile`, as :func:`riser_cli.case.build.current_distribution_options`
+        leaves it)."""
+        speed = options.get("surface_speed")
+        return cls(
+            probability=float(options["probability"]),
+            scale=float(options.get("scale", 1.0)),
+            surface_speed=None if speed is None else float(speed),
+            profile=options.get("profile"),
+        )
 
 
 @dataclass(frozen=True)

@@ -10,10 +10,12 @@ Depth d = -z below mean water level; above MWL there is no current (air).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import numpy.typing as npt
 
-from riser_cli.model.environment import Current, Environment
+from riser_cli.model.environment import Current, CurrentBin, Environment
 
 
 def current_speed(current: Current | None, water_depth: float, z: npt.ArrayLike) -> np.ndarray:
@@ -58,3 +60,48 @@ def current_velocity(environment: Environment, z: np.ndarray) -> np.ndarray:
     speed = current_speed(environment.current, environment.water_depth, z)
     heading = current_heading(environment.current, z)
     return np.stack([speed * np.cos(heading), speed * np.sin(heading)], axis=-1)
+
+
+def bin_current(
+    current: Current | None, current_bin: CurrentBin, water_depth: float
+) -> Current | None:
+    """The current of one entry of a long-term current distribution.
+
+    The bin's own profile (at the case current's heading) or the case's, times the bin's
+    ``scale``, or scaled so that its surface speed is the bin's ``surface_speed`` (every
+    speed of the profile times one factor: the shape kept). None (no current) for a scale of 0
+    or without any profile.
+
+    Raises
+    ------
+    ValueError
+        A surface speed asked of a profile without speed at the surface.
+    """
+    profile = (
+        current_bin.profile
+        if current_bin.profile is not None
+        else (current.profile if current is not None else None)
+    )
+    if profile is None:
+        return None
+    base = Current(heading=current.heading if current is not None else 0.0, profile=profile)
+    scale = current_bin.scale
+    if current_bin.surface_speed is not None:
+        own = float(current_speed(base, water_depth, np.array([0.0]))[0])
+        if own <= 0.0:
+            raise ValueError(
+                "the current profile has no speed at the surface, so it cannot be scaled to a "
+                "surface speed: give scale instead"
+            )
+        scale = current_bin.surface_speed / own
+    if scale == 0.0:
+        return None
+    if scale == 1.0:
+        return base
+    scaled = replace(
+        profile,
+        surface_speed=profile.surface_speed * scale,
+        seabed_speed=profile.seabed_speed * scale,
+        speeds=tuple(v * scale for v in profile.speeds),
+    )
+    return replace(base, profile=scaled)

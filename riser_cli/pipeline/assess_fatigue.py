@@ -54,6 +54,7 @@ from riser_cli.model.checks import (
 from riser_cli.model.criteria import FatigueSettings, SeaState
 from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Waves
+from riser_cli.physics.current import bin_current
 from riser_cli.solvers.frequency_domain import (
     FrequencyDomainError,
     FrequencyDomainResult,
@@ -88,11 +89,57 @@ def fatigue_sea_states(case: Case) -> tuple[SeaState, ...]:
     """
     settings = case.fatigue
     if settings is not None and settings.scatter_diagram:
-        return settings.scatter_diagram
+        return with_currents(settings.scatter_diagram, settings)
     waves = case.environment.waves
     if waves is None:
         return ()
-    return (SeaState(waves.height, waves.period, 1.0, waves.heading),)
+    return with_currents((SeaState(waves.height, waves.period, 1.0, waves.heading),), settings)
+
+
+def with_currents(
+    cells: tuple[SeaState, ...], settings: FatigueSettings | None
+) -> tuple[SeaState, ...]:
+    """Every sea state with every long-term current profile of ``fatigue.current_profiles``
+    (the sea states, sea state by sea state, when there are none).
+
+    The joint probability is the product ``p_sea p_current``: the current is taken independent
+    of the waves (a joint wave-current table is not read; a correlated current would need one).
+    """
+    if settings is None or not settings.current_profiles:
+        return cells
+    return tuple(
+        replace(cell, probability=cell.probability * b.probability, current=b)
+        for cell in cells
+        for b in settings.current_profiles
+    )
+
+
+def source_notes(fatigue: FatigueSettings) -> list[str]:
+    """Report notes on where the sea states came from: a scatter file, current profiles."""
+    notes = [fatigue.scatter_source] if fatigue.scatter_source else []
+    if fatigue.current_profiles:
+        notes.append(
+            f"Every sea state runs with each of the {len(fatigue.current_profiles)} long-term "
+            "current profiles (fatigue.current_profiles), the joint probability the product of "
+            "the two (current and waves taken independent); the damage is the probability-"
+            "weighted sum over the pairs."
+        )
+    return notes
+
+
+def cell_case(case: Case, cell: SeaState, waves: Waves | None) -> Case:
+    """The case of one fatigue sea state: ``waves``, and the cell's current profile
+    (:func:`riser_cli.physics.current.bin_current`) when it has one."""
+    environment = replace(case.environment, waves=waves)
+    if cell.current is not None:
+        try:
+            current = bin_current(case.environment.current, cell.current, environment.water_depth)
+        except ValueError as exc:
+            raise CaseError(
+                [Problem(str(exc), path=("fatigue", "current_profiles"), hint="give scale")]
+            ) from None
+        environment = replace(environment, current=current)
+    return replace(case, environment=environment)
 
 
 def cell_waves(case: Case, cell: SeaState) -> Waves:
@@ -260,12 +307,12 @@ def frequency_domain_fatigue(
         cell_case_waves = cell_waves(case, cell) if fatigue.scatter_diagram else waves
         if cell_case_waves is None:  # still water without a scatter diagram returned above
             raise ValueError("a fatigue sea state needs waves")
-        if cell_case_waves == waves:
+        this_case = cell_case(case, cell, cell_case_waves)
+        if this_case.environment == case.environment:
             solved = result
         else:
-            cell_case = replace(case, environment=replace(case.environment, waves=cell_case_waves))
             try:
-                solved = solve_frequency_domain(cell_case, cell_settings)
+                solved = solve_frequency_domain(this_case, cell_settings)
             except FrequencyDomainError as exc:
                 path = ("fatigue", "scatter_diagram", index)
                 raise CaseError(
@@ -343,6 +390,7 @@ def frequency_domain_fatigue(
         )
     else:
         notes.append("No scatter diagram: the case's sea state with probability 1.")
+    notes += source_notes(fatigue)
     assessment = assessment_from_lives(
         "frequency_domain",
         problem.nodes,
@@ -438,16 +486,14 @@ def _simulated_cells(case: Case) -> tuple[tuple[SeaState, ...], list[Case], list
     fatigue = case.fatigue
     waves = case.environment.waves
     if fatigue is not None and fatigue.scatter_diagram:
-        cells = tuple(fatigue.scatter_diagram)
-        cell_cases = [
-            replace(case, environment=replace(case.environment, waves=cell_waves(case, c)))
-            for c in cells
-        ]
+        cells = with_currents(tuple(fatigue.scatter_diagram), fatigue)
+        cell_cases = [cell_case(case, c, cell_waves(case, c)) for c in cells]
         return cells, cell_cases, [c.tp for c in cells]
     hs = waves.height if waves is not None else 0.0
     period = _case_period(case)
-    cell = SeaState(hs, period, 1.0, waves.heading if waves is not None else None)
-    return (cell,), [case], [period]
+    own = SeaState(hs, period, 1.0, waves.heading if waves is not None else None)
+    cells = with_currents((own,), fatigue)
+    return cells, [cell_case(case, c, waves) for c in cells], [period] * len(cells)
 
 
 def time_domain_fatigue(
@@ -487,20 +533,23 @@ def time_domain_fatigue(
     fatigue = case.fatigue
     if fatigue is None:
         raise ValueError("the fatigue assessment needs case.fatigue")
-    waves = case.environment.waves
     seen = {(w.code, w.message) for w in result.warnings}
     warnings: list[Diagnostic] = []
     cells, cell_cases, periods = _simulated_cells(case)
     states, headings = [], []
     for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
-        own = cell_case.environment.waves == waves
+        own = cell_case.environment == case.environment
         if own and settings.history_every_station:
             solved = result
         else:
             solved = solve_time_domain(
                 cell_case, _fatigue_settings(settings, period), progress=progress
             )
-            label = f"fatigue sea state {index + 1}" if fatigue.scatter_diagram else "fatigue run"
+            label = (
+                f"fatigue sea state {index + 1}"
+                if len(cells) > 1 or fatigue.scatter_diagram
+                else "fatigue run"
+            )
             warnings += _new_warnings(solved.warnings, seen, label)
         histories = stress_histories(solved)
         states.append(histories.sea_state(cell.hs, cell.tp, cell.probability))
@@ -544,6 +593,7 @@ def time_domain_fatigue(
         )
     else:
         notes.append("No scatter diagram: the case's own loading with probability 1.")
+    notes += source_notes(fatigue)
     assessment = assessment_from_lives(
         "time_domain",
         line.mesh.nodes,
@@ -609,20 +659,23 @@ def lumped_mass_fatigue(
         raise ValueError("the fatigue assessment needs case.fatigue")
     if settings.duration <= 0.0:
         return None, ()
-    waves = case.environment.waves
     seen = {(w.code, w.message) for w in result.warnings}
     warnings: list[Diagnostic] = []
     cells, cell_cases, periods = _simulated_cells(case)
     states, headings = [], []
     for index, (cell, cell_case, period) in enumerate(zip(cells, cell_cases, periods, strict=True)):
-        own = cell_case.environment.waves == waves
+        own = cell_case.environment == case.environment
         if own and result.stress is not None:
             solved = result
         else:
             solved = solve_lumped_mass(
                 cell_case, _lumped_fatigue_settings(settings, period), stress_histories=True
             )
-            label = f"fatigue sea state {index + 1}" if fatigue.scatter_diagram else "fatigue run"
+            label = (
+                f"fatigue sea state {index + 1}"
+                if len(cells) > 1 or fatigue.scatter_diagram
+                else "fatigue run"
+            )
             warnings += _new_warnings(solved.warnings, seen, label)
         history = solved.stress
         if history is None:
@@ -675,6 +728,7 @@ def lumped_mass_fatigue(
         )
     else:
         notes.append("No scatter diagram: the case's own loading with probability 1.")
+    notes += source_notes(fatigue)
     assessment = assessment_from_lives(
         "lumped_mass",
         line.arc_length,
