@@ -22,6 +22,9 @@ from riser_cli.numerics.sampling import inverse_cdf, unit_design
 
 #: Key of the wave seed, set per variant when ``wave_seed: per_variant``.
 WAVE_SEED_KEY = "environment.waves.seed"
+#: Input recorded (not set in the case) for a variant of a ``batch.scatter_diagram`` sea state:
+#: its probability of occurrence, a column of the batch results.
+PROBABILITY_KEY = "scatter_diagram.probability"
 
 
 @dataclass(frozen=True)
@@ -49,10 +52,12 @@ class Variant:
     set_wave_seed: bool = False
 
     def overrides(self) -> dict:
-        """Every key this variant sets in the case (inputs, and the wave seed if asked)."""
+        """Every key this variant sets in the case (inputs but the scatter diagram's
+        probability, and the wave seed if asked)."""
+        out = {k: v for k, v in self.inputs.items() if k != PROBABILITY_KEY}
         if self.set_wave_seed and WAVE_SEED_KEY not in self.inputs:
-            return {**self.inputs, WAVE_SEED_KEY: self.seed}
-        return dict(self.inputs)
+            out[WAVE_SEED_KEY] = self.seed
+        return out
 
 
 def variant_seed(batch_seed: int, index: int) -> int:
@@ -78,7 +83,7 @@ class MatrixVariants(Sequence[Variant]):
 
     def __init__(self, settings: BatchSettings, base_doc: dict):
         self._seed = settings.seed
-        self._entries = settings.cases or (LoadCase(values=()),)
+        self._entries = settings.scatter or settings.cases or (LoadCase(values=()),)
         self._keys = [key for key, _ in settings.matrix]
         self._lists = [list(values) for _, values in settings.matrix]
         self._per_entry = math.prod(len(values) for values in self._lists)
@@ -111,13 +116,17 @@ class MatrixVariants(Sequence[Variant]):
             combo.append(values[position])
         inputs = dict(entry.values)
         inputs.update(zip(self._keys, reversed(combo), strict=True))
+        if entry.probability is not None:
+            inputs[PROBABILITY_KEY] = entry.probability
         return Variant(index, inputs, variant_seed(self._seed, index), entry.label, self._wave)
 
 
 def matrix_variants(settings: BatchSettings, base_doc: dict) -> MatrixVariants:
     """Variants of a ``batch:`` block: each case-list entry times the full-factorial matrix.
 
-    The order is that of the case list, then of the matrix with its last key varying fastest
+    A ``scatter_diagram`` gives one entry per sea state in place of the case list (its
+    probability recorded as the input :data:`PROBABILITY_KEY`). The order is that of the case
+    list, then of the matrix with its last key varying fastest
     (``itertools.product``); a matrix key also set by the entry takes the matrix value. The
     variants are built lazily (:class:`MatrixVariants`); the case loader has already refused
     batches above the size limit (:func:`riser_cli.case.batch.max_variants`).

@@ -144,6 +144,11 @@ def batch_problems(doc: dict, raw: dict, marks: Marks, filename: str) -> list[Pr
 def _matrix_size(batch: dict) -> tuple[int, str]:
     """Number of variants of a ``batch:`` block and how it comes about (``3 cases x 10 x 4``)."""
     lengths = [len(v) for v in (batch.get("matrix") or {}).values() if isinstance(v, list)]
+    scatter = batch.get("scatter_diagram")
+    if isinstance(scatter, list):
+        cases = len(scatter)
+        parts = [f"{cases} sea states"] + [f"{n:,}" for n in lengths]
+        return cases * math.prod(lengths), " x ".join(parts)
     cases = len(batch.get("cases") or []) or 1
     parts = ([f"{cases} cases"] if batch.get("cases") else []) + [f"{n:,}" for n in lengths]
     return cases * math.prod(lengths), " x ".join(parts)
@@ -324,6 +329,21 @@ def _batch_block_problems(batch, raw, marks, filename, add, out) -> None:
             out.extend(value_problems(raw, values, locate, marks, filename))
     _analysis_names_problems(batch.get("analyses") or [], ("batch", "analyses"), add)
     _workers_problem(batch.get("workers"), ("batch", "workers"), add)
+    if batch.get("scatter_diagram") is not None:
+        if batch.get("cases"):
+            add(
+                "give batch.cases or batch.scatter_diagram, not both",
+                ("batch", "scatter_diagram"),
+                "the scatter diagram's sea states are the batch's load cases",
+            )
+        waves = (raw.get("environment") or {}).get("waves")
+        if not isinstance(waves, dict) or waves.get("type") not in ("jonswap", "pierson_moskowitz"):
+            add(
+                "a batch over a scatter diagram sets Hs and Tp of the case's waves, which must "
+                "be a jonswap or pierson_moskowitz spectrum",
+                ("batch", "scatter_diagram"),
+                "give environment.waves: {type: jonswap, height: ..., period: ...}",
+            )
 
 
 def _available_analyses() -> list[str]:

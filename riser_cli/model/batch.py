@@ -71,10 +71,14 @@ class LoadCase:
         The keys this entry sets, as written (a value may be a string with a unit).
     label : str
         Optional name of the entry (``"100-year storm"``).
+    probability : float or None
+        Probability of occurrence of a scatter-diagram sea state (``batch.scatter_diagram``);
+        None for a load case.
     """
 
     values: tuple[tuple[str, object], ...]
     label: str = ""
+    probability: float | None = None
 
 
 @dataclass(frozen=True)
@@ -103,6 +107,10 @@ class BatchSettings:
     keep_results : bool
         Write each variant's full result directory under ``variants/``.
     execution : Execution
+    scatter : tuple of LoadCase
+        ``batch.scatter_diagram``: one entry per sea state (Hs, Tp and heading of
+        ``environment.waves`` set, its probability recorded); they take the place of the case
+        list.
     """
 
     analyses: tuple[str, ...] | None = None
@@ -113,10 +121,12 @@ class BatchSettings:
     wave_seed: str = "case"
     keep_results: bool = False
     execution: Execution = Execution()
+    scatter: tuple[LoadCase, ...] = ()
 
     @classmethod
     def from_options(cls, block: Mapping[str, Any]) -> Self:
-        """Settings of the normalised ``batch:`` block."""
+        """Settings of the normalised ``batch:`` block (a scatter diagram's file already read
+        into rows ``[Hs, Tp, probability(, heading)]`` in the case-file units)."""
         d = cls()
         cases = tuple(
             LoadCase(
@@ -134,7 +144,26 @@ class BatchSettings:
             wave_seed=block.get("wave_seed", d.wave_seed),
             keep_results=bool(block.get("keep_results", d.keep_results)),
             execution=Execution.from_workers(block.get("workers")),
+            scatter=tuple(
+                _scatter_entry(index, row)
+                for index, row in enumerate(block.get("scatter_diagram") or [])
+            ),
         )
+
+
+def _scatter_entry(index: int, row) -> LoadCase:
+    """The load case of sea state ``index`` of ``batch.scatter_diagram``: its Hs, Tp (and
+    heading) set on ``environment.waves``."""
+    values: list[tuple[str, object]] = [
+        ("environment.waves.height", float(row[0])),
+        ("environment.waves.period", float(row[1])),
+    ]
+    if len(row) > 3:
+        values.append(("environment.waves.heading", float(row[3])))
+    label = f"sea state {index + 1}: Hs {row[0]:g} m, Tp {row[1]:g} s" + (
+        f", {row[3]:g} deg" if len(row) > 3 else ""
+    )
+    return LoadCase(values=tuple(values), label=label, probability=float(row[2]))
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import re
 
@@ -115,3 +116,26 @@ def test_monte_carlo_batch_writes_its_outputs(tmp_path):
     for key in ("failure_probability", "reliability_index", "mean", "std", "spearman"):
         assert key in entry
     assert "## Monte Carlo risk analysis" in (out / "report.md").read_text()
+
+
+def test_batch_over_a_scatter_file_runs_one_variant_per_sea_state(tmp_path):
+    """``batch.scatter_diagram: {file}``: one variant per non-empty cell, Hs and Tp set on the
+    case's JONSWAP waves (the properties analysis does not depend on them, so every variant
+    gives the base answer), each cell's probability (occurrences / total) a column of
+    batch.csv, summing to 1."""
+    (tmp_path / "scatter.csv").write_text("hs\\tp,6,8\n1,3,1\n2,,4\n")
+    case = matrix_case(scatter_diagram={"file": "scatter.csv"})
+    case["environment"]["waves"] = {"type": "jonswap", "height": 2.0, "period": 8.0}
+    out = tmp_path / "out"
+    result = runner.invoke(app, ["batch", str(_write(tmp_path, case)), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "batch: 3 variants, 3 ok" in result.stdout
+    text = (out / "batch.csv").read_text().splitlines()
+    rows = list(csv.DictReader(line for line in text if not line.startswith("#")))
+    assert [float(r["scatter_diagram.probability"]) for r in rows] == [0.375, 0.125, 0.5]
+    assert [float(r["environment.waves.height"]) for r in rows] == [1.0, 1.0, 2.0]
+    assert rows[2]["label"] == "sea state 3: Hs 2 m, Tp 8 s"
+    # a regular wave (or none) cannot take a scatter diagram's Hs and Tp
+    case["environment"].pop("waves")
+    bad = runner.invoke(app, ["batch", str(_write(tmp_path, case)), "--out", str(tmp_path / "o")])
+    assert bad.exit_code != 0 and "jonswap or pierson_moskowitz" in bad.output

@@ -30,13 +30,15 @@ MATRIX = """hs\\tp,5-7,7-9,9-11,11-13
 """
 
 
-def _drillship(fatigue: dict, current=None, filename="<case>"):
+def _drillship(fatigue: dict, current=None, filename="<case>", element_length=None):
     doc = yaml.safe_load((CASES / "drillship-1500m.yaml").read_text())
     doc = copy.deepcopy(doc)
     doc["fatigue"] = fatigue
     if current is not None:
         doc["environment"]["current"] = current
     doc["analyses"] = {"frequency_domain": doc["analyses"]["frequency_domain"]}
+    if element_length is not None:  # a coarse mesh where the test is about the weighting
+        doc["analyses"]["frequency_domain"]["element_length"] = element_length
     return resolve(doc, filename=filename).case
 
 
@@ -54,7 +56,7 @@ def test_damage_over_current_profiles_is_the_weighted_sum_of_separate_runs():
     both change with the current)."""
     base = {"sn_curve": "D", "environment": "free_corrosion"}
     profiles = [{"probability": 0.3, "scale": 1.0}, {"probability": 0.7, "scale": 1.5}]
-    both = _damage_rate(_drillship({**base, "current_profiles": profiles}))
+    both = _damage_rate(_drillship({**base, "current_profiles": profiles}, element_length=25.0))
     doc = yaml.safe_load((CASES / "drillship-1500m.yaml").read_text())
     current = doc["environment"]["current"]
     separate = []
@@ -63,7 +65,7 @@ def test_damage_over_current_profiles_is_the_weighted_sum_of_separate_runs():
         c["profile"]["surface_speed"] = c["profile"]["surface_speed"] * scale
         if "seabed_speed" in c["profile"]:
             c["profile"]["seabed_speed"] = c["profile"]["seabed_speed"] * scale
-        separate.append(_damage_rate(_drillship(base, current=c)))
+        separate.append(_damage_rate(_drillship(base, current=c, element_length=25.0)))
     expected = 0.3 * separate[0] + 0.7 * separate[1]
     assert both == pytest.approx(expected, rel=1e-9)
     assert not np.allclose(separate[0], separate[1], rtol=0.05, atol=0.0)
