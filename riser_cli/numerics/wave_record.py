@@ -169,3 +169,62 @@ def impulse_response(transfer, dt: float, n: int) -> tuple[np.ndarray, np.ndarra
     response = np.fft.fftshift(np.fft.irfft(h, n)) / dt
     tau = (np.arange(n) - n // 2) * dt
     return tau, response
+
+
+def welch_spectrum(elevation, dt: float, segments: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided spectral density of a record by Welch's method (Welch 1967).
+
+    The record (less its mean) is cut into ``segments`` segments of equal length overlapping
+    by half, each multiplied by a Hann window, its periodogram scaled by the window's power
+    (``sum w^2``) so that the estimate keeps the variance; the segments' periodograms are
+    averaged. Averaging K half-overlapping Hann segments cuts the estimate's variance to
+    about 1 / (0.53 K) of a single periodogram's (Welch 1967 Table 1, 50 % overlap), at the
+    price of a frequency resolution ``2 pi / (segment length)``.
+
+    Parameters
+    ----------
+    elevation : array_like, shape (N,)
+        Samples [m], uniformly spaced.
+    dt : float
+        Sampling step [s].
+    segments : int
+        Number of half-overlapping segments K (the segment holds ``2 N / (K + 1)`` samples).
+
+    Returns
+    -------
+    omega : ndarray
+        Angular frequencies ``2 pi m / (L dt)``, m = 1 .. L/2, of a segment of L samples
+        [rad/s].
+    density : ndarray
+        S(w) [m^2 s/rad]; ``sum S dw`` is the record's variance (to the window's leakage).
+
+    Examples
+    --------
+    A sine of amplitude 1 m keeps its variance 1/2 m^2:
+
+    >>> import numpy as np
+    >>> t = np.arange(4096) * 0.25
+    >>> w, s = welch_spectrum(np.cos(2 * np.pi * t / 8.0), 0.25)
+    >>> round(float(np.sum(s) * (w[1] - w[0])), 3)
+    0.5
+    """
+    z = np.asarray(elevation, dtype=float)
+    z = z - z.mean()
+    n = z.size
+    length = max(8, min(n, int(2 * n / (segments + 1))))
+    step = max(1, length // 2)
+    window = 0.5 * (1.0 - np.cos(2.0 * math.pi * np.arange(length) / length))
+    power = float(np.sum(window**2))
+    starts = range(0, n - length + 1, step)
+    total = np.zeros(length // 2 + 1)
+    count = 0
+    for start in starts:
+        coeff = np.fft.rfft(z[start : start + length] * window)
+        total += np.abs(coeff) ** 2
+        count += 1
+    # one-sided density in rad/s: |X|^2 dt / (pi sum w^2) (twice the two-sided, over 2 pi)
+    density = total / count * dt / (math.pi * power)
+    omega = 2.0 * math.pi * np.arange(length // 2 + 1) / (length * dt)
+    if length % 2 == 0:
+        density[-1] *= 0.5  # the Nyquist bin is not doubled
+    return omega[1:], density[1:]

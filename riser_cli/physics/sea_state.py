@@ -13,10 +13,11 @@ from __future__ import annotations
 import math
 import threading
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from riser_cli.model.diagnostics import Diagnostic
 from riser_cli.model.environment import Environment, Waves
 from riser_cli.numerics import spectra, wave_record
 from riser_cli.numerics.waves import wave_number
@@ -225,3 +226,66 @@ def table_height_and_period(frequencies, densities) -> tuple[float, float]:
     m0 = spectra.spectral_moment(w, s, 0)
     peak = float(w[int(np.argmax(s))])
     return 4.0 * math.sqrt(max(m0, 0.0)), 2.0 * math.pi / peak if peak > 0 else math.inf
+
+
+#: Half-overlapping Welch segments of the spectrum estimate of a record (Welch 1967).
+RECORD_SPECTRUM_SEGMENTS = 8
+
+
+def record_spectrum(waves: Waves) -> Waves:
+    """A record's spectrum estimate as a ``spectrum_table`` sea state, for the frequency domain.
+
+    Welch's averaged periodogram of the record (:func:`riser_cli.numerics.wave_record.
+    welch_spectrum`, :data:`RECORD_SPECTRUM_SEGMENTS` half-overlapping Hann segments), its Hs
+    = 4 sqrt(m0) and peak period from the table; heading, components, seed, discretisation
+    and period range are the record's. The phases of the record are lost: the frequency
+    domain analyses a random sea with the record's spectrum, not the record.
+    """
+    dt = wave_record.uniform_step(np.asarray(waves.record_time))
+    omega, density = wave_record.welch_spectrum(
+        waves.record_elevation, dt, RECORD_SPECTRUM_SEGMENTS
+    )
+    height, period = table_height_and_period(omega, density)
+    return replace(
+        waves,
+        type="spectrum_table",
+        height=height,
+        period=period,
+        table_frequencies=tuple(float(w) for w in omega),
+        table_densities=tuple(float(s) for s in density),
+        record_time=(),
+        record_elevation=(),
+    )
+
+
+def record_spectrum_warning(waves: Waves, source: str) -> Diagnostic:
+    """The warning of an analysis that uses a record's spectrum instead of the record."""
+    return Diagnostic(
+        "wave-record-as-spectrum",
+        f"the wave record ({waves.record_source or 'inline'}) is analysed through its spectrum "
+        f"estimate (Welch, {RECORD_SPECTRUM_SEGMENTS} segments): a random sea with the "
+        "record's spectrum, not the record itself",
+        "This warning appears because a frequency-domain analysis needs a spectrum; the "
+        "record's phases (the order of its waves) are not used. Run the time_domain or "
+        "lumped_mass analysis for the response to the record itself.",
+        source=source,
+    )
+
+
+def record_repeat_warning(waves: Waves | None, duration: float, source: str) -> Diagnostic | None:
+    """A wave record shorter than the simulation repeats itself (the filter takes it as
+    periodic); None when it does not (or the sea is no record)."""
+    if waves is None or waves.type != "record":
+        return None
+    t = waves.record_time
+    span = (t[-1] - t[0]) * len(t) / max(len(t) - 1, 1)
+    if duration <= span:
+        return None
+    return Diagnostic(
+        "wave-record-repeats",
+        f"the wave record lasts {span:.6g} s and the simulation {duration:.6g} s; "
+        "the record repeats after its end",
+        "This warning appears because the record's Fourier components (the FFT form of the "
+        "linear filter, OTC 5531 eqs 12-13) make a periodic sea; give a longer record.",
+        source=source,
+    )

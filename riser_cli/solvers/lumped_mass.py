@@ -73,6 +73,7 @@ from riser_cli.physics.properties import (
     pipe_pressures,
     wall_tension,
 )
+from riser_cli.physics.sea_state import record_repeat_warning
 from riser_cli.physics.stress import pipe_stresses
 
 #: Called now and then while stepping: (fraction done 0..1, message).
@@ -808,7 +809,9 @@ def solve_lumped_mass(
         if kinematics is not None
         else wave_kinematics(case, line, settings, ramp, components)
     )
-    warnings.extend(_record_warnings(case, settings))
+    repeats = record_repeat_warning(case.environment.waves, settings.duration, SOURCE)
+    if repeats is not None:
+        warnings.append(repeats)
     waves = kin if isinstance(kin, WaveFieldKinematics) else None
     field = None if waves is None else waves.field
     env, hist, dyn, stress_history = _integrate(
@@ -850,27 +853,6 @@ def solve_lumped_mass(
         wave_cutoff_depth=None if waves is None or field is None else float(waves.cutoff),
         stress=stress_history,
     )
-
-
-def _record_warnings(case: Case, settings: LumpedMassSettings) -> list[Diagnostic]:
-    """A wave record shorter than the simulation repeats itself (the filter takes it as periodic)."""
-    waves = case.environment.waves
-    if waves is None or waves.type != "record":
-        return []
-    t = waves.record_time
-    span = (t[-1] - t[0]) * len(t) / max(len(t) - 1, 1)
-    if settings.duration <= span:
-        return []
-    return [
-        Diagnostic(
-            "wave-record-repeats",
-            f"the wave record lasts {span:.6g} s and the simulation {settings.duration:.6g} s; "
-            "the record repeats after its end",
-            "This warning appears because the record's Fourier components (the FFT form of the "
-            "linear filter, OTC 5531 eqs 12-13) make a periodic sea; give a longer record.",
-            source=SOURCE,
-        )
-    ]
 
 
 def _tensioner_force(top_tension: float, tensioner, stroke: float) -> float:

@@ -91,7 +91,7 @@ from riser_cli.physics.mesh_rules import (
     resolve_mesh_settings,
 )
 from riser_cli.physics.properties import DiscreteRiser, discretise
-from riser_cli.physics.sea_state import WaveComponents, wave_components
+from riser_cli.physics.sea_state import WaveComponents, record_repeat_warning, wave_components
 from riser_cli.physics.stress import lame_stresses, von_mises_bending
 from riser_cli.physics.vessel_motion import top_motion as vessel_top_motion
 from riser_cli.solvers.static import solve_static_on
@@ -575,6 +575,10 @@ def solve_time_domain(
             warnings.append(_decay_cap_warning(decay))
     timing = _timing(settings, periods, stable, components, decay.capped_time if decay else 0.0)
     dt = timing.time_step
+    if inputs.kinematics is None:  # the case's own record makes the sea (shared warning)
+        repeats = record_repeat_warning(env.waves, timing.duration, "time_domain")
+        if repeats is not None:
+            warnings.append(repeats)
     # the times the integrator asks for the loads at: every step (implicit), every half step
     # (rk4), anywhere (rk45: evaluated directly)
     grid = {"implicit": dt, "rk4": dt / 2.0}.get(settings.scheme)

@@ -6,6 +6,7 @@ import csv
 import json
 import re
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -118,6 +119,7 @@ def test_monte_carlo_batch_writes_its_outputs(tmp_path):
     assert "## Monte Carlo risk analysis" in (out / "report.md").read_text()
 
 
+@pytest.mark.slow
 def test_batch_over_a_scatter_file_runs_one_variant_per_sea_state(tmp_path):
     """``batch.scatter_diagram: {file}``: one variant per non-empty cell, Hs and Tp set on the
     case's JONSWAP waves (the properties analysis does not depend on them, so every variant

@@ -255,3 +255,28 @@ def test_wang_sample_design(tmp_path):
     np.testing.assert_array_equal(again.design.design, d.design)
     case["analyses"]["monte_carlo"]["seed"] = 10
     assert _plan(tmp_path, case).definition_hash != plan.definition_hash
+
+
+def test_scatter_diagram_batch_plans_one_variant_per_sea_state(tmp_path):
+    """Inline rows [Hs, Tp, probability(, heading)]: one variant per row (times the matrix),
+    Hs, Tp and heading set on the case's waves, the probability an input of the results that
+    is not set in the case; a batch cannot take both a case list and a scatter diagram."""
+    case = matrix_case(
+        scatter_diagram=[[1.0, 6.0, 0.25], [2.0, 8.0, 0.75, 90.0]],
+        matrix={"vessel.offset": [0, 5]},
+    )
+    case["environment"]["waves"] = {"type": "jonswap", "height": 2.0, "period": 8.0}
+    plan = _plan(tmp_path, case)
+    v = plan.variants
+    assert len(v) == 4
+    assert v[3].inputs == {
+        "environment.waves.height": 2.0,
+        "environment.waves.period": 8.0,
+        "environment.waves.heading": 90.0,
+        "scatter_diagram.probability": 0.75,
+        "vessel.offset": 5,
+    }
+    assert "scatter_diagram.probability" not in v[3].overrides()
+    assert v[0].label == "sea state 1: Hs 1 m, Tp 6 s"
+    case["batch"]["cases"] = [{"vessel.offset": 1}]
+    assert any("not both" in p for p in _problems(case))

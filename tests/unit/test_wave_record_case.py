@@ -117,12 +117,13 @@ def test_unused_spectrum_keys_warn(minimal):
     assert len(unused) == 2  # the schema defaults of spectra (components, seed) are not the user's
 
 
-def test_frequency_domain_refuses_a_record_and_lumped_mass_warns_when_it_repeats(
+def test_frequency_domain_refuses_a_record_with_harmonic_motion_and_lumped_mass_warns_when_it_repeats(
     minimal, write_case, tmp_path
 ):
-    """A record is one realisation, not a spectrum: the frequency-domain analysis says so as an
-    input problem; the lumped-mass analysis runs it and warns when the simulation outlasts
-    the record (the filter's periodic extension repeats it)."""
+    """The frequency domain takes a record as its spectrum estimate, an irregular sea, which a
+    harmonic vessel motion cannot go with (an input problem); the lumped-mass analysis runs the
+    record and warns when the simulation outlasts it (the filter's periodic extension repeats
+    it)."""
     (tmp_path / "sea.csv").write_text(_record_text())
     doc = _case(
         minimal,
@@ -130,7 +131,7 @@ def test_frequency_domain_refuses_a_record_and_lumped_mass_warns_when_it_repeats
         {"frequency_domain": {"methods": ["fe"]}},
     )
     doc["vessel"] = {"motion": {"type": "harmonic", "period": 8.0, "surge": {"amplitude": 1.0}}}
-    with pytest.raises(CaseError, match="not a spectrum"):
+    with pytest.raises(CaseError, match="cannot go with an irregular sea"):
         run_case(write_case(doc))
     doc["analyses"] = {"lumped_mass": {"segments": 20, "duration": 100.0, "time_step": 0.2}}
     results = run_case(write_case(doc))

@@ -30,7 +30,12 @@ from riser_cli.physics.properties import (
     discretise,
     element_properties,
 )
-from riser_cli.physics.sea_state import WaveComponents, wave_components
+from riser_cli.physics.sea_state import (
+    WaveComponents,
+    record_spectrum,
+    record_spectrum_warning,
+    wave_components,
+)
 from riser_cli.physics.vessel_motion import TopMotion, top_motion
 
 #: Elements when the case gives no mesh.
@@ -133,11 +138,8 @@ def _frequencies(case: Case) -> tuple[np.ndarray, WaveComponents | None]:
             "add environment.waves or a vessel.motion of type harmonic",
         )
     if waves.type == "record":
-        raise FrequencyDomainError(
-            "a wave elevation record (environment.waves.type: record) is one realisation of a "
-            "sea, not a spectrum: the frequency-domain analysis cannot use it",
-            "run the lumped_mass analysis with the record, or give the sea as a spectrum",
-        )
+        # one realisation of a sea: the frequency domain takes its spectrum estimate (Welch)
+        waves = record_spectrum(waves)
     components = wave_components(waves, case.environment)
     if isinstance(motion, HarmonicMotion):
         if not waves.is_regular:
@@ -241,6 +243,8 @@ def build_problem(
     warnings += mesh_warnings(case, mesh, "frequency_domain")
     warnings += support_warnings(riser, "frequency_domain")
     omega, components = _frequencies(case)
+    if env.waves is not None and env.waves.type == "record":
+        warnings.append(record_spectrum_warning(env.waves, "frequency_domain"))
     motion = top_motion(case.vessel, components, omega)
     z = line.elevation
     n = z.size
