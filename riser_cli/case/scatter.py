@@ -338,11 +338,11 @@ def expand_scatter_files(doc: dict, marks: Marks, filename: str) -> list[Problem
     batch = doc.get("batch")
     if isinstance(batch, dict) and isinstance(batch.get("scatter_diagram"), dict):
         spec = batch["scatter_diagram"]
-        sn = None
+        curve: tuple[str, str] | None = None
         if isinstance(fatigue, dict):
-            sn = (fatigue.get("sn_curve", "F1"), fatigue.get("environment", "seawater_cp"))
+            curve = (fatigue.get("sn_curve", "F1"), fatigue.get("environment", "seawater_cp"))
         rows, source, found = expand_scatter(
-            spec, ("batch", "scatter_diagram"), marks, filename, sn
+            spec, ("batch", "scatter_diagram"), marks, filename, curve
         )
         problems += found
         if rows is not None:
