@@ -32,7 +32,7 @@ from riser_cli.case.errors import Problem
 from riser_cli.case.yamlio import Marks
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
-from riser_cli.model.environment import Waves
+from riser_cli.model.environment import Spreading, Waves
 from riser_cli.model.vessel import RAO_DOFS, HarmonicComponent, HarmonicMotion, RaoMotion, RaoTable
 from riser_cli.numerics import wave_record
 from riser_cli.physics import sea_state
@@ -46,6 +46,8 @@ RAO_ENERGY_TOLERANCE = 1.0e-3
 MAX_RAO_FILE_BYTES = 20_000_000
 #: Wave record files larger than this are refused unread [bytes].
 MAX_RECORD_FILE_BYTES = 50_000_000
+#: Wave types a multi-directional sea (a list of wave blocks) may combine.
+_PARTITION_TYPES = ("jonswap", "pierson_moskowitz", "spectrum_table")
 #: Fewest samples of a wave record.
 MIN_RECORD_SAMPLES = 16
 #: Keys of ``environment.waves`` a record does not use (those without a schema default, which
@@ -348,9 +350,42 @@ def sea_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     def add(message: str, path: tuple, hint: str = "") -> None:
         out.append(Problem(message, path=path, line=marks.line(path), hint=hint, file=filename))
 
-    waves = doc["environment"].get("waves")
-    if waves:
-        base: tuple[str, ...] = ("environment", "waves")
+    raw = doc["environment"].get("waves")
+    blocks: list[tuple[tuple, dict]] = []
+    if isinstance(raw, list):
+        blocks = [(("environment", "waves", i), block) for i, block in enumerate(raw)]
+        for here, block in blocks:
+            if block["type"] not in _PARTITION_TYPES:
+                add(
+                    f"a multi-directional sea combines spectra; a {block['type']} wave cannot be "
+                    "one of its partitions",
+                    here + ("type",),
+                    "give each partition as jonswap, pierson_moskowitz or spectrum_table",
+                )
+    elif raw:
+        blocks = [(("environment", "waves"), raw)]
+    for base, waves in blocks:
+        if "spreading" in waves and waves["type"] not in _PARTITION_TYPES:
+            add(
+                f"a {waves['type']} wave cannot be spread over directions",
+                base + ("spreading",),
+                "spreading applies to a spectrum (jonswap, pierson_moskowitz, spectrum_table); "
+                "remove it",
+            )
+        spread = waves.get("spreading") or {}
+        other = {"cos2s": "n", "cosn": "s"}.get(spread.get("type", ""))
+        if other is not None and other in spread:
+            add(
+                f"spreading.{other} does not belong to {spread['type']} spreading",
+                base + ("spreading", other),
+                "cos2s takes s, cosn takes n",
+            )
+        if "seed" in spread and spread.get("discretisation", "equal_energy") != "random":
+            add(
+                "spreading.seed is used only by discretisation: random",
+                base + ("spreading", "seed"),
+                "remove it, or set discretisation: random",
+            )
         if "period_range" in waves:
             short, long_ = waves["period_range"]
             if not short < long_:
@@ -406,8 +441,35 @@ def sea_problems(doc: dict, marks: Marks, filename: str) -> list[Problem]:
     return out
 
 
-def build_waves(w: dict) -> Waves:
-    """Waves model from the resolved ``environment.waves`` dict (angles in degrees)."""
+def build_spreading(spread: dict) -> Spreading:
+    """Spreading model from the resolved ``spreading`` dict (angles in degrees)."""
+    kind = spread["type"]
+    return Spreading(
+        type=kind,
+        exponent=float(spread["s"] if kind == "cos2s" else spread["n"]),
+        directions=int(spread.get("directions", 9)),
+        discretisation=spread.get("discretisation", "equal_energy"),
+        seed=None if spread.get("seed") is None else int(spread["seed"]),
+        max_angle=None if spread.get("max_angle") is None else float(spread["max_angle"]) * _DEG,
+    )
+
+
+def build_waves(w: dict | list) -> Waves:
+    """Waves model from the resolved ``environment.waves`` dict (angles in degrees), or a
+    combined sea from a list of them (:class:`~riser_cli.model.environment.Waves`,
+    ``partitions``: Hs the root sum of squares, Tp and heading of the largest partition)."""
+    if isinstance(w, list):
+        partitions = tuple(build_waves(block) for block in w)
+        main = max(partitions, key=lambda p: p.height)
+        return Waves(
+            type="combined",
+            height=math.sqrt(sum(p.height**2 for p in partitions)),
+            period=main.period,
+            heading=main.heading,
+            components=sum(p.components for p in partitions),
+            seed=main.seed,
+            partitions=partitions,
+        )
     frequencies: tuple[float, ...] = ()
     densities: tuple[float, ...] = ()
     record_time: tuple[float, ...] = ()
@@ -448,6 +510,7 @@ def build_waves(w: dict) -> Waves:
         record_elevation=record_elevation,
         record_source=w.get("from_file", "inline") if w["type"] == "record" else "",
         record_taper=w.get("taper") if w["type"] == "record" else None,
+        spreading=build_spreading(w["spreading"]) if w.get("spreading") else None,
     )
 
 

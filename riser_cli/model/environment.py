@@ -6,7 +6,10 @@ from dataclasses import dataclass
 from typing import Literal
 
 CurrentProfileType = Literal["uniform", "linear", "power_law", "table"]
-WaveType = Literal["regular", "jonswap", "pierson_moskowitz", "spectrum_table", "record"]
+WaveType = Literal[
+    "regular", "jonswap", "pierson_moskowitz", "spectrum_table", "record", "combined"
+]
+SpreadingType = Literal["cos2s", "cosn"]
 
 
 @dataclass(frozen=True)
@@ -75,13 +78,43 @@ class Seabed:
 
 
 @dataclass(frozen=True)
-class Waves:
-    """A regular wave, an irregular sea given by a spectrum, or a wave elevation record.
+class Spreading:
+    """Directional spreading of a spectrum: ``S(w, theta) = S(w) D(theta - heading)``.
 
     Attributes
     ----------
-    type : {"regular", "jonswap", "pierson_moskowitz", "spectrum_table", "record"}
-        Wave model.
+    type : {"cos2s", "cosn"}
+        ``cos2s``: ``D = C(s) cos^{2s}(t / 2)``; ``cosn``: ``D = C(n) cos^n(t)``
+        (:mod:`riser_cli.numerics.spreading`, DNV-RP-C205 3.5.8).
+    exponent : float
+        s (cos-2s) or n (cos^n) [-].
+    directions : int
+        Directions M each frequency component is split into (each carries 1/M of its energy).
+    discretisation : {"equal_energy", "random"}
+        Directions at the centroids of M equal-energy sectors of D, or drawn from D.
+    seed : int or None
+        ``random``: seed of the drawn directions; None = the sea's seed.
+    max_angle : float or None
+        Half-width of the spread [rad]; None = pi (cos-2s) or pi/2 (cos^n).
+    """
+
+    type: SpreadingType
+    exponent: float
+    directions: int = 9
+    discretisation: Literal["equal_energy", "random"] = "equal_energy"
+    seed: int | None = None
+    max_angle: float | None = None
+
+
+@dataclass(frozen=True)
+class Waves:
+    """A regular wave, an irregular sea given by a spectrum, a wave elevation record, or a
+    multi-directional sea combining several spectra.
+
+    Attributes
+    ----------
+    type : {"regular", "jonswap", "pierson_moskowitz", "spectrum_table", "record", "combined"}
+        Wave model; ``combined`` is a sum of independent ``partitions`` (wind sea and swell).
     height : float
         Regular: wave height H [m]; spectra: significant wave height Hs [m].
     period : float
@@ -114,6 +147,12 @@ class Waves:
         Duration of the cosine taper at each end of the record [s]
         (:func:`riser_cli.numerics.wave_record.taper`); None = two mean periods, at most a
         tenth of the record.
+    spreading : Spreading or None
+        Directional spreading of a spectrum about ``heading``; None = long-crested.
+    partitions : tuple of Waves
+        ``combined``: the spectra summed (each with its own heading and spreading). The
+        combined sea's ``height`` is ``sqrt(sum Hs_i^2)``, its ``period`` and ``heading``
+        those of the partition with the largest Hs.
     """
 
     type: WaveType
@@ -131,11 +170,22 @@ class Waves:
     record_elevation: tuple[float, ...] = ()
     record_source: str = ""
     record_taper: float | None = None
+    spreading: Spreading | None = None
+    partitions: tuple[Waves, ...] = ()
 
     @property
     def is_regular(self) -> bool:
         """True for a regular (single-frequency) wave."""
         return self.type == "regular"
+
+    @property
+    def is_short_crested(self) -> bool:
+        """True when the sea has more than one direction (spread, or partitions of other headings)."""
+        if self.type == "combined":
+            return any(p.is_short_crested for p in self.partitions) or (
+                len({p.heading for p in self.partitions}) > 1
+            )
+        return self.spreading is not None and self.spreading.directions > 1
 
 
 @dataclass(frozen=True)

@@ -62,7 +62,7 @@ from riser_cli.physics.properties import (
 )
 from riser_cli.physics.sea_state import WaveComponents, wave_components
 from riser_cli.physics.stroke import vessel_set_down
-from riser_cli.physics.vessel_motion import complex_raos, top_motion
+from riser_cli.physics.vessel_motion import component_raos, top_motion
 
 if TYPE_CHECKING:
     # the kernel imports scipy; this module is also loaded to validate a case (the top-tension
@@ -969,7 +969,7 @@ def vessel_top(
     Harmonic motion: at ``vessel.motion.period`` (default the waves' period). RAO motion: the
     6-DOF RAOs at the wave components and the hang-off lever arm
     (:func:`riser_cli.physics.vessel_motion.top_motion` for the translation,
-    :func:`~riser_cli.physics.vessel_motion.complex_raos` for the rotations). The mean top
+    :func:`~riser_cli.physics.vessel_motion.component_raos` for the rotations). The mean top
     position (offset included) is the mean.
     """
     notes: list[Diagnostic] = []
@@ -1008,6 +1008,6 @@ def vessel_top(
         return FixedTop(mean), wave_period, notes
     omega = components.omega
     top = top_motion(case.vessel, components, omega)
-    rigid = complex_raos(motion.raos, 2.0 * math.pi / omega, float(components.heading[0]))
+    rigid = component_raos(motion.raos, omega, components.heading)
     rotation = rigid[:, 3:6] * components.elevation[:, None]
     return VesselTop(mean, omega, top.translation, rotation), wave_period, notes

@@ -85,7 +85,15 @@ GROWTH = 1.3
 #: Elements per half-wavelength of the riser's response at the excitation frequency [-].
 HALF_WAVE_ELEMENTS = 10
 #: Wave types whose period gives the wave number of the wave zone.
-_PERIODIC_WAVES = ("regular", "jonswap", "pierson_moskowitz", "spectrum_table")
+_PERIODIC_WAVES = ("regular", "jonswap", "pierson_moskowitz", "spectrum_table", "combined")
+
+
+def _shortest_period(waves) -> float:
+    """The wave period [s] that sets the mesh: a combined sea's shortest partition period (its
+    wind sea), else the sea's own period."""
+    if waves.type == "combined" and waves.partitions:
+        return min(float(p.period) for p in waves.partitions)
+    return float(waves.period)
 
 
 @dataclass(frozen=True)
@@ -241,7 +249,7 @@ def _wave_number(case: Case) -> float | None:
     if waves is None or waves.type not in _PERIODIC_WAVES or not waves.period:
         return None
     env = case.environment
-    omega = 2.0 * math.pi / float(waves.period)
+    omega = 2.0 * math.pi / _shortest_period(waves)
     return float(np.atleast_1d(wave_number(omega, env.water_depth, env.gravity))[0])
 
 
@@ -311,7 +319,7 @@ def _response_length(case: Case) -> float:
     waves = case.environment.waves
     periods = []
     if waves is not None and waves.period:
-        periods.append(float(waves.period) / (1.0 if waves.type == "regular" else 2.0))
+        periods.append(_shortest_period(waves) / (1.0 if waves.type == "regular" else 2.0))
     motion_period = getattr(case.vessel.motion, "period", None)
     if motion_period:
         periods.append(float(motion_period))

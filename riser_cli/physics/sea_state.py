@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from riser_cli.model.environment import Environment, Waves
-from riser_cli.numerics import spectra, wave_record
+from riser_cli.numerics import spectra, spreading, wave_record
 from riser_cli.numerics.waves import wave_number
 
 #: Energy left out at each end of a spectrum when the case gives no period range [-].
@@ -81,6 +81,9 @@ def spectral_density(waves: Waves, omega) -> np.ndarray:
         return spectra.pierson_moskowitz(omega, waves.height, waves.period)
     if waves.type == "spectrum_table":
         return spectra.table_spectrum(omega, waves.table_frequencies, waves.table_densities)
+    if waves.type == "combined":
+        # independent partitions: their (omnidirectional) densities add
+        return np.sum([spectral_density(p, omega) for p in waves.partitions], axis=0)
     raise ValueError(f"a {waves.type} wave has no spectrum")
 
 
@@ -98,6 +101,9 @@ def frequency_range(waves: Waves) -> tuple[float, float]:
     ``waves.period_range`` when given, else the range that leaves :data:`TAIL_FRACTION` of
     the energy out at each end (a record: all its Fourier frequencies below the Nyquist one).
     """
+    if waves.type == "combined":
+        ranges = [frequency_range(p) for p in waves.partitions]
+        return min(r[0] for r in ranges), max(r[1] for r in ranges)
     if waves.period_range is not None:
         t_short, t_long = waves.period_range
         return 2.0 * math.pi / t_long, 2.0 * math.pi / t_short
@@ -173,8 +179,10 @@ def wave_components(waves: Waves, environment: Environment) -> WaveComponents:
 
     A regular wave is one component of amplitude H/2 and phase 0. A spectrum is discretised by
     ``waves.discretisation`` into ``waves.components`` components with the phases of
-    :func:`riser_cli.numerics.spectra.random_phases` for ``waves.seed``. A record gives its
-    Fourier components (the FFT form of the linear filter of OTC 5531 eqs 12-13,
+    :func:`riser_cli.numerics.spectra.random_phases` for ``waves.seed``; with
+    ``waves.spreading`` each is split into its directions (:func:`_spectrum_components`). A
+    combined sea concatenates its partitions' components. A record gives its Fourier
+    components (the FFT form of the linear filter of OTC 5531 eqs 12-13,
     :mod:`riser_cli.numerics.wave_record`) in :func:`frequency_range`.
     """
     g, h = environment.gravity, environment.water_depth
@@ -203,17 +211,69 @@ def wave_components(waves: Waves, environment: Environment) -> WaveComponents:
             bin_width=np.full(1, np.nan),
             regular=True,
         )
+    if waves.type == "combined":
+        parts = [_spectrum_components(p, environment, i) for i, p in enumerate(waves.partitions)]
+        return WaveComponents(
+            omega=np.concatenate([c.omega for c in parts]),
+            amplitude=np.concatenate([c.amplitude for c in parts]),
+            phase=np.concatenate([c.phase for c in parts]),
+            heading=np.concatenate([c.heading for c in parts]),
+            k=np.concatenate([c.k for c in parts]),
+            bin_width=np.concatenate([c.bin_width for c in parts]),
+            regular=False,
+        )
+    return _spectrum_components(waves, environment, 0)
+
+
+def _partition_phases(n: int, seed: int, index: int) -> np.ndarray:
+    """Phases of partition ``index`` of a combined sea: the sea's own for the first (so a sea of
+    one partition is the long-crested sea), an independent PCG64 stream for the others (two
+    partitions with the same seed must not share phases)."""
+    if index == 0:
+        return spectra.random_phases(n, seed)
+    raw = np.random.PCG64(np.random.SeedSequence([seed, index])).random_raw(n)
+    return 2.0 * math.pi * (np.asarray(raw, dtype=np.uint64) >> np.uint64(11)).astype(float) * 2.0**-53
+
+
+def _spectrum_components(waves: Waves, environment: Environment, index: int) -> WaveComponents:
+    """Components of one spectrum, split into ``waves.spreading.directions`` directions each.
+
+    Every frequency component of :func:`riser_cli.numerics.spectra.discretise` becomes M
+    components of that frequency and bin, amplitude ``a / sqrt(M)`` (each carries 1/M of its
+    variance: ``a_ij = sqrt(2 S dw D dtheta)`` with ``D dtheta = 1/M``), at the directions of
+    :func:`riser_cli.numerics.spreading.discretise_directions` about ``waves.heading``, with
+    independent random phases (rows frequency-major: frequency i, then its M directions).
+    """
+    g, h = environment.gravity, environment.water_depth
     grid, density = spectrum_grid(waves)
     omega, amplitude, edges = spectra.discretise(
         grid, density, waves.components, waves.discretisation
     )
+    spread = waves.spreading
+    m = 1 if spread is None else int(spread.directions)
+    n = omega.size
+    if m == 1:
+        heading = np.full(n, waves.heading)
+    else:
+        assert spread is not None
+        offsets = spreading.discretise_directions(
+            spread.type,
+            spread.exponent,
+            m,
+            spread.discretisation,
+            spread.max_angle,
+            seed=waves.seed if spread.seed is None else spread.seed,
+            draws=n,
+        )
+        heading = waves.heading + np.broadcast_to(offsets, (n, m)).reshape(-1)
+    omega_m = np.repeat(omega, m)
     return WaveComponents(
-        omega=omega,
-        amplitude=amplitude,
-        phase=spectra.random_phases(waves.components, waves.seed),
-        heading=np.full(omega.size, waves.heading),
-        k=wave_number(omega, h, g),
-        bin_width=np.diff(edges),
+        omega=omega_m,
+        amplitude=np.repeat(amplitude / math.sqrt(m), m),
+        phase=_partition_phases(n * m, waves.seed, index),
+        heading=heading,
+        k=wave_number(omega_m, h, g),
+        bin_width=np.repeat(np.diff(edges), m),
         regular=False,
     )
 

@@ -98,6 +98,18 @@ def complex_raos(table: RaoTable, periods, heading: float) -> np.ndarray:
     return amplitude * np.exp(-1j * phase)
 
 
+def component_raos(table: RaoTable, omega, headings) -> np.ndarray:
+    """Complex RAOs (n, 6) of wave components of frequencies ``omega`` [rad/s] and their own
+    ``headings`` [rad] (a spread or multi-directional sea has several)."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    headings = np.broadcast_to(np.asarray(headings, dtype=float), omega.shape)
+    out = np.zeros((omega.size, 6), complex)
+    for heading in np.unique(headings):
+        rows = headings == heading
+        out[rows] = complex_raos(table, TWO_PI / omega[rows], float(heading))
+    return out
+
+
 def point_motion(rigid_body: np.ndarray, point) -> np.ndarray:
     """Translation (n, 3) of ``point`` [m] from 6-DOF complex motions (n, 6), small angles."""
     x, y, z = (float(c) for c in point)
@@ -151,8 +163,7 @@ def top_motion(vessel: Vessel, components: WaveComponents | None, omega: np.ndar
         return TopMotion(np.tile(row, (n, 1)), np.zeros((n, 2), complex), (0.0, 0.0))
     assert isinstance(motion, RaoMotion)
     assert components is not None
-    rao = complex_raos(motion.raos, TWO_PI / omega, float(components.heading[0]))
-    rigid = rao * components.elevation[:, None]
+    rigid = component_raos(motion.raos, omega, components.heading) * components.elevation[:, None]
     translation = point_motion(rigid, motion.hang_off)
     slope = np.stack([-rigid[:, 4], rigid[:, 3]], axis=-1)
     return TopMotion(translation, slope, (motion.hang_off[0], motion.hang_off[1]))
