@@ -163,7 +163,9 @@ def discretise_directions(
         if count == 1:
             return np.zeros(1)
         # integral of t D over [t0, t]: the centroid of a bin is its difference over 1/M
-        first = np.concatenate(([0.0], np.cumsum(0.5 * (t[1:] * d[1:] + t[:-1] * d[:-1]) * np.diff(t))))
+        first = np.concatenate(
+            ([0.0], np.cumsum(0.5 * (t[1:] * d[1:] + t[:-1] * d[:-1]) * np.diff(t)))
+        )
         edges = np.linspace(0.0, 1.0, count + 1)
         at = np.interp(edges, cdf, first)
         centroids = np.diff(at) * count
@@ -176,7 +178,9 @@ def discretise_directions(
     raise ValueError(f"unknown direction discretisation {method!r}")
 
 
-def direction_moments(kind: str, exponent: float, max_angle: float | None = None) -> tuple[float, float]:
+def direction_moments(
+    kind: str, exponent: float, max_angle: float | None = None
+) -> tuple[float, float]:
     """Mean [rad] and standard deviation [rad] of the angle under D (grid quadrature)."""
     t, d, _ = direction_grid(kind, exponent, max_angle)
     mean = float(np.trapezoid(t * d, t))

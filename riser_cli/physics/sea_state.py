@@ -225,6 +225,16 @@ def wave_components(waves: Waves, environment: Environment) -> WaveComponents:
     return _spectrum_components(waves, environment, 0)
 
 
+def partition_rows(waves: Waves | None) -> tuple[int, ...] | None:
+    """Rows of :func:`wave_components` per partition of a combined sea (None otherwise)."""
+    if waves is None or waves.type != "combined":
+        return None
+    return tuple(
+        p.components * (1 if p.spreading is None else p.spreading.directions)
+        for p in waves.partitions
+    )
+
+
 def _partition_phases(n: int, seed: int, index: int) -> np.ndarray:
     """Phases of partition ``index`` of a combined sea: the sea's own for the first (so a sea of
     one partition is the long-crested sea), an independent PCG64 stream for the others (two
@@ -232,7 +242,9 @@ def _partition_phases(n: int, seed: int, index: int) -> np.ndarray:
     if index == 0:
         return spectra.random_phases(n, seed)
     raw = np.random.PCG64(np.random.SeedSequence([seed, index])).random_raw(n)
-    return 2.0 * math.pi * (np.asarray(raw, dtype=np.uint64) >> np.uint64(11)).astype(float) * 2.0**-53
+    return (
+        2.0 * math.pi * (np.asarray(raw, dtype=np.uint64) >> np.uint64(11)).astype(float) * 2.0**-53
+    )
 
 
 def _spectrum_components(waves: Waves, environment: Environment, index: int) -> WaveComponents:

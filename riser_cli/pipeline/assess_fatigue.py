@@ -98,8 +98,10 @@ def fatigue_sea_states(case: Case) -> tuple[SeaState, ...]:
 def cell_waves(case: Case, cell: SeaState) -> Waves:
     """The waves of one scatter-diagram cell.
 
-    The case's spectrum type (JONSWAP or Pierson-Moskowitz) with the cell's Hs, Tp and heading;
-    JONSWAP when the case's waves are regular, a table or absent. Components, seed,
+    The case's spectrum type (JONSWAP or Pierson-Moskowitz) with the cell's Hs, Tp and heading
+    (and the case's directional spreading); JONSWAP when the case's waves are regular, a table
+    or absent. A multi-directional sea is its own sea state without a scatter diagram; a
+    scatter cell takes its largest partition's spectrum and spreading. Components, seed,
     discretisation and period range are the case's (JONSWAP gamma too when the case gives one;
     otherwise DNV-RP-C205 3.5.5.5 from each cell's Hs and Tp).
     """
@@ -107,6 +109,11 @@ def cell_waves(case: Case, cell: SeaState) -> Waves:
     heading = cell.heading
     if heading is None:
         heading = waves.heading if waves is not None else 0.0
+    if waves is not None and waves.type == "combined":
+        if (cell.hs, cell.tp, heading) == (waves.height, waves.period, waves.heading):
+            return waves  # the case's own sea state (no scatter diagram)
+        # a scatter cell is one spectrum: the largest partition's, with its spreading
+        waves = max(waves.partitions, key=lambda p: p.height)
     if waves is not None and waves.type in ("jonswap", "pierson_moskowitz"):
         return replace(waves, height=cell.hs, period=cell.tp, heading=heading)
     template = waves or Waves(type="jonswap", height=cell.hs, period=cell.tp)

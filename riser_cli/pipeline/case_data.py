@@ -9,9 +9,11 @@ lays them out.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from riser_cli.model.case import Case
+from riser_cli.model.environment import Spreading, Waves
 from riser_cli.model.quantities import to_output, unit_of
 from riser_cli.model.results import AnalysisOutput, Block, Code, Inline, Paragraph, TextTable
 from riser_cli.model.riser import EndConnection
@@ -82,48 +84,71 @@ def environment_rows(case: Case) -> list[tuple[str, str]]:
     waves = env.waves
     if waves is None:
         rows.append(("waves", "none"))
-    elif waves.is_regular:
+    elif waves.type == "combined":
+        count = len(waves.partitions)
         rows.append(
             (
                 "waves",
-                f"regular (Airy), H = {_value(waves.height, 'wave_height')}, T = "
-                f"{_value(waves.period, 'period')}, toward {_value(waves.heading, 'wave_heading')}",
+                f"multi-directional sea of {count} partitions, Hs = "
+                f"{_value(waves.height, 'significant_wave_height')} (root sum of squares)",
             )
         )
-    elif waves.type == "record":
-        duration = waves.record_time[-1] - waves.record_time[0] if waves.record_time else 0.0
-        rows.append(
-            (
-                "waves",
-                f"elevation record ({waves.record_source}), {len(waves.record_time)} samples over "
-                f"{_value(duration, 'time')}, 4 std = "
-                f"{_value(waves.height, 'significant_wave_height')}, toward "
-                f"{_value(waves.heading, 'wave_heading')}",
-            )
-        )
+        for index, part in enumerate(waves.partitions):
+            rows.append((f"waves, partition {index + 1}", wave_text(part)))
     else:
-        kind = {
-            "jonswap": "JONSWAP",
-            "pierson_moskowitz": "Pierson-Moskowitz",
-            "spectrum_table": "tabulated spectrum",
-        }[waves.type]
-        gamma = ""
-        if waves.type == "jonswap":
-            gamma = (
-                f", gamma {_g(waves.gamma, 3)}"
-                if waves.gamma is not None
-                else ", gamma from Tp / sqrt(Hs) (DNV-RP-C205)"
-            )
-        rows.append(
-            (
-                "waves",
-                f"{kind}, Hs = {_value(waves.height, 'significant_wave_height')}, Tp = "
-                f"{_value(waves.period, 'peak_period')}{gamma}, toward "
-                f"{_value(waves.heading, 'wave_heading')}; {waves.components} components, seed "
-                f"{waves.seed}",
-            )
-        )
+        rows.append(("waves", wave_text(waves)))
     return rows
+
+
+def spreading_text(spreading: Spreading | None) -> str:
+    """``", cos-2s spreading s = 4 over +/-180 deg, 9 equal-energy directions"`` (or "")."""
+    if spreading is None:
+        return ""
+    symbol = "s" if spreading.type == "cos2s" else "n"
+    name = "cos-2s" if spreading.type == "cos2s" else "cos^n"
+    width = spreading.max_angle
+    if width is None:
+        width = math.pi if spreading.type == "cos2s" else 0.5 * math.pi
+    return (
+        f", {name} spreading {symbol} = {_g(spreading.exponent, 4)} over +/-"
+        f"{_value(width, 'wave_heading')}, {spreading.directions} "
+        f"{spreading.discretisation.replace('_', '-')} directions"
+    )
+
+
+def wave_text(waves: Waves) -> str:
+    """One line describing a regular wave, a record or one spectrum (not a combined sea)."""
+    if waves.is_regular:
+        return (
+            f"regular (Airy), H = {_value(waves.height, 'wave_height')}, T = "
+            f"{_value(waves.period, 'period')}, toward {_value(waves.heading, 'wave_heading')}"
+        )
+    if waves.type == "record":
+        duration = waves.record_time[-1] - waves.record_time[0] if waves.record_time else 0.0
+        return (
+            f"elevation record ({waves.record_source}), {len(waves.record_time)} samples over "
+            f"{_value(duration, 'time')}, 4 std = "
+            f"{_value(waves.height, 'significant_wave_height')}, toward "
+            f"{_value(waves.heading, 'wave_heading')}"
+        )
+    kind = {
+        "jonswap": "JONSWAP",
+        "pierson_moskowitz": "Pierson-Moskowitz",
+        "spectrum_table": "tabulated spectrum",
+    }.get(waves.type, waves.type)
+    gamma = ""
+    if waves.type == "jonswap":
+        gamma = (
+            f", gamma {_g(waves.gamma, 3)}"
+            if waves.gamma is not None
+            else ", gamma from Tp / sqrt(Hs) (DNV-RP-C205)"
+        )
+    return (
+        f"{kind}, Hs = {_value(waves.height, 'significant_wave_height')}, Tp = "
+        f"{_value(waves.period, 'peak_period')}{gamma}, toward "
+        f"{_value(waves.heading, 'wave_heading')}{spreading_text(waves.spreading)}; "
+        f"{waves.components} components, seed {waves.seed}"
+    )
 
 
 def vessel_rows(case: Case) -> list[tuple[str, str]]:

@@ -33,6 +33,7 @@ from riser_cli.model.results import (
 from riser_cli.model.vessel import RAO_DOFS, HarmonicMotion, RaoMotion
 from riser_cli.physics.vessel_motion import interpolate_raos
 from riser_cli.pipeline.assess_fatigue import frequency_domain_fatigue
+from riser_cli.pipeline.case_data import spreading_text, wave_text
 from riser_cli.pipeline.layout import STYLES, along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.frequency_domain import (
@@ -346,6 +347,13 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
             f"Regular Airy wave H = {waves.height:.4g} m, T = {waves.period:.4g} s, heading "
             f"{heading} (wave number {comps.k[0]:.4g} rad/m)."
         )
+    if waves.type == "combined":
+        parts = "; ".join(wave_text(part) for part in waves.partitions)
+        return (
+            f"Multi-directional sea of {len(waves.partitions)} independent partitions (their "
+            f"variances add), Hs = {waves.height:.4g} m in all: {parts}. {comps.omega.size} "
+            f"components, variance {comps.variance:.4g} m^2."
+        )
     kind = {
         "jonswap": "JONSWAP",
         "pierson_moskowitz": "Pierson-Moskowitz",
@@ -359,7 +367,7 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
         gamma = f", gamma = {g:.3g}" + ("" if waves.gamma is not None else " (DNV-RP-C205 3.5.5.5)")
     return (
         f"{kind} sea Hs = {waves.height:.4g} m, Tp = {waves.period:.4g} s{gamma}, heading "
-        f"{heading}: {comps.omega.size} components ({waves.discretisation.replace('_', ' ')}, "
+        f"{heading}{spreading_text(waves.spreading)}: {comps.omega.size} components ({waves.discretisation.replace('_', ' ')}, "
         f"{2 * math.pi / comps.omega.max():.3g} s to {2 * math.pi / comps.omega.min():.3g} s, seed "
         f"{waves.seed}), variance {comps.variance:.4g} m^2 (4 sqrt(m0) = {4 * math.sqrt(comps.variance):.4g} m)."
     )
@@ -564,18 +572,21 @@ def present(
         if comps is None:
             raise ValueError("response spectra come from a random sea's wave components")
         rows_station, rows_w, rows_wave, rows_d, rows_s = [], [], [], [], []
-        wave_density = 0.5 * comps.amplitude**2 / comps.bin_width
+        # per distinct frequency: a spread sea's directions at one frequency are summed
+        frequency = sp["angular_frequency"]
+        wave_density = sp["wave_by_frequency"]
         for j, s in enumerate(sp["stations"]):
-            rows_station += [s] * comps.omega.size
-            rows_w.append(comps.omega)
+            rows_station += [s] * frequency.size
+            rows_w.append(frequency)
             rows_wave.append(wave_density)
-            rows_d.append(sp["displacement"][j])
-            rows_s.append(sp["bending_stress"][j])
+            rows_d.append(sp["displacement_by_frequency"][j])
+            rows_s.append(sp["bending_stress_by_frequency"][j])
         spectra = Table(
             name=f"{NAME}_spectra",
             title="Response spectra at chosen stations",
-            description="One row per station and wave component: wave spectrum and response spectra "
-            "(major axis) at the component frequencies, S = |X|^2 / (2 dw).",
+            description="One row per station and component frequency: wave spectrum and response "
+            "spectra (major axis) at the component frequencies, S = |X|^2 / (2 dw), summed over "
+            "the directions of a spread sea.",
             columns=(
                 Column("arc_length", np.array(rows_station)),
                 Column("angular_frequency", np.concatenate(rows_w)),
@@ -595,7 +606,10 @@ def present(
             y_label="Bending stress spectrum",
             series=tuple(
                 Series(
-                    f"s = {s:.1f} m", comps.omega, sp["bending_stress"][j], STYLES[j % len(STYLES)]
+                    f"s = {s:.1f} m",
+                    frequency,
+                    sp["bending_stress_by_frequency"][j],
+                    STYLES[j % len(STYLES)],
                 )
                 for j, s in enumerate(sp["stations"])
             ),
@@ -607,7 +621,7 @@ def present(
             y_quantity="wave_spectral_density",
             x_label="Angular frequency",
             y_label="Wave spectrum S(w)",
-            series=(Series("S(w)", comps.omega, wave_density, "-"),),
+            series=(Series("S(w)", frequency, wave_density, "-"),),
         )
         figures += [fig, wave_fig]
         blocks += [FigureRef(fig.name), FigureRef(wave_fig.name)]

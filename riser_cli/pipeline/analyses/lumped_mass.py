@@ -36,6 +36,7 @@ from riser_cli.model.results import (
 from riser_cli.physics.mesh import Mesh
 from riser_cli.physics.properties import contents_column, discretise, pipe_pressures
 from riser_cli.pipeline.assess_fatigue import lumped_mass_fatigue
+from riser_cli.pipeline.case_data import spreading_text
 from riser_cli.pipeline.layout import along_riser, with_unit
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.lumped_mass import LumpedMassResult, solve_lumped_mass
@@ -215,8 +216,16 @@ def _waves_text(case: Case, result: LumpedMassResult) -> str:
             f"the wave record {waves.record_source} ({len(waves.record_time)} samples, "
             f"{result.wave_components} Fourier components; linear filtering, OTC 5531 eqs 12-13)"
         )
+    elif waves.type == "combined":
+        sea = (
+            f"a multi-directional sea of {len(waves.partitions)} partitions, "
+            f"{result.wave_components} components at their own headings"
+        )
     else:
-        sea = f"a {waves.type} sea of {result.wave_components} components (seed {waves.seed})"
+        sea = (
+            f"a {waves.type} sea of {result.wave_components} components (seed {waves.seed}"
+            f"{spreading_text(waves.spreading)})"
+        )
     stretching = {
         "none": "none (kinematics and wetting to MWL)",
         "vertical": "vertical (MWL kinematics up to the instantaneous surface)",

@@ -30,6 +30,7 @@ from riser_cli.model.results import (
     TableBlock,
 )
 from riser_cli.pipeline.assess_fatigue import time_domain_fatigue
+from riser_cli.pipeline.case_data import spreading_text
 from riser_cli.pipeline.layout import along_riser
 from riser_cli.pipeline.registry import Analysis, StepProgress
 from riser_cli.solvers.time_domain import (
@@ -464,10 +465,17 @@ def _loading_text(case: Case) -> str:
             )
         elif waves.type == "record":
             parts.append("the Fourier components of the wave elevation record")
+        elif waves.type == "combined":
+            parts.append(
+                f"a multi-directional sea of {len(waves.partitions)} partitions, Hs {waves.height:g} m "
+                "in all (each partition's components at their own headings: the frequency "
+                "domain's sea)"
+            )
         else:
             parts.append(
                 f"a {waves.type.replace('_', '-')} sea of Hs {waves.height:g} m and Tp {waves.period:g} s "
-                f"({waves.components} components, seed {waves.seed}: the frequency domain's sea)"
+                f"({waves.components} components, seed {waves.seed}"
+                f"{spreading_text(waves.spreading)}: the frequency domain's sea)"
             )
     if env.current is not None:
         parts.append("the current")

@@ -22,6 +22,7 @@ import numpy as np
 from riser_cli.model.analyses import FrequencyDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
+from riser_cli.physics.sea_state import partition_rows
 from riser_cli.solvers.frequency_domain.fe import FeSolver
 from riser_cli.solvers.frequency_domain.kirk import KirkSolver, applicability_problem
 from riser_cli.solvers.frequency_domain.linearisation import iterate
@@ -35,6 +36,7 @@ from riser_cli.solvers.frequency_domain.problem import (
 from riser_cli.solvers.frequency_domain.response import (
     Envelope,
     envelope,
+    fold_directions,
     joint_angles,
     response_spectra,
 )
@@ -73,7 +75,11 @@ class MethodResult:
         uncoupled natural period (eq 8) [s].
     spectra : dict
         Random seas: ``{"stations": arc lengths (j,), "displacement": (j, k) [m^2 s/rad],
-        "bending_stress": (j, k) [Pa^2 s/rad]}``; empty for a regular wave.
+        "bending_stress": (j, k) [Pa^2 s/rad]}`` per wave component, and per distinct
+        frequency (:func:`.response.fold_directions`: a spread sea's directions added)
+        ``"angular_frequency"`` (u,) [rad/s], ``"wave_by_frequency"`` (u,) [m^2 s/rad],
+        ``"displacement_by_frequency"``, ``"bending_stress_by_frequency"`` (j, u); empty for a
+        regular wave.
     joint_angles : dict
         Mean and largest angle across the top and bottom connections [rad]
         (:func:`.response.joint_angles`: the top's relative to the vessel).
@@ -260,6 +266,16 @@ def solve_frequency_domain(
                     [response_spectra(nodal["moment"][i], bins, stress_factor[i]) for i in stations]
                 ),
             }
+            # per frequency (a spread sea's directions at one frequency add their densities)
+            comps = problem.components
+            groups = partition_rows(case.environment.waves)
+            spectra["angular_frequency"], spectra["wave_by_frequency"] = fold_directions(
+                comps.omega, 0.5 * comps.amplitude**2 / bins, groups
+            )
+            for key in ("displacement", "bending_stress"):
+                spectra[f"{key}_by_frequency"] = fold_directions(comps.omega, spectra[key], groups)[
+                    1
+                ]
         angles = joint_angles(
             nodal["slope"],
             problem.top.slope,

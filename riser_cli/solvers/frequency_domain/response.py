@@ -181,6 +181,53 @@ def response_spectra(z: np.ndarray, bin_width: np.ndarray, factor: float = 1.0) 
     return 0.5 * np.abs(proj * factor) ** 2 / bin_width
 
 
+def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
+    """One-sided density per frequency of components that share frequencies [rad/s].
+
+    A spread sea has M components (directions) per frequency, independent, so their
+    densities at that frequency add (incoherent superposition: variances add). With several
+    partitions (``groups``, their row counts in order) each partition's summed density is
+    interpolated linearly onto the union of the frequencies (zero outside its range) and the
+    partitions' densities added.
+
+    Parameters
+    ----------
+    omega : ndarray, shape (k,)
+        Component frequencies [rad/s].
+    density : ndarray, shape (..., k)
+        Component densities (``1/2 |X_k|^2 / dw_k``).
+    groups : sequence of int, optional
+        Rows of each partition; None = one.
+
+    Returns
+    -------
+    frequencies : ndarray, shape (u,)
+        Distinct frequencies, increasing.
+    folded : ndarray, shape (..., u)
+    """
+    density = np.asarray(density, dtype=float)
+    sizes = [omega.size] if groups is None else [int(g) for g in groups]
+    parts = []
+    start = 0
+    for size in sizes:
+        w = omega[start : start + size]
+        unique, inverse = np.unique(w, return_inverse=True)
+        one_hot = np.zeros((size, unique.size))
+        one_hot[np.arange(size), inverse] = 1.0
+        folded = density[..., start : start + size] @ one_hot
+        parts.append((unique, folded))
+        start += size
+    if len(parts) == 1:
+        return parts[0]
+    grid = np.unique(np.concatenate([u for u, _ in parts]))
+    total = np.zeros(density.shape[:-1] + (grid.size,))
+    for unique, folded in parts:
+        flat = folded.reshape(-1, unique.size)
+        interpolated = np.array([np.interp(grid, unique, row, left=0.0, right=0.0) for row in flat])
+        total += interpolated.reshape(total.shape)
+    return grid, total
+
+
 def joint_angles(slope: np.ndarray, vessel_slope: np.ndarray, mean, omega, regular: bool, duration):
     """Mean and largest angle across the end connections (flex joints) [rad].
 
