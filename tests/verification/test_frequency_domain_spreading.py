@@ -1,0 +1,114 @@
+"""The frequency-domain response to a spread sea (the Done-when property of issue 18).
+
+The riser is the API 2J 500 ft riser hanging from a vessel whose only motion is surge, with a
+surge RAO proportional to |cos(heading)|: head seas (0 deg) move the top most, beam seas
+(90 deg) not at all. The response statistic is the standard deviation of the in-plane (x)
+displacement at mid-depth, and the largest bending stress along the riser.
+
+Why the response must lie between the long-crested extremes: with drag off and no current
+the problem is linear and its coefficients do not depend on the sea, so each wave component
+gives its own response and the variances of independent components add (incoherent
+superposition). A spread sea of M equal-energy directions therefore has the variance
+``(1/M) sum_j var(beta_j)``, a weighted mean of long-crested variances at headings inside the
+spread; when var(beta) is monotonic over the spread (asserted below: the top's surge and the
+x-component of the wave kinematics both fall from 0 to 90 deg) the weighted mean lies between
+the values at the two extreme headings. As the spreading exponent grows, D concentrates on
+the mean heading and the response tends to the long-crested one there.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from riser_cli.case import resolve
+from riser_cli.model.analyses import FrequencyDomainSettings, MeshSettings
+from riser_cli.solvers.frequency_domain import solve_frequency_domain
+from tests.conftest import CASES
+
+SETTINGS = FrequencyDomainSettings(mesh=MeshSettings(elements=40), methods=("fe",))
+SEA = {"type": "jonswap", "height": 6.0, "period": 11.0, "components": 40, "seed": 3}
+
+
+def rao_case(waves, drag: bool = False):
+    """API 2J 500 ft riser, no current, surge RAO |cos(heading)| x a period ramp."""
+    doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
+    doc["environment"]["waves"] = waves
+    doc["environment"].pop("current")
+    if not drag:
+        doc["riser"]["sections"][0]["drag_coefficient"] = 0.0
+    headings = []
+    for h in (0, 90, 180, 270):
+        c = math.cos(math.radians(h))
+        headings.append(
+            {
+                "heading": h,
+                "periods": [3, 8, 12, 20, 30],
+                "surge": {
+                    "amplitude": [abs(c) * v for v in (0.05, 0.3, 0.6, 0.9, 1.0)],
+                    "phase": [90 if c >= 0 else -90] * 5,
+                },
+            }
+        )
+    doc["vessel"]["motion"] = {"type": "rao", "raos": {"headings": headings}}
+    return resolve(doc).case
+
+
+def statistics(waves, drag: bool = False) -> np.ndarray:
+    """(std of x displacement at mid-depth [m], largest bending stress std [Pa])."""
+    result = solve_frequency_domain(rao_case(waves, drag), SETTINGS)
+    env = result.methods[0].envelope
+    mid = result.problem.nodes.size // 2
+    return np.array([env.dynamic["displacement_x"][mid], env.dynamic["bending_stress"].max()])
+
+
+@pytest.fixture(scope="module")
+def long_crested() -> dict[int, np.ndarray]:
+    return {h: statistics(dict(SEA, heading=h)) for h in (0, 15, 30, 45, 60, 75, 90)}
+
+
+def test_spread_response_lies_between_the_extreme_headings(long_crested):
+    """cos-2s s = 2 truncated to +/-45 deg about 45 deg (so the spread covers 0 to 90 deg),
+    9 equal-energy directions: both statistics lie strictly between the long-crested ones at
+    0 and 90 deg, which fall monotonically between (the premise, module docstring); and the
+    spread variance is the mean of the long-crested variances at its own directions
+    (incoherent superposition, exact for this linear problem: 1e-9)."""
+    values = np.array([long_crested[h] for h in sorted(long_crested)])
+    assert np.all(np.diff(values, axis=0) < 0.0)  # the premise: monotonic in heading
+    spreading = {"type": "cos2s", "s": 2, "max_angle": 45, "directions": 9}
+    spread = statistics(dict(SEA, heading=45, spreading=spreading))
+    assert np.all(spread < long_crested[0]) and np.all(spread > long_crested[90])
+    from riser_cli.numerics.spreading import discretise_directions
+
+    offsets = np.degrees(discretise_directions("cos2s", 2.0, 9, max_angle=math.pi / 4))
+    each = np.array([statistics(dict(SEA, heading=45 + o))[0] for o in offsets])
+    assert spread[0] == pytest.approx(math.sqrt(np.mean(each**2)), rel=1e-9)
+
+
+def test_spread_response_tends_to_the_long_crested_one(long_crested):
+    """As s grows (cos-2s about 45 deg, 9 directions), the x-displacement std approaches the
+    long-crested one at 45 deg: the gap shrinks with s and is below 1 % at s = 400 (the
+    directions' spread is about 2 sqrt(2 / s) rad ~ 8 deg there, and the response varies by
+    about 30 % over 45 deg)."""
+    target = long_crested[45][0]
+    gaps = []
+    for s in (1, 10, 100, 400):
+        value = statistics(dict(SEA, heading=45, spreading={"type": "cos2s", "s": s}))[0]
+        gaps.append(abs(value / target - 1.0))
+    assert gaps == sorted(gaps, reverse=True)
+    assert gaps[-1] < 0.01
+
+
+def test_drag_linearisation_sees_every_direction():
+    """With drag on, the Gaussian drag linearisation takes the relative-velocity covariance of
+    all components; a spread sea (cos^n n = 2 about 45 deg) gives a response between the
+    long-crested ones at 0 and 90 deg here too (not exact: the linearised damping differs
+    between the seas; checked as a property of this riser, whose response is dominated by the
+    top motion)."""
+    head = statistics(dict(SEA, heading=0), drag=True)
+    beam = statistics(dict(SEA, heading=90), drag=True)
+    spread = statistics(dict(SEA, heading=45, spreading={"type": "cosn", "n": 2}), drag=True)
+    assert np.all(spread < head) and np.all(spread > beam)
