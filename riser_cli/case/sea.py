@@ -451,6 +451,7 @@ def build_spreading(spread: dict) -> Spreading:
         discretisation=spread.get("discretisation", "equal_energy"),
         seed=None if spread.get("seed") is None else int(spread["seed"]),
         max_angle=None if spread.get("max_angle") is None else float(spread["max_angle"]) * _DEG,
+        frequencies=spread.get("frequencies", "distinct"),
     )
 
 

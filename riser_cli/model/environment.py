@@ -96,6 +96,11 @@ class Spreading:
         ``random``: seed of the drawn directions; None = the sea's seed.
     max_angle : float or None
         Half-width of the spread [rad]; None = pi (cos-2s) or pi/2 (cos^n).
+    frequencies : {"distinct", "shared"}
+        ``distinct``: the spectrum is cut into components x M bins that the directions take
+        in turn (no two components share a frequency: ergodic time histories); ``shared``:
+        each frequency component split into M directions of its frequency
+        (:func:`riser_cli.physics.sea_state.wave_components`).
     """
 
     type: SpreadingType
@@ -104,6 +109,7 @@ class Spreading:
     discretisation: Literal["equal_energy", "random"] = "equal_energy"
     seed: int | None = None
     max_angle: float | None = None
+    frequencies: Literal["distinct", "shared"] = "distinct"
 
 
 @dataclass(frozen=True)

@@ -248,24 +248,36 @@ def _partition_phases(n: int, seed: int, index: int) -> np.ndarray:
 
 
 def _spectrum_components(waves: Waves, environment: Environment, index: int) -> WaveComponents:
-    """Components of one spectrum, split into ``waves.spreading.directions`` directions each.
+    """Components of one spectrum, spread over ``waves.spreading.directions`` = M directions.
 
-    Every frequency component of :func:`riser_cli.numerics.spectra.discretise` becomes M
-    components of that frequency and bin, amplitude ``a / sqrt(M)`` (each carries 1/M of its
-    variance: ``a_ij = sqrt(2 S dw D dtheta)`` with ``D dtheta = 1/M``), at the directions of
+    Each of the ``components`` x M components carries 1/M of the energy of a frequency
+    component (``a_ij = sqrt(2 S dw D dtheta)`` with ``D dtheta = 1/M``), at the directions of
     :func:`riser_cli.numerics.spreading.discretise_directions` about ``waves.heading``, with
-    independent random phases (rows frequency-major: frequency i, then its M directions).
+    independent random phases.
+
+    ``frequencies: distinct`` (default): the spectrum is discretised into ``components`` x M
+    bins and the M directions take turns over them (fine bin ``i M + r`` gets direction
+    ``(r + i) mod M``: every direction spans the whole spectrum, and the directions within a
+    group of M neighbouring bins all differ), so no two components share a frequency: a time
+    history is then ergodic (its variance tends to the sea's as the record grows).
+    ``frequencies: shared``: each frequency component is split into M components of its own
+    frequency and bin (amplitude ``a / sqrt(M)``); the directions at one frequency then add
+    coherently in a time history, whose variance depends on their phases however long the
+    record (a non-ergodic realisation; the ensemble statistics, and the frequency domain's,
+    are those of the sea).
     """
     g, h = environment.gravity, environment.water_depth
     grid, density = spectrum_grid(waves)
-    omega, amplitude, edges = spectra.discretise(
-        grid, density, waves.components, waves.discretisation
-    )
     spread = waves.spreading
     m = 1 if spread is None else int(spread.directions)
-    n = omega.size
+    n = waves.components
+    distinct = spread is not None and spread.frequencies == "distinct" and m > 1
+    omega, amplitude, edges = spectra.discretise(
+        grid, density, n * m if distinct else n, waves.discretisation
+    )
+    width = np.diff(edges)
     if m == 1:
-        heading = np.full(n, waves.heading)
+        heading = np.full(omega.size, waves.heading)
     else:
         assert spread is not None
         offsets = spreading.discretise_directions(
@@ -277,15 +289,24 @@ def _spectrum_components(waves: Waves, environment: Environment, index: int) -> 
             seed=waves.seed if spread.seed is None else spread.seed,
             draws=n,
         )
-        heading = waves.heading + np.broadcast_to(offsets, (n, m)).reshape(-1)
-    omega_m = np.repeat(omega, m)
+        table = np.broadcast_to(offsets, (n, m))
+        if distinct:
+            group, r = np.divmod(np.arange(n * m), m)
+            heading = waves.heading + table[group, (r + group) % m]
+        else:
+            heading = waves.heading + table.reshape(-1)
+            omega, amplitude, width = (
+                np.repeat(omega, m),
+                np.repeat(amplitude / math.sqrt(m), m),
+                np.repeat(width, m),
+            )
     return WaveComponents(
-        omega=omega_m,
-        amplitude=np.repeat(amplitude / math.sqrt(m), m),
-        phase=_partition_phases(n * m, waves.seed, index),
+        omega=omega,
+        amplitude=amplitude,
+        phase=_partition_phases(omega.size, waves.seed, index),
         heading=heading,
-        k=wave_number(omega_m, h, g),
-        bin_width=np.repeat(np.diff(edges), m),
+        k=wave_number(omega, h, g),
+        bin_width=width,
         regular=False,
     )
 

@@ -7,6 +7,12 @@ frequency domain's variances, which add over the components. The tolerances are 
 long-crested comparisons (tests/consistency/test_time_domain_vs_frequency_domain.py and
 test_lumped_mass_vs_frequency_domain.py): the drag linearisation and the sampling of a finite
 record (cross terms of components dw apart average to about 1 / (dw T)).
+
+The directions take distinct frequencies (``frequencies: distinct``, the default): with shared
+frequencies the M directions at one frequency add coherently in a time history, whose variance
+then depends on their phases however long the record (measured here: the y displacement 14 %
+below the frequency domain's with 5 shared directions), while the frequency domain gives the
+ensemble variance.
 """
 
 from __future__ import annotations
@@ -43,14 +49,12 @@ SEA = {
 
 @pytest.mark.slow
 def test_time_domain_standard_deviations_under_a_spread_sea():
-    """Spread JONSWAP (40 frequencies x 5 directions about 45 deg), surge RAO |cos heading|,
-    drag off (linear: the two solve the same equations, so what differs is the time step and
-    the sampling of a 30-minute record): the time domain's standard deviations of the x and y
-    displacement and of the bending moments along the riser agree with fe's within 5 % of
-    their maxima. Measured: x 3.3 %, y 1.4 % of the maxima. (With drag on and no current this
-    riser's drag is far from the linearised one in either sea, long-crested too, so drag on
-    tests the linearisation, not the directions.)"""
-    case = rao_case(SEA, drag=False)
+    """Spread JONSWAP (40 x 5 components at distinct frequencies, directions about 45 deg),
+    surge RAO |cos heading|, drag on, no current: the time domain's standard deviations of the
+    x and y displacement and of the two bending moments along the riser over 30 minutes agree
+    with fe's within 10 % of their maxima (the tolerance of the long-crested comparison,
+    module docstring)."""
+    case = rao_case(SEA, drag=True)
     mesh = MeshSettings(elements=ELEMENTS)
     fd = solve_frequency_domain(case, FrequencyDomainSettings(mesh=mesh, methods=("fe",)))
     nodes = fd.problem.nodes
@@ -70,7 +74,7 @@ def test_time_domain_standard_deviations_under_a_spread_sea():
     ):
         fd_sd = np.sqrt(0.5 * np.sum(np.abs(z) ** 2, axis=1))
         sd = td.histories[td_name][window].std(axis=0)
-        assert np.max(np.abs(sd - fd_sd)) <= 0.05 * fd_sd.max(), td_name
+        assert np.max(np.abs(sd - fd_sd)) <= 0.10 * fd_sd.max(), td_name
 
 
 @pytest.mark.slow

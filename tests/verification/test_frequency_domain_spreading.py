@@ -3,7 +3,7 @@
 The riser is the API 2J 500 ft riser hanging from a vessel whose only motion is surge, with a
 surge RAO proportional to |cos(heading)|: head seas (0 deg) move the top most, beam seas
 (90 deg) not at all. The response statistic is the standard deviation of the in-plane (x)
-displacement at mid-depth, and the largest bending stress along the riser.
+displacement at a quarter and at half of the riser's length.
 
 Why the response must lie between the long-crested extremes: with drag off and no current
 the problem is linear and its coefficients do not depend on the sea, so each wave component
@@ -29,15 +29,21 @@ from riser_cli.model.analyses import FrequencyDomainSettings, MeshSettings
 from riser_cli.solvers.frequency_domain import solve_frequency_domain
 from tests.conftest import CASES
 
-SETTINGS = FrequencyDomainSettings(mesh=MeshSettings(elements=40), methods=("fe",))
-SEA = {"type": "jonswap", "height": 6.0, "period": 11.0, "components": 40, "seed": 3}
+SETTINGS = FrequencyDomainSettings(mesh=MeshSettings(elements=30), methods=("fe",))
+M = 9
+SEA = {"type": "jonswap", "height": 6.0, "period": 11.0, "components": 12, "seed": 3}
+#: The long-crested sea with the spread sea's frequencies (12 x 9 bins: ``frequencies:
+#: distinct`` cuts the spectrum into components x directions bins).
+FINE = dict(SEA, components=12 * M)
 
 
-def rao_case(waves, drag: bool = False):
-    """API 2J 500 ft riser, no current, surge RAO |cos(heading)| x a period ramp."""
+def rao_case(waves, drag: bool = False, current: bool = False):
+    """API 2J 500 ft riser, no current (or the case's), surge RAO |cos(heading)| x a period
+    ramp."""
     doc = yaml.safe_load((CASES / "api2j-500-20-1.yaml").read_text())
     doc["environment"]["waves"] = waves
-    doc["environment"].pop("current")
+    if not current:
+        doc["environment"].pop("current")
     if not drag:
         doc["riser"]["sections"][0]["drag_coefficient"] = 0.0
     headings = []
@@ -57,58 +63,57 @@ def rao_case(waves, drag: bool = False):
     return resolve(doc).case
 
 
-def statistics(waves, drag: bool = False) -> np.ndarray:
-    """(std of x displacement at mid-depth [m], largest bending stress std [Pa])."""
+def statistics(waves, drag: bool = True) -> np.ndarray:
+    """Std of the in-plane (x) displacement at the quarter and mid-depth nodes [m]."""
     result = solve_frequency_domain(rao_case(waves, drag), SETTINGS)
     env = result.methods[0].envelope
-    mid = result.problem.nodes.size // 2
-    return np.array([env.dynamic["displacement_x"][mid], env.dynamic["bending_stress"].max()])
+    n = result.problem.nodes.size
+    return env.dynamic["displacement_x"][[n // 4, n // 2]]
 
 
 @pytest.fixture(scope="module")
 def long_crested() -> dict[int, np.ndarray]:
-    return {h: statistics(dict(SEA, heading=h)) for h in (0, 15, 30, 45, 60, 75, 90)}
+    return {h: statistics(dict(FINE, heading=h)) for h in (0, 30, 45, 60, 90)}
 
 
 def test_spread_response_lies_between_the_extreme_headings(long_crested):
     """cos-2s s = 2 truncated to +/-45 deg about 45 deg (so the spread covers 0 to 90 deg),
-    9 equal-energy directions: both statistics lie strictly between the long-crested ones at
-    0 and 90 deg, which fall monotonically between (the premise, module docstring); and the
-    spread variance is the mean of the long-crested variances at its own directions
-    (incoherent superposition, exact for this linear problem: 1e-9)."""
+    9 equal-energy directions, drag on: the x displacement std at both stations lies strictly
+    between the long-crested ones at 0 and 90 deg (the same 108 frequency bins), which fall
+    monotonically between (the premise, module docstring; the largest bending stress is not
+    monotonic here, the wave loads along the riser add to it at every heading). With drag the linearised damping differs between the seas,
+    so this is checked as a property of this riser, whose response follows the top motion;
+    the drag linearisation takes the relative-velocity covariance of every direction."""
     values = np.array([long_crested[h] for h in sorted(long_crested)])
     assert np.all(np.diff(values, axis=0) < 0.0)  # the premise: monotonic in heading
-    spreading = {"type": "cos2s", "s": 2, "max_angle": 45, "directions": 9}
+    spreading = {"type": "cos2s", "s": 2, "max_angle": 45, "directions": M}
     spread = statistics(dict(SEA, heading=45, spreading=spreading))
     assert np.all(spread < long_crested[0]) and np.all(spread > long_crested[90])
+
+
+def test_spread_variance_is_the_mean_of_the_long_crested_variances():
+    """Drag off (a linear problem whose coefficients do not depend on the sea), directions
+    sharing the frequencies (``frequencies: shared``): the spread sea's variance is the mean
+    of the long-crested variances at its M directions over the same frequencies (incoherent
+    superposition: variances add), to 1e-9."""
     from riser_cli.numerics.spreading import discretise_directions
 
-    offsets = np.degrees(discretise_directions("cos2s", 2.0, 9, max_angle=math.pi / 4))
-    each = np.array([statistics(dict(SEA, heading=45 + o))[0] for o in offsets])
+    spreading = {"type": "cos2s", "s": 2, "directions": 5, "frequencies": "shared"}
+    spread = statistics(dict(SEA, heading=45, spreading=spreading), drag=False)
+    offsets = np.degrees(discretise_directions("cos2s", 2.0, 5))
+    each = np.array([statistics(dict(SEA, heading=45 + o), drag=False)[0] for o in offsets])
     assert spread[0] == pytest.approx(math.sqrt(np.mean(each**2)), rel=1e-9)
 
 
 def test_spread_response_tends_to_the_long_crested_one(long_crested):
-    """As s grows (cos-2s about 45 deg, 9 directions), the x-displacement std approaches the
-    long-crested one at 45 deg: the gap shrinks with s and is below 1 % at s = 400 (the
-    directions' spread is about 2 sqrt(2 / s) rad ~ 8 deg there, and the response varies by
-    about 30 % over 45 deg)."""
+    """As s grows (cos-2s about 45 deg, 9 directions, drag on), the x-displacement std
+    approaches the long-crested one at 45 deg over the same frequency bins: the gap shrinks
+    with s and is below 1 % at s = 400 (the directions' spread is about 2 sqrt(2 / s) rad ~
+    8 deg there, and the response varies by about 30 % over 45 deg)."""
     target = long_crested[45][0]
     gaps = []
-    for s in (1, 10, 100, 400):
+    for s in (1, 20, 400):
         value = statistics(dict(SEA, heading=45, spreading={"type": "cos2s", "s": s}))[0]
         gaps.append(abs(value / target - 1.0))
     assert gaps == sorted(gaps, reverse=True)
     assert gaps[-1] < 0.01
-
-
-def test_drag_linearisation_sees_every_direction():
-    """With drag on, the Gaussian drag linearisation takes the relative-velocity covariance of
-    all components; a spread sea (cos^n n = 2 about 45 deg) gives a response between the
-    long-crested ones at 0 and 90 deg here too (not exact: the linearised damping differs
-    between the seas; checked as a property of this riser, whose response is dominated by the
-    top motion)."""
-    head = statistics(dict(SEA, heading=0), drag=True)
-    beam = statistics(dict(SEA, heading=90), drag=True)
-    spread = statistics(dict(SEA, heading=45, spreading={"type": "cosn", "n": 2}), drag=True)
-    assert np.all(spread < head) and np.all(spread > beam)

@@ -112,25 +112,41 @@ def _jonswap(**kw) -> Waves:
     return Waves(type="jonswap", height=4.0, period=10.0, components=50, seed=3, **kw)
 
 
-def test_spread_sea_keeps_the_variance_and_splits_every_component():
-    """A spread sea (M = 9) has 9 x 50 components whose variance equals the long-crested
-    sea's exactly (each direction carries a^2 / (2 M)), i.e. m0 of the spectrum less the
-    tails left out (within 0.2 % of Hs^2 / 16); frequencies and bins repeat per direction,
-    and the directions' energy-weighted mean heading is the sea's heading."""
+def test_spread_sea_keeps_the_variance_over_distinct_frequencies():
+    """A spread sea (M = 9, ``frequencies: distinct``) has 9 x 50 components at distinct
+    frequencies whose variance equals the long-crested sea's (m0 of the spectrum less the
+    tails left out, within 0.2 % of Hs^2 / 16); each direction carries 1/9 of it; the
+    directions' energy-weighted mean heading is the sea's heading."""
     heading = math.radians(30.0)
     long = wave_components(_jonswap(heading=heading), ENV)
     spread = wave_components(
         _jonswap(heading=heading, spreading=Spreading(type="cos2s", exponent=4.0)), ENV
     )
     assert spread.omega.size == 9 * long.omega.size
+    assert np.unique(spread.omega).size == spread.omega.size
     assert spread.variance == pytest.approx(long.variance, rel=1e-12)
     assert spread.variance == pytest.approx(4.0**2 / 16.0, rel=2e-3)
+    weights = spread.amplitude**2
+    for direction in np.unique(spread.heading):
+        share = weights[spread.heading == direction].sum() / weights.sum()
+        assert share == pytest.approx(1.0 / 9.0, rel=1e-9)
+    mean = float(np.sum(weights * spread.heading) / np.sum(weights))
+    assert mean == pytest.approx(heading, abs=1e-12)
+
+
+def test_shared_frequencies_split_every_component():
+    """``frequencies: shared``: each of the 50 frequency components becomes 9 of its frequency
+    and bin with amplitude a / 3, the variance exactly the long-crested sea's; with one
+    direction the components are the long-crested sea's, phases included."""
+    long = wave_components(_jonswap(), ENV)
+    spread = wave_components(
+        _jonswap(spreading=Spreading(type="cos2s", exponent=4.0, frequencies="shared")), ENV
+    )
+    assert spread.variance == pytest.approx(long.variance, rel=1e-12)
     assert np.array_equal(spread.omega.reshape(-1, 9)[:, 0], long.omega)
     assert np.array_equal(spread.bin_width.reshape(-1, 9)[:, 4], long.bin_width)
-    weights = spread.amplitude**2
-    assert float(np.sum(weights * spread.heading) / np.sum(weights)) == pytest.approx(heading, abs=1e-12)
-    # without spreading the components are those of a long-crested sea (phases included)
-    one = wave_components(_jonswap(heading=heading, spreading=Spreading("cosn", 2.0, directions=1)), ENV)
+    assert np.allclose(spread.amplitude.reshape(-1, 9)[:, 2], long.amplitude / 3.0, rtol=1e-14)
+    one = wave_components(_jonswap(spreading=Spreading("cosn", 2.0, directions=1)), ENV)
     assert np.array_equal(one.phase, long.phase) and np.array_equal(one.amplitude, long.amplitude)
 
 

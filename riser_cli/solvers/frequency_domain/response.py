@@ -211,10 +211,16 @@ def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
     start = 0
     for size in sizes:
         w = omega[start : start + size]
-        unique, inverse = np.unique(w, return_inverse=True)
-        one_hot = np.zeros((size, unique.size))
-        one_hot[np.arange(size), inverse] = 1.0
-        folded = density[..., start : start + size] @ one_hot
+        order = np.argsort(w, kind="stable")
+        sorted_w = w[order]
+        starts = np.flatnonzero(np.concatenate(([True], np.diff(sorted_w) > 0.0)))
+        unique = sorted_w[starts]
+        block = density[..., start : start + size]
+        if unique.size == size:
+            # distinct frequencies (a long-crested sea): the densities as they are
+            folded = block[..., order].copy()
+        else:
+            folded = np.add.reduceat(block[..., order], starts, axis=-1)
         parts.append((unique, folded))
         start += size
     if len(parts) == 1:
