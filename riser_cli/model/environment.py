@@ -89,7 +89,8 @@ class Spreading:
     exponent : float
         s (cos-2s) or n (cos^n) [-].
     directions : int
-        Directions M each frequency component is split into (each carries 1/M of its energy).
+        Directions M of the spread, each carrying 1/M of the energy (the sea has
+        ``components x M`` wave components).
     discretisation : {"equal_energy", "random"}
         Directions at the centroids of M equal-energy sectors of D, or drawn from D.
     seed : int or None

@@ -19,7 +19,13 @@ from riser_cli.pipeline import run_case
 from riser_cli.pipeline.case_data import environment_rows
 
 WIND = {"type": "jonswap", "height": 4.0, "period": 9.0, "heading": 30, "components": 20}
-SWELL = {"type": "pierson_moskowitz", "height": 2.0, "period": 15.0, "heading": 120, "components": 10}
+SWELL = {
+    "type": "pierson_moskowitz",
+    "height": 2.0,
+    "period": 15.0,
+    "heading": 120,
+    "components": 10,
+}
 
 
 def _load(minimal, write_case, waves, analyses=None):
@@ -47,9 +53,7 @@ def test_spreading_block_builds_the_model_with_defaults(minimal, write_case):
 def test_a_list_of_spectra_is_a_combined_sea(minimal, write_case):
     """Hs = sqrt(4^2 + 2^2), Tp and heading of the wind sea (the larger Hs), two partitions
     with their own headings in radians; the case data show each partition."""
-    case = _load(
-        minimal, write_case, [WIND, dict(SWELL, spreading={"type": "cosn", "n": 8})]
-    ).case
+    case = _load(minimal, write_case, [WIND, dict(SWELL, spreading={"type": "cosn", "n": 8})]).case
     waves = case.environment.waves
     assert waves.type == "combined" and len(waves.partitions) == 2
     assert waves.height == pytest.approx(math.hypot(4.0, 2.0))

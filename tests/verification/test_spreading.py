@@ -103,7 +103,9 @@ def test_random_directions_follow_the_spreading_function():
     assert sample.std() == pytest.approx(sigma, rel=3.0 * math.sqrt(0.5 / sample.size) * 2)
     again = discretise_directions(kind, exponent, 10, "random", seed=5, draws=2000)
     assert np.array_equal(draws, again)
-    assert not np.array_equal(draws, discretise_directions(kind, exponent, 10, "random", seed=6, draws=2000))
+    assert not np.array_equal(
+        draws, discretise_directions(kind, exponent, 10, "random", seed=6, draws=2000)
+    )
     narrow = discretise_directions(kind, exponent, 10, "random", max_angle=0.3, seed=5, draws=100)
     assert np.all(np.abs(narrow) <= 0.3)
 
