@@ -5,15 +5,19 @@ surge RAO proportional to |cos(heading)|: head seas (0 deg) move the top most, b
 (90 deg) not at all. The response statistic is the standard deviation of the in-plane (x)
 displacement at a quarter and at half of the riser's length.
 
-Why the response must lie between the long-crested extremes: with drag off and no current
-the problem is linear and its coefficients do not depend on the sea, so each wave component
-gives its own response and the variances of independent components add (incoherent
-superposition). A spread sea of M equal-energy directions therefore has the variance
-``(1/M) sum_j var(beta_j)``, a weighted mean of long-crested variances at headings inside the
-spread; when var(beta) is monotonic over the spread (asserted below: the top's surge and the
-x-component of the wave kinematics both fall from 0 to 90 deg) the weighted mean lies between
-the values at the two extreme headings. As the spreading exponent grows, D concentrates on
-the mean heading and the response tends to the long-crested one there.
+Why the response must lie between the long-crested extremes: in a linear problem whose
+coefficients do not depend on the sea (drag off, no current), each wave component gives its
+own response and the variances of independent components add (incoherent superposition). A
+spread sea of M equal-energy directions therefore has the variance ``(1/M) sum_j var_j``,
+with var_j the variance of a long-crested sea at heading beta_j (over the same frequencies
+with ``frequencies: shared``, exactly; over every M-th bin of the spectrum with the default
+``distinct``): a weighted mean of long-crested variances at headings inside the spread. When
+var(beta) is monotonic over the spread (asserted below: the top's surge and the x-component
+of the wave kinematics both fall from 0 to 90 deg) the mean lies between the values at the
+two extreme headings. With drag the linearised damping depends on the sea, so this is a
+property of this riser (whose response follows the top motion), checked with drag on. As the
+spreading exponent grows, D concentrates on the mean heading and the response tends to the
+long-crested one there.
 """
 
 from __future__ import annotations
