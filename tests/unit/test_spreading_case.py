@@ -97,16 +97,18 @@ def test_mistakes_are_case_errors_with_the_path(minimal, write_case, waves, path
 
 def test_frequency_domain_report_of_a_combined_sea(minimal, write_case):
     """A combined, spread sea runs through the frequency-domain analysis and its report (the
-    response spectra per distinct frequency: the table has one row per frequency and station,
-    fewer than the components)."""
-    minimal["environment"]["waves"] = [dict(WIND, spreading={"type": "cos2s", "s": 3}), SWELL]
+    response spectra per distinct frequency: with the wind sea's directions sharing its 20
+    frequencies, the table has one row per frequency and station, 30 frequencies for 190
+    components)."""
+    shared = {"type": "cos2s", "s": 3, "frequencies": "shared"}
+    minimal["environment"]["waves"] = [dict(WIND, spreading=shared), SWELL]
     minimal["analyses"] = {"frequency_domain": {"elements": 20, "methods": ["fe"]}}
     results = run_case(write_case(minimal))
     run = next(o for o in results.outputs if o.name == "frequency_domain")
     spectra = next(t for t in run.tables if t.name.endswith("_spectra"))
     column = next(c for c in spectra.columns if c.quantity == "angular_frequency")
     frequencies = set(column.values.tolist())
-    assert len(frequencies) < 20 * 9 + 10
+    assert len(frequencies) == 20 + 10  # the 9 directions of each wind-sea frequency summed
     assert len(column.values) % len(frequencies) == 0  # the same frequencies at every station
     text = " ".join(str(b) for b in run.report)
     assert "Multi-directional sea of 2 independent partitions" in text
