@@ -43,6 +43,10 @@ class Variant:
         Name of the load case, when the case list gives one.
     set_wave_seed : bool
         Also set ``environment.waves.seed`` to :attr:`seed`.
+    wave_partitions : int
+        Number of spectra when the case's waves are a list (a combined sea: the seed is set on
+        each, ``environment.waves[i].seed``; their phases are independent streams of it); 0 for
+        one wave block.
     """
 
     index: int
@@ -50,13 +54,16 @@ class Variant:
     seed: int
     label: str = ""
     set_wave_seed: bool = False
+    wave_partitions: int = 0
 
     def overrides(self) -> dict:
         """Every key this variant sets in the case (inputs but the scatter diagram's
         probability, and the wave seed if asked)."""
         out = {k: v for k, v in self.inputs.items() if k != PROBABILITY_KEY}
-        if self.set_wave_seed and WAVE_SEED_KEY not in self.inputs:
+        if self.set_wave_seed and not self.wave_partitions and WAVE_SEED_KEY not in self.inputs:
             out[WAVE_SEED_KEY] = self.seed
+        for i in range(self.wave_partitions if self.set_wave_seed else 0):
+            out.setdefault(f"environment.waves[{i}].seed", self.seed)
         return out
 
 
@@ -71,6 +78,12 @@ def variant_seed(batch_seed: int, index: int) -> int:
 
 def _wants_wave_seed(mode: str, base_doc: dict) -> bool:
     return mode == "per_variant" and "waves" in base_doc.get("environment", {})
+
+
+def _wave_partitions(base_doc: dict) -> int:
+    """Number of spectra of a list of wave blocks (a combined sea), 0 for one block."""
+    waves = base_doc.get("environment", {}).get("waves")
+    return len(waves) if isinstance(waves, list) else 0
 
 
 class MatrixVariants(Sequence[Variant]):
@@ -88,6 +101,7 @@ class MatrixVariants(Sequence[Variant]):
         self._lists = [list(values) for _, values in settings.matrix]
         self._per_entry = math.prod(len(values) for values in self._lists)
         self._wave = _wants_wave_seed(settings.wave_seed, base_doc)
+        self._partitions = _wave_partitions(base_doc)
 
     def __len__(self) -> int:
         return len(self._entries) * self._per_entry
@@ -118,7 +132,14 @@ class MatrixVariants(Sequence[Variant]):
         inputs.update(zip(self._keys, reversed(combo), strict=True))
         if entry.probability is not None:
             inputs[PROBABILITY_KEY] = entry.probability
-        return Variant(index, inputs, variant_seed(self._seed, index), entry.label, self._wave)
+        return Variant(
+            index,
+            inputs,
+            variant_seed(self._seed, index),
+            entry.label,
+            self._wave,
+            self._partitions,
+        )
 
 
 def matrix_variants(settings: BatchSettings, base_doc: dict) -> MatrixVariants:
@@ -326,6 +347,7 @@ def monte_carlo_variants(
             variant_seed(mc.seed, index),
             "",
             wave,
+            _wave_partitions(base_doc),
         )
         for index in range(design.runs)
     ]

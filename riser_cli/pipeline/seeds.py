@@ -163,11 +163,14 @@ def record_of(seed: int, result: TimeDomainResult) -> SeedRecord:
 
 
 def with_seed(case: Case, seed: int) -> Case:
-    """The case with another wave seed (nothing else changes)."""
+    """The case with another wave seed (nothing else changes); a combined sea's partitions
+    all take it (their phases are independent streams of it, physics/sea_state.py)."""
     waves = case.environment.waves
     if waves is None:
         return case
-    return replace(case, environment=replace(case.environment, waves=replace(waves, seed=seed)))
+    partitions = tuple(replace(p, seed=seed) for p in waves.partitions)
+    seeded = replace(waves, seed=seed, partitions=partitions)
+    return replace(case, environment=replace(case.environment, waves=seeded))
 
 
 def run_seed(
