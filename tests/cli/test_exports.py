@@ -39,6 +39,12 @@ def xlsx_results(request, tmp_path_factory):
     return tmp / "out"
 
 
+#: pandas 2's default CSV float parser may be a last bit off (round_trip parses the decimals
+#: exactly; pandas 3's default is exact and deprecates the option), so the comparison stays
+#: exact under both (Capytaine's hydro extra pins pandas < 3)
+_EXACT_FLOATS = {"float_precision": "round_trip"} if int(pd.__version__.split(".")[0]) < 3 else {}
+
+
 def _assert_workbook_matches_csvs(workbook_path, directory):
     """Every CSV is a sheet with the same header (units in it), the same values as numbers
     (read back by pandas: equal to the CSV within 0, the same 10 significant digits) and a
@@ -52,9 +58,7 @@ def _assert_workbook_matches_csvs(workbook_path, directory):
     for csv_path in csvs:
         sheet = book[csv_path.stem]
         assert sheet.freeze_panes == "A2"
-        # round_trip: the CSV's decimals parsed exactly (pandas 2's default parser may be a
-        # last bit off, pandas 3's is exact), so the comparison can stay exact
-        expected = pd.read_csv(csv_path, comment="#", float_precision="round_trip")
+        expected = pd.read_csv(csv_path, comment="#", **_EXACT_FLOATS)
         header = [cell.value for cell in sheet[1]]
         assert header == list(expected.columns)
         body = list(sheet.iter_rows(min_row=2, values_only=True))
