@@ -147,6 +147,20 @@ def test_a_list_of_seeds_runs_those(run):
     assert ex2["max_top_angle"]["seed_values_deg"] == ex3["max_top_angle"]["seed_values_deg"][1:]
 
 
+def test_a_list_of_seeds_runs_its_convergence_study_on_the_first_seed():
+    """The convergence study (step and mesh halved) repeats the analysis' own run, seed 6 of
+    seeds: [6, 7], whatever waves.seed says: the same study as the case whose waves.seed is 6
+    (with waves.seed 5 the halved runs used to simulate another sea: 37 % "changes")."""
+    study = {
+        "analyses.time_domain.seeds": [6, 7],
+        "analyses.time_domain.convergence_study": True,
+        "analyses.time_domain.duration": 40.0,
+    }
+    a = riser.run(_case(**study)).summary["analyses"]["time_domain"]["convergence"]
+    b = riser.run(_case(**study, **{"environment.waves.seed": 6}))
+    assert a == b.summary["analyses"]["time_domain"]["convergence"]
+
+
 @pytest.mark.parametrize(
     "waves",
     [

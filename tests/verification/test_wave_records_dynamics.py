@@ -120,3 +120,33 @@ def test_frequency_domain_of_a_long_jonswap_record_gives_the_jonswap_rms(minimal
     sa = np.max(a.methods[0].envelope.dynamic["bending_moment"])
     sb = np.max(b.methods[0].envelope.dynamic["bending_moment"])
     assert sb == pytest.approx(sa, rel=0.05)
+
+
+def test_a_record_runs_through_the_frequency_domain_report(minimal, write_case):
+    """End to end (solve, assess, present): a record in the frequency-domain analysis gives its
+    report text (the Welch estimate named, its Hs = 4 sqrt(m0) of the components), the
+    record-as-spectrum warning in the run's warnings, and finite summary numbers."""
+    import math
+
+    from riser_cli.pipeline import run_case
+
+    t = np.arange(0.0, 1200.0, 0.5)
+    elevation = 1.0 * np.cos(2 * np.pi * t / 10.0) + 0.5 * np.cos(2 * np.pi * t / 7.0 + 1.0)
+    doc = copy.deepcopy(minimal)
+    doc["environment"]["waves"] = {
+        "type": "record",
+        "record": {"time": t.tolist(), "elevation": elevation.tolist()},
+    }
+    doc["vessel"] = {"offset": 2.0}
+    doc["analyses"] = {"frequency_domain": {"methods": ["fe"], "elements": 20}}
+    results = run_case(write_case(doc))
+    output = results.output("frequency_domain")
+    text = " ".join(str(block) for block in output.report)
+    assert "Welch spectrum estimate" in text
+    assert "wave-record-as-spectrum" in [w.code for w in output.warnings]
+    # the record's variance 1^2/2 + 0.5^2/2 survives the estimate (Hs within 5 %)
+    hs = 4.0 * math.sqrt(0.5 + 0.125)
+    assert "Hs = 4 sqrt(m0) = " in text
+    value = float(text.split("Hs = 4 sqrt(m0) = ")[1].split(" m")[0])
+    assert value == pytest.approx(hs, rel=0.05)
+    assert all(math.isfinite(v) for v in output.summary.values() if isinstance(v, float))

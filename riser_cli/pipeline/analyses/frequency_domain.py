@@ -354,6 +354,15 @@ def _sea_text(case: Case, result: FrequencyDomainResult) -> str:
             f"variances add), Hs = {waves.height:.4g} m in all: {parts}. {comps.omega.size} "
             f"components, variance {comps.variance:.4g} m^2."
         )
+    if waves.type == "record":
+        # the solver analysed the record's Welch spectrum (physics/sea_state.record_spectrum)
+        return (
+            f"Wave elevation record ({waves.record_source or 'inline'}, "
+            f"{len(waves.record_time)} samples), analysed through its Welch spectrum estimate "
+            f"(Hs = 4 sqrt(m0) = {4 * math.sqrt(comps.variance):.4g} m, heading {heading}): "
+            f"{comps.omega.size} components of a random sea with the record's spectrum, not "
+            "the record itself."
+        )
     kind = {
         "jonswap": "JONSWAP",
         "pierson_moskowitz": "Pierson-Moskowitz",

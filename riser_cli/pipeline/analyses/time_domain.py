@@ -170,12 +170,16 @@ def solve(
     case the solver refuses (a history too large, an unstable explicit step, a vessel motion
     without period, seeds without a random sea) is reported as an input problem
     (:class:`~riser_cli.case.errors.CaseError`)."""
+    with _input_problems():
+        return solve_time_domain(_first_seed(case, settings), settings, progress=progress)
+
+
+def _first_seed(case: Case, settings: TimeDomainSettings) -> Case:
+    """The case of the analysis' own run: a list of seeds puts its first in ``waves.seed``,
+    so the run, its convergence study and its fatigue sea state are the same sea."""
     first = seeds_of(case, settings)[0]
     waves = case.environment.waves
-    if waves is not None and waves.seed != first:
-        case = with_seed(case, first)  # a list of seeds: the first replaces waves.seed
-    with _input_problems():
-        return solve_time_domain(case, settings, progress=progress)
+    return case if waves is None or waves.seed == first else with_seed(case, first)
 
 
 def assess(
@@ -192,6 +196,7 @@ def assess(
     (:func:`riser_cli.pipeline.assess_fatigue.time_domain_fatigue`); ``progress`` follows
     each further simulation run in this process."""
     seeds = seeds_of(case, settings)
+    case = _first_seed(case, settings)
     extremes: ExtremeStatistics | None = None
     with _input_problems():
         if len(seeds) > 1:
