@@ -108,9 +108,18 @@ def direction_grid(
     return t, d / total, cdf / total
 
 
-def _uniform(n: int, seed: int) -> np.ndarray:
-    """``n`` doubles on [0, 1) from the seeded PCG64 stream (top 53 bits)."""
-    raw = np.random.PCG64(np.random.SeedSequence(seed)).random_raw(n)
+#: Third word of the direction draws' seed: keeps them off the streams of the wave phases
+#: (``SeedSequence(seed)`` and ``SeedSequence([seed, partition])``), so that directions and
+#: phases are independent (a sea whose phases followed its directions would not be
+#: homogeneous in space).
+DIRECTION_STREAM = 0x5D1
+
+
+def _uniform(n: int, seed: int, stream: int = 0) -> np.ndarray:
+    """``n`` doubles on [0, 1) from the PCG64 stream of ``SeedSequence([seed, stream,
+    DIRECTION_STREAM])`` (top 53 bits)."""
+    entropy = [seed, stream, DIRECTION_STREAM]
+    raw = np.random.PCG64(np.random.SeedSequence(entropy)).random_raw(n)
     return (np.asarray(raw, dtype=np.uint64) >> np.uint64(11)).astype(float) * 2.0**-53
 
 
@@ -122,6 +131,7 @@ def discretise_directions(
     max_angle: float | None = None,
     seed: int = 1,
     draws: int = 1,
+    stream: int = 0,
 ) -> np.ndarray:
     """Direction offsets [rad] from the mean direction, each carrying ``1 / count`` of the energy.
 
@@ -140,6 +150,9 @@ def discretise_directions(
         ``random``: seed of the draws.
     draws : int
         ``random``: independent sets of ``count`` directions (one per frequency component).
+    stream : int
+        ``random``: the partition of a combined sea (partitions of one seed draw
+        independent directions).
 
     Returns
     -------
@@ -173,7 +186,7 @@ def discretise_directions(
         centroids = 0.5 * (centroids - centroids[::-1])
         return centroids
     if method == "random":
-        u = _uniform(draws * count, seed).reshape(draws, count)
+        u = _uniform(draws * count, seed, stream).reshape(draws, count)
         return np.interp(u, cdf, t)
     raise ValueError(f"unknown direction discretisation {method!r}")
 

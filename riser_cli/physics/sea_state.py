@@ -289,6 +289,7 @@ def _spectrum_components(waves: Waves, environment: Environment, index: int) -> 
             spread.max_angle,
             seed=waves.seed if spread.seed is None else spread.seed,
             draws=n,
+            stream=index,
         )
         table = np.broadcast_to(offsets, (n, m))
         if distinct:

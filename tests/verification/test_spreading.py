@@ -182,3 +182,30 @@ def test_combined_sea_adds_the_partitions():
     assert np.allclose(np.mean(both.heading[50:]), math.pi / 2, atol=1e-12)
     assert np.array_equal(both.phase[:50], parts[0].phase)
     assert not np.allclose(both.phase[50:], parts[1].phase)
+
+
+@pytest.mark.parametrize("frequencies", ["shared", "distinct"])
+def test_random_directions_are_independent_of_the_phases(frequencies):
+    """Random directions and random phases come from different streams of the sea's seed: the
+    rank correlation of the components' phases with their directions is that of independent
+    samples (|r| < 4 / sqrt(N), N = 50 x 15 = 750: a chance failure below 1e-4), where one
+    stream for both made it exactly 1 with shared frequencies; and the two partitions of a
+    combined sea with one seed draw different directions."""
+    from scipy.stats import spearmanr
+
+    spread = Spreading(
+        type="cos2s", exponent=2.0, directions=15, discretisation="random", frequencies=frequencies
+    )
+    env = Environment(water_depth=1000.0)
+    c = wave_components(_jonswap(spreading=spread), env)
+    r = spearmanr(c.phase, c.heading).statistic
+    assert abs(r) < 4.0 / math.sqrt(c.phase.size)
+    part = _jonswap(spreading=spread)
+    both = Waves(
+        type="combined", height=part.height, period=10.0, seed=3, partitions=(part, part)
+    )
+    rows = partition_rows(both)
+    assert rows is not None
+    c2 = wave_components(both, env)
+    first, second = c2.heading[: rows[0]], c2.heading[rows[0] :]
+    assert not np.allclose(first, second)
