@@ -236,6 +236,22 @@ def partition_rows(waves: Waves | None) -> tuple[int, ...] | None:
     )
 
 
+def interleaved_directions(waves: Waves | None) -> tuple[int, ...]:
+    """Per partition (one entry for a single sea), the number M of directions that take turns
+    over neighbouring frequency bins (``frequencies: distinct``), 1 where the directions share
+    frequencies or the sea is long-crested: M neighbouring bins together are the spread sea
+    at their frequency (:func:`riser_cli.solvers.frequency_domain.response.fold_directions`)."""
+    if waves is None:
+        return ()
+    parts = waves.partitions if waves.type == "combined" else (waves,)
+    return tuple(
+        int(p.spreading.directions)
+        if p.spreading is not None and p.spreading.frequencies == "distinct"
+        else 1
+        for p in parts
+    )
+
+
 def _partition_phases(n: int, seed: int, index: int) -> np.ndarray:
     """Phases of partition ``index`` of a combined sea: the sea's own for the first (so a sea of
     one partition is the long-crested sea), an independent PCG64 stream for the others (two

@@ -121,3 +121,41 @@ def test_spread_response_tends_to_the_long_crested_one(long_crested):
         gaps.append(abs(value / target - 1.0))
     assert gaps == sorted(gaps, reverse=True)
     assert gaps[-1] < 0.01
+
+
+def test_response_spectra_of_distinct_directions_are_the_spread_sea_per_frequency():
+    """With directions at distinct frequencies each bin holds one direction, so the reported
+    spectra average M neighbouring bins. Drag on (off, a lightly damped mode makes the spectra
+    spiky at one frequency whatever the folding), mid-depth displacement: one value per group
+    of M bins (12), the variance kept (sum of density x group width = the components' own, to
+    1e-9), the same variance and mean frequency m1/m0 as the sea whose directions share 12
+    frequencies (the directions summed at each: within 3 %, the two discretise the same D over
+    108 and 12 bins), and neighbouring values no longer jumping with the direction (largest
+    ratio of neighbours around the peak below 2.5; up to 10 with one direction per value)."""
+    spreading = {"type": "cos2s", "s": 2, "directions": M}
+    moments = []
+    for frequencies in ("distinct", "shared"):
+        sea = dict(SEA, heading=45, spreading=dict(spreading, frequencies=frequencies))
+        result = solve_frequency_domain(rao_case(sea, drag=True), SETTINGS)
+        spectra = result.methods[0].spectra
+        station = len(spectra["stations"]) // 2
+        comps = result.problem.components
+        order = np.argsort(comps.omega, kind="stable")
+        own = spectra["displacement"][station][order]
+        bins = comps.bin_width[order]
+        w = spectra["angular_frequency"]
+        folded = spectra["displacement_by_frequency"][station]
+        assert w.size == SEA["components"]
+        step = M if frequencies == "distinct" else 1
+        width = np.add.reduceat(bins, np.arange(0, bins.size, step)) if step > 1 else bins[::M]
+        variance = float(np.sum(folded * width))
+        assert variance == pytest.approx(float(np.sum(own * bins)), rel=1e-9)
+        moments.append((variance, float(np.sum(folded * width * w)) / variance))
+        if frequencies == "distinct":
+            peak = int(np.argmax(folded))
+            window = folded[max(peak - 3, 0) : peak + 4]
+            ratios = window[1:] / window[:-1]
+            assert np.all(ratios < 2.5) and np.all(ratios > 1 / 2.5)
+    (v_d, w_d), (v_s, w_s) = moments
+    assert v_d == pytest.approx(v_s, rel=0.03)
+    assert w_d == pytest.approx(w_s, rel=0.03)

@@ -201,9 +201,7 @@ def test_random_directions_are_independent_of_the_phases(frequencies):
     r = spearmanr(c.phase, c.heading).statistic
     assert abs(r) < 4.0 / math.sqrt(c.phase.size)
     part = _jonswap(spreading=spread)
-    both = Waves(
-        type="combined", height=part.height, period=10.0, seed=3, partitions=(part, part)
-    )
+    both = Waves(type="combined", height=part.height, period=10.0, seed=3, partitions=(part, part))
     rows = partition_rows(both)
     assert rows is not None
     c2 = wave_components(both, env)

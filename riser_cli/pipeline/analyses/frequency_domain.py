@@ -581,7 +581,7 @@ def present(
         if comps is None:
             raise ValueError("response spectra come from a random sea's wave components")
         rows_station, rows_w, rows_wave, rows_d, rows_s = [], [], [], [], []
-        # per distinct frequency: a spread sea's directions at one frequency are summed
+        # per frequency of the spread sea (solvers/frequency_domain/response.fold_directions)
         frequency = sp["angular_frequency"]
         wave_density = sp["wave_by_frequency"]
         for j, s in enumerate(sp["stations"]):
@@ -594,8 +594,9 @@ def present(
             name=f"{NAME}_spectra",
             title="Response spectra at chosen stations",
             description="One row per station and component frequency: wave spectrum and response "
-            "spectra (major axis) at the component frequencies, S = |X|^2 / (2 dw), summed over "
-            "the directions of a spread sea.",
+            "spectra (major axis) at the component frequencies, S = |X|^2 / (2 dw); a spread "
+            "sea's directions summed where they share a frequency, averaged over each group of "
+            "M neighbouring bins (weighted by width) where they take turns over distinct ones.",
             columns=(
                 Column("arc_length", np.array(rows_station)),
                 Column("angular_frequency", np.concatenate(rows_w)),

@@ -22,7 +22,7 @@ import numpy as np
 from riser_cli.model.analyses import FrequencyDomainSettings
 from riser_cli.model.case import Case
 from riser_cli.model.diagnostics import Diagnostic
-from riser_cli.physics.sea_state import partition_rows
+from riser_cli.physics.sea_state import interleaved_directions, partition_rows
 from riser_cli.solvers.frequency_domain.fe import FeSolver
 from riser_cli.solvers.frequency_domain.kirk import KirkSolver, applicability_problem
 from riser_cli.solvers.frequency_domain.linearisation import iterate
@@ -269,13 +269,14 @@ def solve_frequency_domain(
             # per frequency (a spread sea's directions at one frequency add their densities)
             comps = problem.components
             groups = partition_rows(case.environment.waves)
+            turns = interleaved_directions(case.environment.waves)
             spectra["angular_frequency"], spectra["wave_by_frequency"] = fold_directions(
-                comps.omega, 0.5 * comps.amplitude**2 / bins, groups
+                comps.omega, 0.5 * comps.amplitude**2 / bins, groups, bins, turns
             )
             for key in ("displacement", "bending_stress"):
-                spectra[f"{key}_by_frequency"] = fold_directions(comps.omega, spectra[key], groups)[
-                    1
-                ]
+                spectra[f"{key}_by_frequency"] = fold_directions(
+                    comps.omega, spectra[key], groups, bins, turns
+                )[1]
         angles = joint_angles(
             nodal["slope"],
             problem.top.slope,

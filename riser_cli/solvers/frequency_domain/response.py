@@ -181,12 +181,18 @@ def response_spectra(z: np.ndarray, bin_width: np.ndarray, factor: float = 1.0) 
     return 0.5 * np.abs(proj * factor) ** 2 / bin_width
 
 
-def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
-    """One-sided density per frequency of components that share frequencies [rad/s].
+def fold_directions(
+    omega: np.ndarray, density: np.ndarray, groups=None, widths=None, interleaved=None
+):
+    """One-sided density per frequency of a spread or combined sea's components [rad/s].
 
-    A spread sea has M components (directions) per frequency, independent, so their
-    densities at that frequency add (incoherent superposition: variances add). With several
-    partitions (``groups``, their row counts in order) each partition's summed density is
+    A spread sea with shared frequencies has M components (directions) per frequency,
+    independent, so their densities at that frequency add (incoherent superposition:
+    variances add). With distinct frequencies (``interleaved``: M directions taking turns over
+    neighbouring bins) each bin holds one direction, so M neighbouring bins together are the
+    spread sea there: their densities are averaged, weighted by the bin widths, at their
+    width-weighted mean frequency (the variance, sum of density x width, is kept). With
+    several partitions (``groups``, their row counts in order) each partition's density is
     interpolated linearly onto the union of the frequencies (zero outside its range) and the
     partitions' densities added.
 
@@ -198,6 +204,11 @@ def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
         Component densities (``1/2 |X_k|^2 / dw_k``).
     groups : sequence of int, optional
         Rows of each partition; None = one.
+    widths : ndarray, shape (k,), optional
+        Bin widths [rad/s] (needed with ``interleaved``).
+    interleaved : sequence of int, optional
+        Per partition, the M directions taking turns over neighbouring bins (1 = none;
+        :func:`riser_cli.physics.sea_state.interleaved_directions`).
 
     Returns
     -------
@@ -207,7 +218,7 @@ def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
     """
     density = np.asarray(density, dtype=float)
     sizes = [omega.size] if groups is None else [int(g) for g in groups]
-    parts = []
+    parts: list[tuple[np.ndarray, np.ndarray]] = []
     start = 0
     for size in sizes:
         w = omega[start : start + size]
@@ -216,7 +227,15 @@ def fold_directions(omega: np.ndarray, density: np.ndarray, groups=None):
         starts = np.flatnonzero(np.concatenate(([True], np.diff(sorted_w) > 0.0)))
         unique = sorted_w[starts]
         block = density[..., start : start + size]
-        if unique.size == size:
+        m = 1 if interleaved is None else int(interleaved[len(parts)])
+        if unique.size == size and m > 1 and widths is not None:
+            # one direction per bin: M neighbouring bins average to the spread sea
+            dw = np.asarray(widths, dtype=float)[start : start + size][order]
+            cuts = np.arange(0, size, m)
+            weight = np.add.reduceat(dw, cuts)
+            unique = np.add.reduceat(sorted_w * dw, cuts) / weight
+            folded = np.add.reduceat(block[..., order] * dw, cuts, axis=-1) / weight
+        elif unique.size == size:
             # distinct frequencies (a long-crested sea): the densities as they are
             folded = block[..., order].copy()
         else:
