@@ -114,6 +114,17 @@ def with_currents(
     )
 
 
+def _cell_path(fatigue: FatigueSettings, index: int) -> tuple:
+    """YAML path of fatigue cell ``index`` of :func:`with_currents` (sea state major, current
+    profile minor): its scatter-diagram row, else its current profile, else the case's waves."""
+    profiles = len(fatigue.current_profiles)
+    if fatigue.scatter_diagram:
+        return ("fatigue", "scatter_diagram", index // profiles if profiles else index)
+    if profiles:
+        return ("fatigue", "current_profiles", index % profiles)
+    return ("environment", "waves")
+
+
 def source_notes(fatigue: FatigueSettings) -> list[str]:
     """Report notes on where the sea states came from: a scatter file, current profiles."""
     notes = [fatigue.scatter_source] if fatigue.scatter_source else []
@@ -321,7 +332,7 @@ def frequency_domain_fatigue(
             try:
                 solved = solve_frequency_domain(this_case, cell_settings)
             except FrequencyDomainError as exc:
-                path = ("fatigue", "scatter_diagram", index)
+                path = _cell_path(fatigue, index)
                 raise CaseError(
                     [
                         Problem(

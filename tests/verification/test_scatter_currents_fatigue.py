@@ -92,3 +92,25 @@ def test_lumped_scatter_damage_is_close_to_the_unlumped(tmp_path):
     assert sum(c.probability for c in lumped.fatigue.scatter_diagram) == pytest.approx(1.0)
     d_full, d_lumped = _damage_rate(full).max(), _damage_rate(lumped).max()
     assert d_lumped == pytest.approx(d_full, rel=0.10)
+
+
+def test_a_failing_fatigue_cell_is_named_by_its_scatter_row_or_current_profile():
+    """Cells run sea state by sea state, each with every current profile: with 3 sea states x
+    2 profiles, cell 4 (0-based) is sea state 2 (the third row) with profile 0; without a
+    scatter diagram the profile is named; with neither, the case's waves."""
+    from riser_cli.model.criteria import FatigueSettings, SeaState
+    from riser_cli.model.environment import CurrentBin
+    from riser_cli.pipeline.assess_fatigue import _cell_path, with_currents
+
+    seas = tuple(SeaState(hs=h, tp=8.0, probability=1 / 3) for h in (1.0, 2.0, 3.0))
+    bins = (CurrentBin(probability=0.5, scale=0.5), CurrentBin(probability=0.5, scale=1.0))
+    both = FatigueSettings(scatter_diagram=seas, current_profiles=bins)
+    cells = with_currents(seas, both)
+    assert (cells[4].hs, cells[4].current) == (3.0, bins[0])
+    assert _cell_path(both, 4) == ("fatigue", "scatter_diagram", 2)
+    assert _cell_path(FatigueSettings(current_profiles=bins), 1) == (
+        "fatigue",
+        "current_profiles",
+        1,
+    )
+    assert _cell_path(FatigueSettings(), 0) == ("environment", "waves")
