@@ -18,6 +18,8 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -97,11 +99,19 @@ def _chars(strings: list[str]) -> np.ndarray:
     return np.array([[c.encode() for c in s.ljust(width, "\0")] for s in strings], dtype="S1")
 
 
-def write_dataset(path: str, coefficients: hydrodynamics.HydroCoefficients, attrs: dict) -> None:
+def write_dataset(
+    path: str,
+    coefficients: hydrodynamics.HydroCoefficients,
+    attrs: dict,
+    read: Callable[[str], Any] | None = None,
+) -> Any:
     """Write Capytaine's coefficients and RAOs in its NetCDF layout as NetCDF3, atomically.
 
     The layout is that of ``capytaine.io.xarray.save_dataset_as_netcdf`` (complex values along
-    a ``complex`` dimension ``re``/``im``), so Capytaine and xarray read it too.
+    a ``complex`` dimension ``re``/``im``), so Capytaine and xarray read it too. ``read``, when
+    given, reads the written file before it takes the place of ``path`` and its answer is
+    returned: the caller gets the RAOs it computed even when another process writes another
+    hull to the same ``path`` at the same time.
     """
     from scipy.io import netcdf_file  # scipy only when a cache is written
 
@@ -148,7 +158,9 @@ def write_dataset(path: str, coefficients: hydrodynamics.HydroCoefficients, attr
             put("excitation_force", split + ("influenced_dof",), force)
             put("RAO", split + ("radiating_dof",), np.stack([c.raos.real, c.raos.imag]))
         os.chmod(temporary, 0o644)  # mkstemp's 0600 would hide the cache from other users
+        answer = read(temporary) if read is not None else None
         os.replace(temporary, path)
+        return answer
     finally:
         if os.path.exists(temporary):
             os.remove(temporary)
@@ -223,7 +235,7 @@ def hull_raos(
         float(environment.get("gravity", 9.80665)),
         float(environment["water_depth"]),
     )
-    write_dataset(
+    tables, problems = write_dataset(
         target,
         coefficients,
         {
@@ -233,6 +245,6 @@ def hull_raos(
             "panels": coefficients.panels,
             "source": "riser-cli hull RAOs computed with Capytaine (case/hydro_cache.py)",
         },
+        read=lambda written: read_rao_netcdf(written, {}),
     )
-    tables, problems = read_rao_netcdf(target, {})
     return tables, shown, problems

@@ -10,6 +10,7 @@ tests/verification/test_capytaine_raos.py (slow, the ``hydro`` extra).
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -299,7 +300,18 @@ def test_hull_cache_is_read_without_a_bem_run(minimal, write_case, tmp_path, mon
         capytaine_version="test",
     )
     target = hydro_cache.cache_path({}, key, str(tmp_path / "case.yaml"))
-    hydro_cache.write_dataset(target, coefficients, {"riser_hull_key": key})
+    # the writer's own read sees its own file before it replaces the cache (so a process whose
+    # cache path another process writes at the same time still gets its own hull's RAOs)
+    seen = []
+
+    def read(path):
+        seen.append((path, os.path.exists(target)))
+        return "answer"
+
+    assert (
+        hydro_cache.write_dataset(target, coefficients, {"riser_hull_key": key}, read) == "answer"
+    )
+    assert seen and seen[0][0] != target and seen[0][1] is False and os.path.isfile(target)
     loaded = load_case(write_case(doc, "case.yaml"))
     motion = loaded.case.vessel.motion
     assert isinstance(motion, RaoMotion)
