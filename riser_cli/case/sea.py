@@ -510,6 +510,24 @@ def build_motion(m: dict) -> HarmonicMotion | RaoMotion:
     )
 
 
+def _sea_headings(waves: Waves) -> list[float]:
+    """Directions [rad] of a sea for the RAO coverage warning: each partition's heading, and for
+    a spread one its equal-energy directions (random directions have the same spread)."""
+    from riser_cli.numerics.spreading import discretise_directions
+
+    out = []
+    for part in waves.partitions if waves.type == "combined" else (waves,):
+        spread = part.spreading
+        if spread is None or spread.directions <= 1:
+            out.append(part.heading)
+            continue
+        offsets = discretise_directions(
+            spread.type, spread.exponent, int(spread.directions), "equal_energy", spread.max_angle
+        )
+        out.extend(float(part.heading + o) for o in offsets)
+    return out
+
+
 def consistency_warnings(case: Case, doc: dict) -> list[Diagnostic]:
     """``waves:`` / ``vessel:`` consistency: RAOs that do not cover the sea state, unused keys."""
     out: list[Diagnostic] = []
@@ -599,22 +617,34 @@ def consistency_warnings(case: Case, doc: dict) -> list[Diagnostic]:
                     "waves.period_range.",
                 )
             )
-    heading = waves.heading
-    gap = heading_gap(table.headings, heading)
-    near = float(np.min(np.abs((table.headings - heading + math.pi) % (2 * math.pi) - math.pi)))
-    if near > _DEG * 1e-6 and gap > math.pi / 2 + 1e-12:
+    # every direction of the sea: each partition's heading, spread over its directions
+    uncovered = []
+    for heading in _sea_headings(waves):
+        gap = heading_gap(table.headings, heading)
+        near = float(np.min(np.abs((table.headings - heading + math.pi) % (2 * math.pi) - math.pi)))
+        if near > _DEG * 1e-6 and gap > math.pi / 2 + 1e-12:
+            uncovered.append((heading, gap))
+    if uncovered:
+        heading, gap = max(uncovered, key=lambda item: item[1])
         where = (
             "the table has one heading"
             if table.headings.size == 1
             else f"the table headings around it are {math.degrees(gap):.0f} deg apart"
         )
+        what = (
+            f"the wave heading {math.degrees(heading):.4g} deg"
+            if len(uncovered) == 1 and not waves.is_short_crested
+            else f"{len(uncovered)} wave directions of the sea (the widest gap at "
+            f"{math.degrees(heading) % 360:.4g} deg)"
+        )
         out.append(
             Diagnostic(
                 "rao-heading-coverage",
-                f"the wave heading {math.degrees(heading):.4g} deg is not in the RAO table and "
+                f"{what} {'is' if what.startswith('the') else 'are'} not in the RAO table and "
                 f"{where}",
                 "This warning appears because the RAOs are interpolated over a wide heading "
-                "interval (or used for every heading); add RAOs for the wave heading.",
+                "interval (or used for every heading); add RAOs for the wave directions (a "
+                "spread sea's reach the spread's width either side of its heading).",
             )
         )
     return out

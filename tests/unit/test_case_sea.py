@@ -165,3 +165,25 @@ def test_spectrum_table_case(minimal):
     waves = resolve(minimal).case.environment.waves
     assert waves.height == pytest.approx(4 * math.sqrt(0.5), rel=1e-12)
     assert waves.period == pytest.approx(10.0)
+
+
+def test_a_spread_sea_warns_for_directions_outside_the_rao_headings(minimal, write_case, tmp_path):
+    """A table of headings 0, 45, 90, 135, 180 deg (a WAMIT run over half the circle): a
+    long-crested head sea at 180 deg is covered, but spread by cos-2s (s = 4, 9 directions)
+    half its directions lie beyond 180 deg, in the 180 deg gap back to 0 deg: warned, with the
+    number of such directions; a spread sea at 90 deg (directions 90 +/- 70 deg) is covered."""
+    rows = ["heading,period,surge_amplitude,surge_phase"]
+    for h in (0, 45, 90, 135, 180):
+        rows += [f"{h},{t},0.5,0" for t in (5, 10, 20)]
+    (tmp_path / "half.csv").write_text("\n".join(rows) + "\n")
+    sea = {"type": "jonswap", "height": 4.0, "period": 10.0, "period_range": [5.0, 20.0]}
+    spread = {"type": "cos2s", "s": 4, "directions": 9}
+
+    def codes(waves):
+        case = _rao_case(minimal, {"file": "half.csv"}, waves)
+        return {w.code: w.message for w in load_case(write_case(case)).warnings}
+
+    assert "rao-heading-coverage" not in codes(dict(sea, heading=180))
+    message = codes(dict(sea, heading=180, spreading=spread))["rao-heading-coverage"]
+    assert "4 wave directions of the sea" in message and "180 deg apart" in message
+    assert "rao-heading-coverage" not in codes(dict(sea, heading=90, spreading=spread))
