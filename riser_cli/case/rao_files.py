@@ -263,7 +263,14 @@ def read_rao_wamit(path: str, options: dict) -> tuple[list[dict], list[Problem]]
                 lags.append(_wrap_degrees(-lead))
             table[dof] = {"amplitude": amplitudes, "phase": lags}
         tables.append(table)
-    return tables, problems[:_MAX_PROBLEMS]
+    # WAMIT runs often cover half the circle of a symmetric hull (the ISX / ISY planes of its
+    # geometry file); the case says which planes complete the headings
+    planes = _WAMIT_SYMMETRIES[str(options.get("symmetry", "none"))]
+    return _mirror(tables, planes), problems[:_MAX_PROBLEMS]
+
+
+#: ``wamit.symmetry``: the vessel's planes of symmetry that complete a WAMIT file's headings.
+_WAMIT_SYMMETRIES = {"none": (), "xz": ("xz",), "yz": ("yz",), "xz_yz": ("xz", "yz")}
 
 
 # --- OrcaFlex vessel type (text data, YAML) -------------------------------------------------

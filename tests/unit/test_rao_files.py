@@ -218,6 +218,30 @@ def test_orcaflex_vessel_type_equals_the_csv(minimal, write_case, tmp_path, from
     _same_motion(loaded, from_csv)
 
 
+def test_wamit_symmetry_completes_the_headings(tmp_path):
+    """wamit.symmetry xz_yz: headings 0 and 150 deg of a hull symmetric in both planes give
+    0, 150, 180 (yz of 0), 210 (xz of 150), 30 (yz of 150) and 330 (yz of 210) deg; the
+    fore-aft mirror of 150
+    (30 deg) has surge, pitch and yaw reversed (180 deg) and the rest as they are; without
+    the option only the file's headings."""
+    path = tmp_path / "v.4"
+    path.write_text(_wamit())
+    plain, problems = read_rao_file(str(path), "wamit", {"length_scale": ULEN})
+    assert not problems and sorted(t["heading"] % 360.0 for t in plain) == [0.0, 150.0]
+    tables, problems = read_rao_file(
+        str(path), "wamit", {"length_scale": ULEN, "symmetry": "xz_yz"}
+    )
+    assert not problems
+    by_heading = {round(t["heading"] % 360.0, 9): t for t in tables}
+    assert set(by_heading) == {0.0, 30.0, 150.0, 180.0, 210.0, 330.0}
+    given, mirrored = by_heading[150.0], by_heading[30.0]
+    for dof in RAO_DOFS:
+        assert mirrored[dof]["amplitude"] == pytest.approx(given[dof]["amplitude"])
+        flip = 180.0 if dof in ("surge", "pitch", "yaw") else 0.0
+        gap = (np.array(mirrored[dof]["phase"]) - np.array(given[dof]["phase"]) - flip) % 360.0
+        assert np.minimum(gap, 360.0 - gap).max() < 1e-9, dof
+
+
 def test_orcaflex_symmetry_adds_the_mirrored_headings(tmp_path):
     """xz-plane symmetry: heading 150 gives 210 with sway, roll, yaw reversed (180 deg) and
     surge, heave, pitch as they are; heading 0 lies on the plane and is not repeated."""
