@@ -134,11 +134,11 @@ def _kill_when(out, rows_at_least, process, sig=signal.SIGKILL, only_main=False,
 @pytest.mark.parametrize(
     "workers, sig, kind",
     [
-        # the in-process and Ctrl-C stops take the same resume path as the pool's SIGKILL
-        # (the store's committed rows): in the slow run, to keep the default run's budget
+        # the in-process stop takes the same resume path as the pool's SIGKILL (the store's
+        # committed rows): in the slow run, to keep the default run's budget
         pytest.param(1, signal.SIGKILL, "matrix", marks=pytest.mark.slow),
         (2, signal.SIGKILL, "matrix"),
-        pytest.param(2, signal.SIGINT, "matrix", marks=pytest.mark.slow),
+        (2, signal.SIGINT, "matrix"),
         (2, signal.SIGKILL, "monte_carlo"),
     ],
     ids=["in-process-SIGKILL", "pool-SIGKILL", "pool-Ctrl-C", "monte-carlo-pool-SIGKILL"],
