@@ -11,8 +11,6 @@ from __future__ import annotations
 import datetime as _dt
 import os
 import shutil
-import signal
-import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -298,40 +296,6 @@ def _chunk_size(seconds_per_variant: float, pending: int, workers: int) -> int:
     return max(1, min(MAX_CHUNK, by_time, by_balance))
 
 
-class _InterruptLatch:
-    """Ctrl-C during the batch loop: KeyboardInterrupt as usual, and remembered.
-
-    Python drops an exception raised while it runs a finaliser or a callback ("Exception
-    ignored in ..."): a SIGINT whose KeyboardInterrupt lands there would let the batch run to
-    its end. The latch's handler raises as Python's does and also records the signal;
-    :meth:`check`, asked after every stored chunk, raises again. Installed only in the main
-    thread over Python's own handler (an ignored SIGINT, or an application's handler, is left
-    as it is).
-    """
-
-    def __init__(self) -> None:
-        self.hit = False
-        self.previous = None
-        if threading.current_thread() is threading.main_thread():
-            if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-                self.previous = signal.signal(signal.SIGINT, self._handler)
-
-    def _handler(self, signum, frame) -> None:
-        self.hit = True
-        raise KeyboardInterrupt
-
-    def check(self) -> None:
-        """Raise KeyboardInterrupt if Ctrl-C came (its first raise may have been dropped)."""
-        if self.hit:
-            raise KeyboardInterrupt
-
-    def restore(self) -> None:
-        """Put Python's handler back."""
-        if self.previous is not None:
-            signal.signal(signal.SIGINT, self.previous)
-            self.previous = None
-
-
 def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> BatchReport:
     """Run (or resume) the batch of a case file.
 
@@ -424,7 +388,6 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
                 )
             )
 
-    latch = _InterruptLatch()
     try:
         tasks = _tasks(plan, pending)
         if options.progress:
@@ -465,8 +428,6 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
             for outcomes in executor.run(tasks):
                 report.workers = getattr(executor, "workers", report.workers) or report.workers
                 stored(outcomes)
-                latch.check()
-        latch.check()
     except KeyboardInterrupt:
         report.interrupted = True
         report.wall_time_s = time.perf_counter() - start
@@ -476,7 +437,6 @@ def run_batch(case: str | os.PathLike | BatchSource, options: RunOptions) -> Bat
         store.close()
         raise
     finally:
-        latch.restore()
         if cluster is not None:
             cluster.close()
     report.wall_time_s = time.perf_counter() - start

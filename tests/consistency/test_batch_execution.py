@@ -337,23 +337,3 @@ def test_workers_that_always_die_stop_the_batch(tmp_path, monkeypatch):
         )
     with BatchStore(tmp_path / "out" / "batch.sqlite") as store:
         assert [r.variant for r in store.rows()] == [0]
-
-
-def test_a_ctrl_c_whose_interrupt_was_dropped_still_stops_the_batch():
-    """Python drops an exception raised in a finaliser or callback; the batch loop's latch
-    remembers the SIGINT, so asking it after the next chunk raises KeyboardInterrupt again,
-    and Python's own handler is back afterwards."""
-    from riser_cli.batch.runner import _InterruptLatch
-
-    latch = _InterruptLatch()
-    try:
-        try:
-            os.kill(os.getpid(), signal.SIGINT)
-            time.sleep(0.1)  # the handler runs here
-        except KeyboardInterrupt:
-            pass  # dropped, as in a finaliser
-        with pytest.raises(KeyboardInterrupt):
-            latch.check()
-    finally:
-        latch.restore()
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
