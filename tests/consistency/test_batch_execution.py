@@ -109,6 +109,11 @@ def test_resume_runs_only_what_is_missing(reference, tmp_path):
     assert _results(out) == expected
 
 
+def _default_sigint() -> None:
+    """In the batch's child process before exec: SIGINT back to its default disposition."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _kill_when(out, rows_at_least, process, sig=signal.SIGKILL, only_main=False, timeout=60.0):
     db = out / "batch.sqlite"
     deadline = time.monotonic() + timeout
@@ -179,6 +184,9 @@ def test_killed_batch_resumes_with_nothing_lost_and_nothing_repeated(tmp_path, w
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         start_new_session=True,
+        # a user's Ctrl-C: a test run started in the background of a non-interactive shell
+        # (`.ci/run &`) inherits SIGINT ignored, and Python then installs no handler for it
+        preexec_fn=_default_sigint,
     )
     # SIGKILL of the main process alone leaves its pool workers orphaned: they must notice
     # and exit by themselves
