@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import pandas as pd
+import pytest
 
 from riser_cli.case import load_case
 from riser_cli.pipeline import run_loaded, write_results
@@ -30,6 +31,8 @@ def test_rao_example_runs_and_plots_the_raos(tmp_path):
     assert "frequency_domain_rao_translations.png" in (tmp_path / "report.md").read_text()
 
 
+# a 200 s lumped-mass comparison (14 s): in the slow run; the other examples stay here
+@pytest.mark.slow
 def test_wave_record_example_gives_the_response_to_its_spectrum():
     """docs/examples/wave-record-example.yaml: the CSV is the JONSWAP sea of rao-example.yaml
     (Hs 4 m, Tp 10 s, 100 components over 4-25 s, seed 1) summed at the wave reference point

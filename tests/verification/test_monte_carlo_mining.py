@@ -87,6 +87,8 @@ def test_illustrative_raos_are_the_scripts_output():
     assert abs(r[3]) < 1e-12  # no roll in head seas
 
 
+# 300 frequency-domain samples (11 s): in the slow run, with the long Monte Carlo runs
+@pytest.mark.slow
 def test_three_hundred_samples(tmp_path):
     """300 Latin-hypercube samples through the real engine (process pool): every sample runs;
     the failure limits are Table 9's; tension and von Mises stress rank Hs and Tp first

@@ -33,6 +33,8 @@ def _wave_zone_stress(mesh):
     return nodes.size - 1, float(stress[zone].max())
 
 
+# a mesh convergence study (11 s): in the slow run, with the other convergence studies
+@pytest.mark.slow
 def test_refined_wave_zone_gives_the_fine_mesh_answer():
     """Mining riser in its JONSWAP sea and current, 120 s: 2.5 m elements refined to 0.625 m
     over the top 30 m against 0.625 m everywhere (module docstring); uniform 2.5 m elements are
