@@ -86,6 +86,8 @@ def test_outputs_xlsx_writes_a_workbook_equal_to_the_csvs(xlsx_results):
     _assert_workbook_matches_csvs(xlsx_results / "results.xlsx", xlsx_results)
 
 
+# 11 s of workbook comparison: in the slow run (the run's own workbook stays in the default run)
+@pytest.mark.slow
 def test_export_writes_the_same_workbook_from_the_directory(xlsx_results, tmp_path):
     target = tmp_path / "export.xlsx"
     result = runner.invoke(app, ["export", str(xlsx_results), "--xlsx", str(target)])

@@ -144,7 +144,8 @@ def _kill_when(out, rows_at_least, process, sig=signal.SIGKILL, only_main=False,
         pytest.param(1, signal.SIGKILL, "matrix", marks=pytest.mark.slow),
         (2, signal.SIGKILL, "matrix"),
         (2, signal.SIGINT, "matrix"),
-        (2, signal.SIGKILL, "monte_carlo"),
+        # the Monte Carlo store resumes by the same rows (12 s): in the slow run
+        pytest.param(2, signal.SIGKILL, "monte_carlo", marks=pytest.mark.slow),
     ],
     ids=["in-process-SIGKILL", "pool-SIGKILL", "pool-Ctrl-C", "monte-carlo-pool-SIGKILL"],
 )
